@@ -1,0 +1,337 @@
+//! The forms a rotation is written in: their names, their values in order, and the reading and writing
+//! of those values through the core.
+
+use crate::rotation::{
+    Angle, AngleUnit, EulerSequence, ParseSequenceError, QuatSign, Rotation, RotationError, Warning,
+};
+use crate::value::Value;
+use std::fmt;
+
+/// A form of a rotation, with everything needed to read or write its values.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Form {
+    /// r11 r12 r13 r21 r22 r23 r31 r32 r33, row-major.
+    Matrix,
+    /// w x y z (or x y z w with `scalar_last`).
+    Quat,
+    /// x y z θ: the axis (any length), then the angle.
+    AxisAngle,
+    /// θx θy θz = θ n.
+    Rotvec,
+    /// Three angles in the order of the sequence.
+    Euler(EulerSequence),
+}
+
+/// The names `--from` and `--to` take, with what each means, for help texts.
+pub const FORM_NAMES: &[(&str, &str)] = &[
+    (
+        "matrix",
+        "rotation matrix, 9 values row-major (aliases: mat, dcm)",
+    ),
+    (
+        "quat",
+        "quaternion w x y z, or x y z w with --scalar-last (aliases: quaternion, q)",
+    ),
+    (
+        "axis-angle",
+        "unit axis x y z then the angle (aliases: axisangle, aa)",
+    ),
+    (
+        "rotvec",
+        "rotation vector θ·n (aliases: rotation-vector, rv)",
+    ),
+    (
+        "euler",
+        "three Euler angles in the order of --seq (default ZYX: yaw pitch roll)",
+    ),
+    ("ypr", "yaw pitch roll: Euler ZYX whatever --seq says"),
+    (
+        "rpy",
+        "roll pitch yaw about the fixed axes: Euler xyz (the same rotation as ypr)",
+    ),
+    (
+        "ZYX, xyz, ZXZ, ...",
+        "Euler angles in that sequence (uppercase intrinsic, lowercase extrinsic)",
+    ),
+];
+
+/// Why a form name is not one.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum FormNameError {
+    /// Not a name of a form.
+    #[error("unknown form '{0}'; expected matrix, quat, axis-angle, rotvec, euler, ypr, rpy or an Euler sequence such as ZYX or xyz")]
+    Unknown(String),
+    /// A three-letter name of x, y and z that is not a valid sequence.
+    #[error(transparent)]
+    Sequence(#[from] ParseSequenceError),
+}
+
+impl Form {
+    /// The form of a name; `euler` takes the sequence `seq`.
+    pub fn parse(name: &str, seq: EulerSequence) -> Result<Form, FormNameError> {
+        if name.len() == 3 && name.bytes().all(|b| b"xyzXYZ".contains(&b)) {
+            return Ok(Form::Euler(name.parse()?));
+        }
+        Ok(match name.to_ascii_lowercase().replace('_', "-").as_str() {
+            "matrix" | "mat" | "dcm" => Form::Matrix,
+            "quat" | "quaternion" | "q" => Form::Quat,
+            "axis-angle" | "axisangle" | "aa" => Form::AxisAngle,
+            "rotvec" | "rotation-vector" | "rv" => Form::Rotvec,
+            "euler" => Form::Euler(seq),
+            "ypr" => Form::Euler(EulerSequence::ZYX),
+            "rpy" => Form::Euler("xyz".parse().expect("a valid sequence")),
+            _ => return Err(FormNameError::Unknown(name.to_string())),
+        })
+    }
+
+    /// How many values the form has.
+    pub fn len(&self) -> usize {
+        match self {
+            Form::Matrix => 9,
+            Form::Quat | Form::AxisAngle => 4,
+            Form::Rotvec | Form::Euler(_) => 3,
+        }
+    }
+
+    /// The names of the values, in order.
+    pub fn value_names(&self, scalar_last: bool) -> &'static [&'static str] {
+        match self {
+            Form::Matrix => &[
+                "r11", "r12", "r13", "r21", "r22", "r23", "r31", "r32", "r33",
+            ],
+            Form::Quat if scalar_last => &["x", "y", "z", "w"],
+            Form::Quat => &["w", "x", "y", "z"],
+            Form::AxisAngle => &["x", "y", "z", "angle"],
+            Form::Rotvec => &["x", "y", "z"],
+            Form::Euler(s) if *s == EulerSequence::ZYX => &["yaw", "pitch", "roll"],
+            Form::Euler(_) => &["e1", "e2", "e3"],
+        }
+    }
+
+    /// Whether value `index` is an angle (which may carry a unit).
+    fn is_angle(&self, index: usize) -> bool {
+        match self {
+            Form::Matrix | Form::Quat => false,
+            Form::AxisAngle => index == 3,
+            Form::Rotvec | Form::Euler(_) => true,
+        }
+    }
+
+    /// The rotation that `values` describe in this form.
+    pub fn read(
+        &self,
+        values: &[Value],
+        options: &FormOptions,
+    ) -> Result<(Rotation, Option<Warning>), FormError> {
+        if values.len() != self.len() {
+            return Err(FormError::Count {
+                form: *self,
+                names: self.value_names(options.scalar_last),
+                got: values.len(),
+            });
+        }
+        for (index, v) in values.iter().enumerate() {
+            if v.unit.is_some() && !self.is_angle(index) {
+                return Err(FormError::Unit {
+                    form: *self,
+                    index,
+                    name: self.value_names(options.scalar_last)[index],
+                });
+            }
+        }
+        let x = |i: usize| values[i].number;
+        let angle = |i: usize| Angle {
+            value: values[i].number,
+            unit: values[i].unit.unwrap_or(options.unit),
+        };
+        let plain = |r: Result<Rotation, RotationError>| r.map(|r| (r, None));
+        let result = match self {
+            Form::Matrix => Rotation::from_matrix(
+                [[x(0), x(1), x(2)], [x(3), x(4), x(5)], [x(6), x(7), x(8)]],
+                options.tolerance,
+            ),
+            Form::Quat if options.scalar_last => {
+                Rotation::from_quat([x(3), x(0), x(1), x(2)], options.tolerance)
+            }
+            Form::Quat => Rotation::from_quat([x(0), x(1), x(2), x(3)], options.tolerance),
+            Form::AxisAngle => plain(Rotation::from_axis_angle([x(0), x(1), x(2)], angle(3))),
+            Form::Rotvec => {
+                let angles = [angle(0), angle(1), angle(2)];
+                let unit = angles[0].unit;
+                let r = if angles.iter().all(|a| a.unit == unit) {
+                    Rotation::from_rotvec(angles.map(|a| a.value), unit)
+                } else {
+                    Rotation::from_rotvec(angles.map(Angle::to_radians), AngleUnit::Radians)
+                };
+                plain(r)
+            }
+            Form::Euler(seq) => plain(Rotation::from_euler(*seq, [angle(0), angle(1), angle(2)])),
+        };
+        result.map_err(FormError::Rotation)
+    }
+
+    /// Writes the values of `rotation` in this form into `out` (which has [`Form::len`] places), and
+    /// returns the warning the output deserves, if any (gimbal lock).
+    pub fn write(
+        &self,
+        rotation: &Rotation,
+        options: &FormOptions,
+        out: &mut [f64],
+    ) -> Option<Warning> {
+        match self {
+            Form::Matrix => {
+                for (o, v) in out
+                    .iter_mut()
+                    .zip(rotation.to_matrix().into_iter().flatten())
+                {
+                    *o = v;
+                }
+            }
+            Form::Quat => {
+                let [w, x, y, z] = rotation.to_quat(options.quat_sign);
+                let q = if options.scalar_last {
+                    [x, y, z, w]
+                } else {
+                    [w, x, y, z]
+                };
+                out.copy_from_slice(&q);
+            }
+            Form::AxisAngle => {
+                let ([x, y, z], angle) = rotation.to_axis_angle(options.unit);
+                out.copy_from_slice(&[x, y, z, angle]);
+            }
+            Form::Rotvec => out.copy_from_slice(&rotation.to_rotvec(options.unit)),
+            Form::Euler(seq) => {
+                let e = rotation.to_euler(*seq, options.unit);
+                out.copy_from_slice(&e.angles);
+                return e.warning(options.gimbal_tolerance);
+            }
+        }
+        None
+    }
+}
+
+impl fmt::Display for Form {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Form::Matrix => write!(f, "matrix"),
+            Form::Quat => write!(f, "quat"),
+            Form::AxisAngle => write!(f, "axis-angle"),
+            Form::Rotvec => write!(f, "rotvec"),
+            Form::Euler(seq) => write!(f, "euler {seq}"),
+        }
+    }
+}
+
+/// How values are read and written.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FormOptions {
+    /// The unit of angles written without one, and of output angles.
+    pub unit: AngleUnit,
+    /// Quaternions are x y z w.
+    pub scalar_last: bool,
+    /// ‖RᵀR − I‖_F of a matrix and |‖q‖ − 1| of a quaternion above which a warning is given.
+    pub tolerance: f64,
+    /// Distance (radians) of an Euler middle angle to its singularity within which a warning is given.
+    pub gimbal_tolerance: f64,
+    /// The sign of output quaternions.
+    pub quat_sign: QuatSign,
+}
+
+impl Default for FormOptions {
+    fn default() -> FormOptions {
+        FormOptions {
+            unit: AngleUnit::Radians,
+            scalar_last: false,
+            tolerance: 1e-5,
+            gimbal_tolerance: 1e-6,
+            quat_sign: QuatSign::Positive,
+        }
+    }
+}
+
+/// Why values do not give a rotation in a form.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum FormError {
+    /// The wrong number of values.
+    #[error("{form} takes {} values ({}), got {got}", names.len(), names.join(" "))]
+    Count {
+        /// The form.
+        form: Form,
+        /// The names of its values.
+        names: &'static [&'static str],
+        /// How many values there were.
+        got: usize,
+    },
+    /// A unit on a value that is not an angle.
+    #[error("value {} ({name}) of {form} is not an angle and takes no unit", index + 1)]
+    Unit {
+        /// The form.
+        form: Form,
+        /// The place of the value, from 0.
+        index: usize,
+        /// Its name.
+        name: &'static str,
+    },
+    /// The values are not a rotation.
+    #[error(transparent)]
+    Rotation(#[from] RotationError),
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_and_aliases() {
+        let zxz: EulerSequence = "ZXZ".parse().unwrap();
+        let p = |s| Form::parse(s, zxz).unwrap();
+        assert_eq!(p("DCM"), Form::Matrix);
+        assert_eq!(p("Quaternion"), Form::Quat);
+        assert_eq!(p("axis_angle"), Form::AxisAngle);
+        assert_eq!(p("rotation-vector"), Form::Rotvec);
+        assert_eq!(p("euler"), Form::Euler(zxz));
+        assert_eq!(p("ypr"), Form::Euler(EulerSequence::ZYX));
+        assert_eq!(p("xyz"), Form::Euler("xyz".parse().unwrap()));
+        assert!(matches!(
+            Form::parse("Xyz", zxz),
+            Err(FormNameError::Sequence(_))
+        ));
+        assert!(matches!(
+            Form::parse("euler3", zxz),
+            Err(FormNameError::Unknown(_))
+        ));
+    }
+
+    #[test]
+    fn units_only_on_angles() {
+        let o = FormOptions::default();
+        let deg = |x| Value {
+            number: x,
+            unit: Some(AngleUnit::Degrees),
+        };
+        let v = [
+            Value::plain(1.0),
+            Value::plain(0.0),
+            deg(0.0),
+            Value::plain(0.0),
+        ];
+        assert_eq!(
+            Form::Quat.read(&v, &o),
+            Err(FormError::Unit {
+                form: Form::Quat,
+                index: 2,
+                name: "y"
+            })
+        );
+        let v = [
+            Value::plain(0.0),
+            Value::plain(0.0),
+            Value::plain(1.0),
+            deg(90.0),
+        ];
+        let (r, _) = Form::AxisAngle.read(&v, &o).unwrap();
+        let h = std::f64::consts::FRAC_1_SQRT_2;
+        assert_eq!(r.to_quat(QuatSign::Positive), [h, 0.0, 0.0, h]);
+    }
+}

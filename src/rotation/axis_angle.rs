@@ -1,0 +1,70 @@
+//! Axis-angle pairs `(x, y, z, θ)` (§3.1).
+
+use super::angle::{from_radians, Angle, AngleUnit};
+use super::quat::positive;
+use super::{norm, Rotation, RotationError};
+
+impl Rotation {
+    /// The turn by `angle` about `axis` (normalized here; its length does not matter).
+    ///
+    /// A zero angle is the identity whatever the axis; a zero axis with a non-zero angle is an error.
+    pub fn from_axis_angle(axis: [f64; 3], angle: Angle) -> Result<Rotation, RotationError> {
+        if axis.iter().any(|x| !x.is_finite()) || !angle.value.is_finite() {
+            return Err(RotationError::NotFinite { what: "axis-angle" });
+        }
+        if angle.value == 0.0 {
+            return Ok(Rotation::identity());
+        }
+        let n = norm(&axis);
+        if n == 0.0 {
+            return Err(RotationError::ZeroAxis);
+        }
+        let (s, c) = angle.half_sin_cos();
+        let [x, y, z] = axis.map(|a| s * (a / n));
+        Ok(Rotation::from_product([c, x, y, z]))
+    }
+
+    /// The unit axis and the angle θ ∈ [0, π] (in `unit`); the identity is axis (1, 0, 0), θ = 0.
+    ///
+    /// θ = 2·atan2(‖v‖, w) keeps full relative precision near 0 and near π, where acos does not.
+    pub fn to_axis_angle(&self, unit: AngleUnit) -> ([f64; 3], f64) {
+        let [w, x, y, z] = positive(self.wxyz());
+        let n = norm(&[x, y, z]);
+        if n == 0.0 {
+            return ([1.0, 0.0, 0.0], 0.0);
+        }
+        let angle = 2.0 * n.atan2(w);
+        ([x / n, y / n, z / n], from_radians(angle, unit))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rotation::QuatSign;
+
+    #[test]
+    fn identity_and_errors() {
+        let r = Rotation::from_axis_angle([0.0; 3], Angle::radians(0.0)).unwrap();
+        assert_eq!(r.to_axis_angle(AngleUnit::Radians), ([1.0, 0.0, 0.0], 0.0));
+        assert_eq!(
+            Rotation::from_axis_angle([0.0; 3], Angle::radians(1.0)),
+            Err(RotationError::ZeroAxis)
+        );
+        assert!(Rotation::from_axis_angle([1.0, 0.0, f64::INFINITY], Angle::radians(1.0)).is_err());
+    }
+
+    #[test]
+    fn half_turn_in_degrees_is_exact() {
+        let r = Rotation::from_axis_angle([0.0, 0.0, -2.0], Angle::degrees(180.0)).unwrap();
+        assert_eq!(r.to_quat(QuatSign::Positive), [0.0, 0.0, 0.0, 1.0]);
+        assert_eq!(
+            r.to_axis_angle(AngleUnit::Degrees),
+            ([0.0, 0.0, 1.0], 180.0)
+        );
+        let r = Rotation::from_axis_angle([1.0, 1.0, 0.0], Angle::degrees(-90.0)).unwrap();
+        let (axis, angle) = r.to_axis_angle(AngleUnit::Degrees);
+        assert_eq!(angle, 90.0);
+        assert_eq!(axis.map(|a| a < 0.0), [true, true, false]);
+    }
+}

@@ -1,0 +1,361 @@
+//! Euler angles in all twelve sequences, intrinsic and extrinsic (§3.2).
+
+use super::angle::{from_radians, wrapped_sum, Angle, AngleUnit};
+use super::quat::positive;
+use super::{Rotation, RotationError, Warning};
+use std::fmt;
+use std::str::FromStr;
+
+/// A coordinate axis.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Axis {
+    /// The first axis, e₁.
+    X,
+    /// The second axis, e₂.
+    Y,
+    /// The third axis, e₃.
+    Z,
+}
+
+impl Axis {
+    fn index(self) -> usize {
+        self as usize
+    }
+
+    fn from_index(i: usize) -> Axis {
+        [Axis::X, Axis::Y, Axis::Z][i]
+    }
+}
+
+/// An Euler sequence: three axes, no two neighbours equal, turned about intrinsically (each about the
+/// axes already turned, spelt uppercase: `ZYX`) or extrinsically (about the fixed axes, lowercase:
+/// `xyz`), exactly as scipy spells them.
+///
+/// Intrinsic `ABC` with angles (a, b, c) is R = R_A(a)·R_B(b)·R_C(c); extrinsic `abc` is
+/// R = R_C(c)·R_B(b)·R_A(a).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct EulerSequence {
+    axes: [Axis; 3],
+    intrinsic: bool,
+}
+
+/// Why a string is not an Euler sequence.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("'{given}' is not an Euler sequence: {reason}; expected three of X, Y, Z (intrinsic) or of x, y, z (extrinsic) with no two neighbours equal, such as ZYX, XYZ, ZXZ or xyz")]
+pub struct ParseSequenceError {
+    given: String,
+    reason: &'static str,
+}
+
+impl EulerSequence {
+    /// Yaw, pitch, roll: intrinsic Z, Y, X (R = Rz(yaw)·Ry(pitch)·Rx(roll)), the default.
+    pub const ZYX: EulerSequence = EulerSequence {
+        axes: [Axis::Z, Axis::Y, Axis::X],
+        intrinsic: true,
+    };
+
+    /// The sequence of three axes; `None` when two neighbours are equal.
+    pub fn new(axes: [Axis; 3], intrinsic: bool) -> Option<EulerSequence> {
+        (axes[0] != axes[1] && axes[1] != axes[2]).then_some(EulerSequence { axes, intrinsic })
+    }
+
+    /// All 24 sequences: the twelve intrinsic, then the twelve extrinsic ones.
+    pub fn all() -> impl Iterator<Item = EulerSequence> {
+        [true, false].into_iter().flat_map(|intrinsic| {
+            (0..27).filter_map(move |n| {
+                let axes = [n / 9, n / 3 % 3, n % 3].map(Axis::from_index);
+                EulerSequence::new(axes, intrinsic)
+            })
+        })
+    }
+
+    /// The axes, in the order of the angles.
+    pub fn axes(&self) -> [Axis; 3] {
+        self.axes
+    }
+
+    /// Whether the turns are about the axes already turned (uppercase).
+    pub fn is_intrinsic(&self) -> bool {
+        self.intrinsic
+    }
+
+    /// A proper Euler sequence (first axis = last, such as ZXZ) rather than Tait–Bryan (such as ZYX).
+    pub fn is_proper(&self) -> bool {
+        self.axes[0] == self.axes[2]
+    }
+}
+
+impl fmt::Display for EulerSequence {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        for axis in self.axes {
+            let c = match (axis, self.intrinsic) {
+                (Axis::X, true) => 'X',
+                (Axis::Y, true) => 'Y',
+                (Axis::Z, true) => 'Z',
+                (Axis::X, false) => 'x',
+                (Axis::Y, false) => 'y',
+                (Axis::Z, false) => 'z',
+            };
+            write!(f, "{c}")?;
+        }
+        Ok(())
+    }
+}
+
+impl FromStr for EulerSequence {
+    type Err = ParseSequenceError;
+
+    fn from_str(s: &str) -> Result<EulerSequence, ParseSequenceError> {
+        let fail = |reason| ParseSequenceError {
+            given: s.to_string(),
+            reason,
+        };
+        let chars: Vec<char> = s.chars().collect();
+        if chars.len() != 3 {
+            return Err(fail("it does not have three letters"));
+        }
+        let mut axes = [Axis::X; 3];
+        for (axis, c) in axes.iter_mut().zip(&chars) {
+            *axis = match c.to_ascii_lowercase() {
+                'x' => Axis::X,
+                'y' => Axis::Y,
+                'z' => Axis::Z,
+                _ => return Err(fail("its letters must be x, y or z")),
+            };
+        }
+        let upper = chars.iter().filter(|c| c.is_ascii_uppercase()).count();
+        let intrinsic = match upper {
+            3 => true,
+            0 => false,
+            _ => {
+                return Err(fail(
+                    "it mixes uppercase (intrinsic) and lowercase (extrinsic)",
+                ))
+            }
+        };
+        EulerSequence::new(axes, intrinsic).ok_or_else(|| fail("two neighbouring axes are equal"))
+    }
+}
+
+/// Euler angles extracted from a rotation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EulerAngles {
+    /// The sequence.
+    pub sequence: EulerSequence,
+    /// The angles in the order of the sequence, in the unit asked for: a1, a3 ∈ [−π, π];
+    /// a2 ∈ [−π/2, π/2] (Tait–Bryan) or [0, π] (proper Euler).
+    pub angles: [f64; 3],
+    /// The middle angle in radians.
+    pub middle: f64,
+    /// The distance of the middle angle to the singularity of the sequence (gimbal lock), in radians;
+    /// 0 exactly where only a1 ± a3 is determined, and a3 was set to 0.
+    pub lock_distance: f64,
+}
+
+impl EulerAngles {
+    /// A [`Warning::GimbalLock`] when the middle angle is within `tolerance` (radians) of the singularity.
+    pub fn warning(&self, tolerance: f64) -> Option<Warning> {
+        (self.lock_distance <= tolerance).then_some(Warning::GimbalLock {
+            sequence: self.sequence,
+            middle: self.middle,
+            distance: self.lock_distance,
+        })
+    }
+}
+
+/// (c, s) of a half angle as the quaternion (c, s·e_axis).
+type AxisTurn = (f64, f64, Axis);
+
+/// p ⊗ (c, s e_k) when `right`, (c, s e_k) ⊗ p otherwise. Each component is two products, summed
+/// with one rounding (fma).
+fn turn(p: [f64; 4], (c, s, axis): AxisTurn, right: bool) -> [f64; 4] {
+    let [w, v @ ..] = p;
+    let k = axis.index();
+    let (k1, k2) = ((k + 1) % 3, (k + 2) % 3);
+    // v × e_k has v[k2] at k1 and −v[k1] at k2; e_k × v is its negative.
+    let t = if right { s } else { -s };
+    let mut out = [0.0; 4];
+    out[0] = c.mul_add(w, -s * v[k]);
+    out[1 + k] = c.mul_add(v[k], s * w);
+    out[1 + k1] = c.mul_add(v[k1], t * v[k2]);
+    out[1 + k2] = c.mul_add(v[k2], -t * v[k1]);
+    out
+}
+
+/// +1 when (i, j, k) is an even permutation of (0, 1, 2), −1 when odd.
+fn parity(i: usize, j: usize) -> f64 {
+    if (i + 1) % 3 == j {
+        1.0
+    } else {
+        -1.0
+    }
+}
+
+impl Rotation {
+    /// The rotation of Euler angles in `sequence` (each angle in its own unit).
+    pub fn from_euler(
+        sequence: EulerSequence,
+        angles: [Angle; 3],
+    ) -> Result<Rotation, RotationError> {
+        if angles.iter().any(|a| !a.value.is_finite()) {
+            return Err(RotationError::NotFinite {
+                what: "Euler angles",
+            });
+        }
+        let turns = [0, 1, 2].map(|n| {
+            let (s, c) = angles[n].half_sin_cos();
+            (c, s, sequence.axes[n])
+        });
+        let (c, s, axis) = turns[0];
+        let mut q = [c, 0.0, 0.0, 0.0];
+        q[1 + axis.index()] = s;
+        // Intrinsic: q_A ⊗ q_B ⊗ q_C; extrinsic: q_C ⊗ q_B ⊗ q_A.
+        for t in &turns[1..] {
+            q = turn(q, *t, sequence.intrinsic);
+        }
+        Ok(Rotation::from_product(q))
+    }
+
+    /// The Euler angles in `sequence`, in `unit`, computed directly from the quaternion
+    /// (Bernardes & Viollet 2022) with every angle an atan2 of well-conditioned pairs.
+    ///
+    /// Only where the free angle is truly undefined (one of the two half-angle pairs exactly zero) is
+    /// a3 set to 0 and a1 given the whole remaining angle; close to it the angles are computed as
+    /// anywhere else, so that the rotation rebuilt from them stays exact.
+    pub fn to_euler(&self, sequence: EulerSequence, unit: AngleUnit) -> EulerAngles {
+        let [w, x, y, z] = positive(self.wxyz());
+        let v = [x, y, z];
+        // Intrinsic ABC is extrinsic cba with the angles reversed.
+        let [first, second, third] = sequence.axes.map(Axis::index);
+        let (i, j, k) = if sequence.intrinsic {
+            (third, second, first)
+        } else {
+            (first, second, third)
+        };
+        let proper = i == k;
+        let k = if proper { 3 - i - j } else { k };
+        let sign = parity(i, j);
+        let (a, b, c, d) = if proper {
+            (w, v[i], v[j], sign * v[k])
+        } else {
+            // The Tait–Bryan case is the proper one for the quaternion turned by a quarter about j.
+            (w - v[j], v[i] + sign * v[k], v[j] + w, sign * v[k] - v[i])
+        };
+        let (ab, cd) = (a.hypot(b), c.hypot(d));
+        let middle = if proper {
+            2.0 * cd.atan2(ab)
+        } else {
+            // 2·atan2(cd, ab) − π/2, without the rounding of π/2 or the cancellation.
+            2.0 * (cd - ab).atan2(cd + ab)
+        };
+        let lock_distance = 2.0 * ab.min(cd).atan2(ab.max(cd));
+        let half_sum = b.atan2(a);
+        let half_diff = (-d).atan2(c);
+        let extrinsic = !sequence.intrinsic;
+        let (t1, t3) = if cd == 0.0 {
+            let whole = wrapped_sum(half_sum, half_sum);
+            if extrinsic {
+                (whole, 0.0)
+            } else {
+                (0.0, whole)
+            }
+        } else if ab == 0.0 {
+            if extrinsic {
+                (wrapped_sum(half_diff, half_diff), 0.0)
+            } else {
+                (0.0, wrapped_sum(-half_diff, -half_diff))
+            }
+        } else {
+            (
+                wrapped_sum(half_sum, half_diff),
+                wrapped_sum(half_sum, -half_diff),
+            )
+        };
+        let t3 = if proper { t3 } else { sign * t3 };
+        let radians = if extrinsic {
+            [t1, middle, t3]
+        } else {
+            [t3, middle, t1]
+        };
+        EulerAngles {
+            sequence,
+            angles: radians.map(|r| from_radians(r, unit)),
+            middle,
+            lock_distance,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::FRAC_PI_2;
+
+    fn seq(s: &str) -> EulerSequence {
+        s.parse().unwrap()
+    }
+
+    #[test]
+    fn parses_and_prints_all_24() {
+        let all: Vec<String> = EulerSequence::all().map(|s| s.to_string()).collect();
+        assert_eq!(all.len(), 24);
+        for s in &all {
+            assert_eq!(&seq(s).to_string(), s);
+        }
+        assert!(all.contains(&"ZYX".to_string()) && all.contains(&"xzx".to_string()));
+        for bad in ["ZZX", "ZYx", "ABC", "ZY", "ZYXZ", "", "zyy"] {
+            assert!(bad.parse::<EulerSequence>().is_err(), "{bad}");
+        }
+    }
+
+    #[test]
+    fn zyx_is_yaw_pitch_roll() {
+        let d = Angle::degrees;
+        let r = Rotation::from_euler(EulerSequence::ZYX, [d(90.0), d(0.0), d(0.0)]).unwrap();
+        assert_eq!(
+            r.to_matrix(),
+            [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]
+        );
+        // Rz(90°)·Ry(90°): x ↦ Rz(−z) = −z, z ↦ Rz(x) = y.
+        let r = Rotation::from_euler(EulerSequence::ZYX, [d(90.0), d(90.0), d(0.0)]).unwrap();
+        assert_eq!(
+            r.to_matrix(),
+            [[0.0, -1.0, 0.0], [0.0, 0.0, 1.0], [-1.0, 0.0, 0.0]]
+        );
+        let e = r.to_euler(EulerSequence::ZYX, AngleUnit::Degrees);
+        assert_eq!(e.angles, [90.0, 90.0, 0.0]);
+        assert_eq!(e.lock_distance, 0.0);
+        assert!(e.warning(1e-6).is_some());
+    }
+
+    #[test]
+    fn extrinsic_is_reversed_intrinsic() {
+        let a = [0.3, -1.1, 2.5].map(Angle::radians);
+        let r1 = Rotation::from_euler(seq("XYZ"), a).unwrap();
+        let r2 = Rotation::from_euler(seq("zyx"), [a[2], a[1], a[0]]).unwrap();
+        for (x, y) in r1
+            .to_quat(crate::rotation::QuatSign::Positive)
+            .iter()
+            .zip(r2.to_quat(crate::rotation::QuatSign::Positive))
+        {
+            assert!((x - y).abs() < 1e-15);
+        }
+    }
+
+    #[test]
+    fn lock_sets_the_third_angle_to_zero() {
+        for s in EulerSequence::all() {
+            let middle = if s.is_proper() { 0.0 } else { FRAC_PI_2 };
+            for m in [middle, -middle, std::f64::consts::PI] {
+                if s.is_proper() == (m == -middle && m != 0.0) {
+                    continue;
+                }
+                let r = Rotation::from_euler(s, [0.7, m, 0.2].map(Angle::radians)).unwrap();
+                let e = r.to_euler(s, AngleUnit::Radians);
+                if e.lock_distance == 0.0 {
+                    assert_eq!(e.angles[2], 0.0, "{s} {m}");
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,285 @@
+//! Rotation matrices (row-major `m[row][column]`), and the nearest rotation of a matrix that is not one.
+
+use super::{norm, normalized, quaternion_matrix, Rotation, RotationError, Warning};
+
+type Matrix = [[f64; 3]; 3];
+
+/// Above this ‖MᵀM − I‖, a matrix is first brought near its polar factor by a Newton iteration: the
+/// quaternion refinement below converges quadratically only from a good start.
+const FAR_FROM_ORTHOGONAL: f64 = 1e-2;
+
+impl Rotation {
+    /// The rotation of a matrix: its nearest rotation, argmin ‖M − R‖_F (the polar factor).
+    ///
+    /// A matrix with det ≤ 0 (a reflection, or singular) is an error. One whose ‖MᵀM − I‖_F exceeds
+    /// `tolerance` is accepted with a [`Warning::NonOrthogonal`]. Either way the result is the nearest
+    /// rotation, found without an SVD: the quaternion is taken directly from the largest of trace and
+    /// diagonal (Shepperd/Markley), which keeps the relative precision of tiny rotations, then polished
+    /// by Newton steps on SO(3) until RᵀM is symmetric, the condition that defines the polar factor.
+    pub fn from_matrix(
+        m: Matrix,
+        tolerance: f64,
+    ) -> Result<(Rotation, Option<Warning>), RotationError> {
+        if m.iter().flatten().any(|x| !x.is_finite()) {
+            return Err(RotationError::NotFinite { what: "matrix" });
+        }
+        // Scale by a power of two (exactly) where the entries are far from 1, so that the determinant
+        // and the iterations can neither overflow nor underflow. The polar factor does not change.
+        let big = m.iter().flatten().fold(0.0f64, |b, x| b.max(x.abs()));
+        if big == 0.0 {
+            return Err(RotationError::NotARotation { det: 0.0 });
+        }
+        let exponent = if (0.5..2.0).contains(&big) {
+            0
+        } else {
+            -(big.log2().floor() as i32)
+        };
+        let scaled = m.map(|row| row.map(|x| x * 2f64.powi(exponent)));
+        let det_scaled = det(&scaled);
+        let det = det_scaled * 2f64.powi(-3 * exponent);
+        if det_scaled <= 0.0 {
+            return Err(RotationError::NotARotation { det });
+        }
+        let error = orthogonality_error(&m);
+        let warning = (error > tolerance).then_some(Warning::NonOrthogonal {
+            error,
+            det,
+            tolerance,
+        });
+        let far = if exponent == 0 {
+            error
+        } else {
+            orthogonality_error(&scaled)
+        } > FAR_FROM_ORTHOGONAL;
+        let start = if far { polar_newton(scaled) } else { scaled };
+        Ok((
+            Rotation::from_unit(refine(shepperd(&start), &scaled)),
+            warning,
+        ))
+    }
+
+    /// The rotation matrix, row-major.
+    pub fn to_matrix(&self) -> Matrix {
+        quaternion_matrix(self.wxyz())
+    }
+}
+
+/// det M.
+fn det(m: &Matrix) -> f64 {
+    m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+        - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+        + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
+}
+
+/// ‖MᵀM − I‖_F.
+pub(crate) fn orthogonality_error(m: &Matrix) -> f64 {
+    let mut sum = 0.0;
+    for i in 0..3 {
+        for j in 0..3 {
+            let g: f64 = (0..3).map(|k| m[k][i] * m[k][j]).sum();
+            let e = g - if i == j { 1.0 } else { 0.0 };
+            sum += e * e;
+        }
+    }
+    sum.sqrt()
+}
+
+/// The unit quaternion of a rotation matrix, from the largest of 1 + trace and 1 + 2·m_ii − trace
+/// (Shepperd's choice, in Markley's unnormalized form), normalized at the end.
+///
+/// Every component but the largest comes from a difference or sum of off-diagonal entries, so a tiny
+/// rotation keeps its relative precision, and one near a half turn does too.
+fn shepperd(m: &Matrix) -> [f64; 4] {
+    let tr = m[0][0] + m[1][1] + m[2][2];
+    let q = if tr >= m[0][0] && tr >= m[1][1] && tr >= m[2][2] {
+        [
+            (1.0 + m[0][0]) + (m[1][1] + m[2][2]),
+            m[2][1] - m[1][2],
+            m[0][2] - m[2][0],
+            m[1][0] - m[0][1],
+        ]
+    } else if m[0][0] >= m[1][1] && m[0][0] >= m[2][2] {
+        [
+            m[2][1] - m[1][2],
+            (1.0 + m[0][0]) - (m[1][1] + m[2][2]),
+            m[0][1] + m[1][0],
+            m[0][2] + m[2][0],
+        ]
+    } else if m[1][1] >= m[2][2] {
+        [
+            m[0][2] - m[2][0],
+            m[0][1] + m[1][0],
+            (1.0 + m[1][1]) - (m[0][0] + m[2][2]),
+            m[1][2] + m[2][1],
+        ]
+    } else {
+        [
+            m[1][0] - m[0][1],
+            m[0][2] + m[2][0],
+            m[1][2] + m[2][1],
+            (1.0 + m[2][2]) - (m[0][0] + m[1][1]),
+        ]
+    };
+    normalized(q)
+}
+
+/// Newton steps on SO(3) towards the polar factor of `m`, from the unit quaternion `q`.
+///
+/// With R = R(q) and F = RᵀM, the polar factor is the R for which F is symmetric. Writing the remaining
+/// error as R·exp(e^), the skew part of F is ½((tr P) I − P) e with P = sym(F), which gives the step e.
+/// It converges quadratically; the loop stops once a step is at the level of rounding.
+fn refine(mut q: [f64; 4], m: &Matrix) -> [f64; 4] {
+    for _ in 0..8 {
+        let r = quaternion_matrix(q);
+        let mut f = [[0.0; 3]; 3];
+        for (i, row) in f.iter_mut().enumerate() {
+            for (j, fij) in row.iter_mut().enumerate() {
+                *fij = r[0][i] * m[0][j] + r[1][i] * m[1][j] + r[2][i] * m[2][j];
+            }
+        }
+        let skew = [
+            0.5 * (f[2][1] - f[1][2]),
+            0.5 * (f[0][2] - f[2][0]),
+            0.5 * (f[1][0] - f[0][1]),
+        ];
+        let e = newton_step(&f, skew);
+        let [w, x, y, z] = q;
+        let [a, b, c] = e.map(|c| 0.5 * c);
+        // q ⊗ (1, e/2): the step is taken in the body frame, R ← R·exp(e^).
+        let stepped = [
+            w - (x * a + y * b + z * c),
+            x + (w * a + (y * c - z * b)),
+            y + (w * b + (z * a - x * c)),
+            z + (w * c + (x * b - y * a)),
+        ];
+        q = normalized(stepped);
+        if norm(&e) <= 1e-15 {
+            break;
+        }
+    }
+    q
+}
+
+/// e = 2 ((tr P) I − P)⁻¹ s, with P = sym(F); where that system is not positive definite (a start far
+/// from the polar factor), the plain step e = s, which is the same for P = I.
+fn newton_step(f: &Matrix, s: [f64; 3]) -> [f64; 3] {
+    let p = |i: usize, j: usize| 0.5 * (f[i][j] + f[j][i]);
+    let tr = f[0][0] + f[1][1] + f[2][2];
+    let a = [
+        [tr - p(0, 0), -p(0, 1), -p(0, 2)],
+        [-p(1, 0), tr - p(1, 1), -p(1, 2)],
+        [-p(2, 0), -p(2, 1), tr - p(2, 2)],
+    ];
+    let adj = [
+        [
+            a[1][1] * a[2][2] - a[1][2] * a[2][1],
+            a[0][2] * a[2][1] - a[0][1] * a[2][2],
+            a[0][1] * a[1][2] - a[0][2] * a[1][1],
+        ],
+        [
+            a[1][2] * a[2][0] - a[1][0] * a[2][2],
+            a[0][0] * a[2][2] - a[0][2] * a[2][0],
+            a[0][2] * a[1][0] - a[0][0] * a[1][2],
+        ],
+        [
+            a[1][0] * a[2][1] - a[1][1] * a[2][0],
+            a[0][1] * a[2][0] - a[0][0] * a[2][1],
+            a[0][0] * a[1][1] - a[0][1] * a[1][0],
+        ],
+    ];
+    let d = det(&a);
+    if !(d > 0.0 && a[0][0] > 0.0 && adj[2][2] > 0.0) || !d.is_finite() {
+        return s;
+    }
+    let scale = 2.0 / d;
+    [0, 1, 2].map(|i| scale * (adj[i][0] * s[0] + adj[i][1] * s[1] + adj[i][2] * s[2]))
+}
+
+/// The polar factor of `m` (det > 0) to a few digits, by the scaled Newton iteration
+/// X ← (γX + (γX)⁻ᵀ)/2, γ = |det X|^(−1/3); it converges from any non-singular matrix.
+fn polar_newton(mut x: Matrix) -> Matrix {
+    for _ in 0..100 {
+        let d = det(&x);
+        if !(d > 0.0) || !d.is_finite() {
+            break;
+        }
+        let g = d.cbrt().recip();
+        // (X⁻¹)ᵀ = cofactor(X) / det X.
+        let cof = |i: usize, j: usize| {
+            let (r1, r2) = ((i + 1) % 3, (i + 2) % 3);
+            let (c1, c2) = ((j + 1) % 3, (j + 2) % 3);
+            x[r1][c1] * x[r2][c2] - x[r1][c2] * x[r2][c1]
+        };
+        let mut next = [[0.0; 3]; 3];
+        let mut change = 0.0;
+        for (i, row) in next.iter_mut().enumerate() {
+            for (j, n) in row.iter_mut().enumerate() {
+                *n = 0.5 * (g * x[i][j] + cof(i, j) / (g * d));
+                change += (*n - x[i][j]).powi(2);
+            }
+        }
+        x = next;
+        if change <= 1e-16 {
+            break;
+        }
+    }
+    x
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rotation::QuatSign;
+
+    const I: Matrix = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+
+    #[test]
+    fn exact_quarter_and_half_turns_stay_exact() {
+        let rz90 = [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]];
+        let (r, w) = Rotation::from_matrix(rz90, 1e-5).unwrap();
+        assert_eq!(w, None);
+        assert_eq!(r.to_matrix(), rz90);
+        let h = std::f64::consts::FRAC_1_SQRT_2;
+        assert_eq!(r.to_quat(QuatSign::Positive), [h, 0.0, 0.0, h]);
+        // nalgebra's Rotation3::from_matrix returns the identity for some of these (issue 1512).
+        for m in [
+            [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]],
+            [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]],
+            [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]],
+            [[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]],
+        ] {
+            let (r, _) = Rotation::from_matrix(m, 1e-5).unwrap();
+            assert_eq!(r.to_matrix(), m);
+        }
+    }
+
+    #[test]
+    fn reflections_and_singular_matrices_are_errors() {
+        let reflect = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]];
+        assert_eq!(
+            Rotation::from_matrix(reflect, 1e-5),
+            Err(RotationError::NotARotation { det: -1.0 })
+        );
+        assert_eq!(
+            Rotation::from_matrix([[0.0; 3]; 3], 1e-5),
+            Err(RotationError::NotARotation { det: 0.0 })
+        );
+        let singular = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 0.0]];
+        assert!(Rotation::from_matrix(singular, 1e-5).is_err());
+        assert!(Rotation::from_matrix([[f64::NAN; 3]; 3], 1e-5).is_err());
+    }
+
+    #[test]
+    fn far_and_scaled_matrices_find_their_polar_factor() {
+        let (r, w) = Rotation::from_matrix(I.map(|row| row.map(|x| 1e200 * x)), 1e-5).unwrap();
+        assert!(matches!(w, Some(Warning::NonOrthogonal { .. })));
+        assert_eq!(r.to_matrix(), I);
+        // A shear: the polar factor of [[1, 1], [0, 1]] turns by −atan(1/2) about z.
+        let shear = [[1.0, 1.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+        let (r, _) = Rotation::from_matrix(shear, 1e-5).unwrap();
+        let angle = (0.5f64).atan();
+        let q = r.to_quat(QuatSign::Positive);
+        assert!((q[0] - (angle / 2.0).cos()).abs() < 1e-15, "{q:?}");
+        assert!((q[3] + (angle / 2.0).sin()).abs() < 1e-15, "{q:?}");
+    }
+}

@@ -1,0 +1,280 @@
+//! The rotation core: one [`Rotation`] type and the exact conversions from and to every form.
+//!
+//! All rotation mathematics of `rot` lives in this module. A rotation is an element of SO(3) read
+//! actively (§2.2): it turns a vector, `v = R v′`. It is stored as a unit quaternion `q = [s, v]`
+//! (§3.3.2) whose sign is the one it was made with; outputs choose a sign by policy ([`QuatSign`]).
+//!
+//! Each form has a validating constructor (`from_*`), which returns a [`Warning`] when the input was
+//! accepted but is not what it claims to be, and an exact extraction (`to_*`). The delicate extractions
+//! (matrix → quaternion, angles, Euler angles) are our own and hold a few ulp everywhere, including next
+//! to the singularities, where nalgebra's built-ins do not.
+
+mod angle;
+mod axis_angle;
+mod euler;
+mod matrix;
+mod quat;
+mod rotvec;
+
+pub use angle::{from_radians, Angle, AngleUnit};
+pub use euler::{Axis, EulerAngles, EulerSequence, ParseSequenceError};
+pub use quat::QuatSign;
+
+use nalgebra::{Quaternion, UnitQuaternion};
+use std::fmt;
+
+/// A rotation: one element of SO(3), read actively.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Rotation {
+    q: UnitQuaternion<f64>,
+}
+
+/// Why values do not describe a rotation at all.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum RotationError {
+    /// An input value is NaN or infinite.
+    #[error("the {what} has a value that is not a finite number")]
+    NotFinite {
+        /// Which input it was.
+        what: &'static str,
+    },
+    /// A matrix with det ≤ 0: a reflection, or singular.
+    #[error("the matrix is not a rotation: its determinant is {det} ({})", if *det < 0.0 { "a reflection" } else { "singular" })]
+    NotARotation {
+        /// The determinant.
+        det: f64,
+    },
+    /// A quaternion of norm zero.
+    #[error("the quaternion is zero, which is no rotation")]
+    ZeroQuaternion,
+    /// An axis-angle pair with a zero axis and a non-zero angle.
+    #[error("the axis is zero but the angle is not, so the axis of the turn is unknown")]
+    ZeroAxis,
+}
+
+/// Input that was accepted, but is not quite what it claims to be, or output that should be read with
+/// care. Every variant says what was done about it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Warning {
+    /// A matrix whose ‖RᵀR − I‖_F exceeds the tolerance; its nearest rotation was used.
+    NonOrthogonal {
+        /// ‖RᵀR − I‖_F.
+        error: f64,
+        /// det R.
+        det: f64,
+        /// The tolerance it exceeded.
+        tolerance: f64,
+    },
+    /// A quaternion whose norm is off 1 by more than the tolerance; it was normalized.
+    NonUnitQuaternion {
+        /// ‖q‖.
+        norm: f64,
+        /// The tolerance it exceeded.
+        tolerance: f64,
+    },
+    /// Euler angles within the gimbal tolerance of the singularity of their sequence (§3.2, §A.2).
+    GimbalLock {
+        /// The sequence.
+        sequence: EulerSequence,
+        /// The middle angle, in radians.
+        middle: f64,
+        /// Its distance to the singular value, in radians.
+        distance: f64,
+    },
+}
+
+impl Warning {
+    /// A short name of the kind of warning, for summaries ("gimbal lock", ...).
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Warning::NonOrthogonal { .. } => "non-orthogonal matrix",
+            Warning::NonUnitQuaternion { .. } => "non-unit quaternion",
+            Warning::GimbalLock { .. } => "gimbal lock",
+        }
+    }
+}
+
+impl fmt::Display for Warning {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
+            Warning::NonOrthogonal {
+                error,
+                det,
+                tolerance,
+            } => write!(
+                f,
+                "matrix is not orthogonal: ‖RᵀR − I‖ = {error:.3e} (tolerance {tolerance:e}), \
+                 det = {det}; using the nearest rotation"
+            ),
+            Warning::NonUnitQuaternion { norm, tolerance } => write!(
+                f,
+                "quaternion norm is {norm} (off 1 by {:.3e}, tolerance {tolerance:e}); normalized",
+                (norm - 1.0).abs()
+            ),
+            Warning::GimbalLock {
+                sequence,
+                middle,
+                distance,
+            } => {
+                let singular = match (sequence.is_proper(), middle > 0.0, middle > 1.0) {
+                    (false, true, _) => "90°",
+                    (false, false, _) => "−90°",
+                    (true, _, false) => "0°",
+                    (true, _, true) => "180°",
+                };
+                write!(
+                    f,
+                    "gimbal lock: {sequence} middle angle {}",
+                    fmt_angle(middle)
+                )?;
+                if distance == 0.0 {
+                    write!(
+                        f,
+                        " is at the singularity: the first and third angles are not determined \
+                         apart, so the third is set to 0"
+                    )
+                } else {
+                    write!(
+                        f,
+                        " is {distance:.3e} rad from the singularity at {singular}: the first and \
+                         third angles are ill-conditioned (the rotation they give is still exact)"
+                    )
+                }
+            }
+        }
+    }
+}
+
+/// An angle for a message: radians, and degrees in parentheses.
+fn fmt_angle(radians: f64) -> String {
+    format!(
+        "{radians} rad ({}°)",
+        from_radians(radians, AngleUnit::Degrees)
+    )
+}
+
+impl Rotation {
+    /// The identity rotation.
+    pub fn identity() -> Rotation {
+        Rotation {
+            q: UnitQuaternion::identity(),
+        }
+    }
+
+    /// The rotation of a unit quaternion `[w, x, y, z]`; its sign is kept.
+    fn from_unit([w, x, y, z]: [f64; 4]) -> Rotation {
+        Rotation {
+            q: UnitQuaternion::new_unchecked(Quaternion::new(w, x, y, z)),
+        }
+    }
+
+    /// The rotation of a quaternion that is unit to rounding, normalized.
+    ///
+    /// Normalizing a product such as (√½, 0, √½, 0)⊗(√½, √½, 0, 0) gives exact halves, so quarter turns
+    /// written in degrees come out exact in every form.
+    fn from_product(q: [f64; 4]) -> Rotation {
+        Rotation::from_unit(normalized(q))
+    }
+
+    /// The unit quaternion, with the sign it was made with.
+    pub fn unit_quaternion(&self) -> &UnitQuaternion<f64> {
+        &self.q
+    }
+
+    /// The quaternion components `[w, x, y, z]` with the sign the rotation was made with.
+    fn wxyz(&self) -> [f64; 4] {
+        let q = self.q.quaternion();
+        [q.w, q.i, q.j, q.k]
+    }
+}
+
+/// The Euclidean norm of `v`, correctly rounded but for a hair, without overflow or underflow for any
+/// finite input.
+///
+/// The sum of squares is carried with its rounding errors (fma, TwoSum) and the square root is
+/// corrected by one Newton step, so a norm costs no more than half an ulp: at a half turn, an ulp of
+/// relative error in θ is already 1.4 eps of rotation.
+pub(crate) fn norm(v: &[f64]) -> f64 {
+    let m = v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    if m == 0.0 || !m.is_finite() {
+        return m;
+    }
+    // Scaling by powers of two is exact.
+    let scale = if m > 1e150 {
+        2f64.powi(-600)
+    } else if m < 1e-150 {
+        2f64.powi(600)
+    } else {
+        1.0
+    };
+    let (mut sum, mut err) = (0.0f64, 0.0f64);
+    for x in v {
+        let x = x * scale;
+        let sq = x * x;
+        let s = sum + sq;
+        let b = s - sum;
+        err += (sum - (s - b)) + (sq - b) + x.mul_add(x, -sq);
+        sum = s;
+    }
+    let r = sum.sqrt();
+    (r + ((-r).mul_add(r, sum) + err) / (2.0 * r)) / scale
+}
+
+/// `q` divided by its norm.
+pub(crate) fn normalized<const N: usize>(q: [f64; N]) -> [f64; N] {
+    let n = norm(&q);
+    q.map(|c| c / n)
+}
+
+/// The rotation matrix of a quaternion, R = v vᵀ + s² I + 2s v^ + (v^)² (§3.3.4), divided by ‖q‖².
+///
+/// The division makes the result independent of the scale of `q`, so a quaternion that is unit only to
+/// rounding, such as (√½, 0, 0, √½), gives exact zeros and ones where they belong.
+pub(crate) fn quaternion_matrix([w, x, y, z]: [f64; 4]) -> [[f64; 3]; 3] {
+    let (ww, xx, yy, zz) = (w * w, x * x, y * y, z * z);
+    let n = (ww + xx) + (yy + zz);
+    let (xy, xz, yz, wx, wy, wz) = (x * y, x * z, y * z, w * x, w * y, w * z);
+    let d = 2.0 / n;
+    [
+        [((ww + xx) - (yy + zz)) / n, (xy - wz) * d, (xz + wy) * d],
+        [(xy + wz) * d, ((ww - xx) + (yy - zz)) / n, (yz - wx) * d],
+        [(xz - wy) * d, (yz + wx) * d, ((ww - xx) - (yy - zz)) / n],
+    ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn norm_survives_extreme_scales() {
+        assert_eq!(norm(&[3.0, 4.0]), 5.0);
+        assert_eq!(
+            norm(&[3.0 * 2f64.powi(700), 4.0 * 2f64.powi(700)]),
+            5.0 * 2f64.powi(700)
+        );
+        assert_eq!(
+            norm(&[3.0 * 2f64.powi(-700), 4.0 * 2f64.powi(-700)]),
+            5.0 * 2f64.powi(-700)
+        );
+        assert_eq!(norm(&[5e-324, 0.0]), 5e-324);
+        assert_eq!(
+            norm(&[1.7976931348623157e308, 0.0, 0.0]),
+            1.7976931348623157e308
+        );
+        assert_eq!(norm(&[0.0, -0.0]), 0.0);
+    }
+
+    #[test]
+    fn quaternion_matrix_is_exact_for_quarter_turns() {
+        let h = std::f64::consts::FRAC_1_SQRT_2;
+        assert_eq!(
+            quaternion_matrix([h, 0.0, 0.0, h]),
+            [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]
+        );
+        assert_eq!(
+            quaternion_matrix([0.5, -0.5, 0.5, 0.5]),
+            [[0.0, -1.0, 0.0], [0.0, 0.0, 1.0], [-1.0, 0.0, 0.0]]
+        );
+    }
+}

@@ -1,0 +1,89 @@
+//! Quaternions `[w, x, y, z]` (scalar first, the seed's `[s, v]`, §3.3.2; Hamilton product).
+
+use super::{norm, Rotation, RotationError, Warning};
+
+/// Which of q and −q (one rotation) an output quaternion takes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum QuatSign {
+    /// w ≥ 0; where w = 0, the first non-zero of x, y, z is positive.
+    #[default]
+    Positive,
+    /// The sign the rotation was made with (for a quaternion input: the input's).
+    Keep,
+}
+
+impl Rotation {
+    /// The rotation of the quaternion `[w, x, y, z]`, normalized.
+    ///
+    /// A zero or non-finite quaternion is an error; one whose norm is off 1 by more than `tolerance`
+    /// is accepted with a [`Warning::NonUnitQuaternion`]. The sign is kept.
+    pub fn from_quat(
+        q: [f64; 4],
+        tolerance: f64,
+    ) -> Result<(Rotation, Option<Warning>), RotationError> {
+        if q.iter().any(|x| !x.is_finite()) {
+            return Err(RotationError::NotFinite { what: "quaternion" });
+        }
+        let n = norm(&q);
+        if n == 0.0 {
+            return Err(RotationError::ZeroQuaternion);
+        }
+        let warning = ((n - 1.0).abs() > tolerance)
+            .then_some(Warning::NonUnitQuaternion { norm: n, tolerance });
+        Ok((Rotation::from_unit(q.map(|c| c / n)), warning))
+    }
+
+    /// The unit quaternion `[w, x, y, z]`, with its sign chosen by `sign`.
+    pub fn to_quat(&self, sign: QuatSign) -> [f64; 4] {
+        let q = self.wxyz();
+        match sign {
+            QuatSign::Keep => q,
+            QuatSign::Positive => positive(q),
+        }
+    }
+}
+
+/// q or −q, whichever has w > 0, or where w = 0 the first non-zero vector component positive.
+pub(crate) fn positive(q: [f64; 4]) -> [f64; 4] {
+    let lead = q.iter().copied().find(|&c| c != 0.0).unwrap_or(1.0);
+    if lead < 0.0 {
+        q.map(|c| -c)
+    } else {
+        q
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sign_policy() {
+        assert_eq!(positive([-0.5, 0.5, -0.5, 0.5]), [0.5, -0.5, 0.5, -0.5]);
+        assert_eq!(positive([0.0, 0.0, -1.0, 0.0]), [-0.0, -0.0, 1.0, -0.0]);
+        assert_eq!(positive([-0.0, -0.6, 0.8, 0.0]), [0.0, 0.6, -0.8, -0.0]);
+        assert_eq!(positive([0.6, -0.8, 0.0, 0.0]), [0.6, -0.8, 0.0, 0.0]);
+    }
+
+    #[test]
+    fn validation() {
+        assert_eq!(
+            Rotation::from_quat([0.0; 4], 1e-5),
+            Err(RotationError::ZeroQuaternion)
+        );
+        assert!(Rotation::from_quat([f64::NAN, 0.0, 0.0, 1.0], 1e-5).is_err());
+        let (r, w) = Rotation::from_quat([2.0, 0.0, 0.0, 0.0], 1e-5).unwrap();
+        assert_eq!(r.to_quat(QuatSign::Keep), [1.0, 0.0, 0.0, 0.0]);
+        assert_eq!(
+            w,
+            Some(Warning::NonUnitQuaternion {
+                norm: 2.0,
+                tolerance: 1e-5
+            })
+        );
+        let (r, w) = Rotation::from_quat([-1.0, 0.0, 0.0, 1e-300], 1e-5).unwrap();
+        assert_eq!(w, None);
+        assert_eq!(r.to_quat(QuatSign::Keep), [-1.0, 0.0, 0.0, 1e-300]);
+        assert_eq!(r.to_quat(QuatSign::Positive), [1.0, -0.0, -0.0, -1e-300]);
+    }
+}

@@ -1,0 +1,62 @@
+//! Rotation vectors `θ n` (§3.1).
+
+use super::angle::{from_radians, Angle, AngleUnit};
+use super::quat::positive;
+use super::{norm, Rotation, RotationError};
+
+impl Rotation {
+    /// The turn by ‖r‖ (in `unit`) about r/‖r‖; the zero vector is the identity.
+    pub fn from_rotvec(r: [f64; 3], unit: AngleUnit) -> Result<Rotation, RotationError> {
+        if r.iter().any(|x| !x.is_finite()) {
+            return Err(RotationError::NotFinite {
+                what: "rotation vector",
+            });
+        }
+        let angle = norm(&r);
+        if angle == 0.0 {
+            return Ok(Rotation::identity());
+        }
+        let (s, c) = Angle { value: angle, unit }.half_sin_cos();
+        let [x, y, z] = r.map(|a| s * (a / angle));
+        Ok(Rotation::from_product([c, x, y, z]))
+    }
+
+    /// The rotation vector θ n with θ ∈ [0, π] (in `unit`).
+    pub fn to_rotvec(&self, unit: AngleUnit) -> [f64; 3] {
+        let [w, x, y, z] = positive(self.wxyz());
+        let n = norm(&[x, y, z]);
+        if n == 0.0 {
+            return [0.0; 3];
+        }
+        // k = θ/‖v‖ as a double-double, so that each component θ·v/‖v‖ is rounded once.
+        let angle = from_radians(2.0 * n.atan2(w), unit);
+        let k = angle / n;
+        let k_lo = (-k).mul_add(n, angle) / n;
+        [x, y, z].map(|c| c.mul_add(k, c * k_lo))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rotation::QuatSign;
+
+    #[test]
+    fn tiny_and_zero_vectors() {
+        assert_eq!(
+            Rotation::from_rotvec([0.0; 3], AngleUnit::Radians),
+            Ok(Rotation::identity())
+        );
+        let r = Rotation::from_rotvec([1e-300, 0.0, 0.0], AngleUnit::Radians).unwrap();
+        assert_eq!(r.to_quat(QuatSign::Positive), [1.0, 5e-301, 0.0, 0.0]);
+        assert_eq!(r.to_rotvec(AngleUnit::Radians), [1e-300, 0.0, 0.0]);
+    }
+
+    #[test]
+    fn degrees() {
+        let r = Rotation::from_rotvec([0.0, 90.0, 0.0], AngleUnit::Degrees).unwrap();
+        let h = std::f64::consts::FRAC_1_SQRT_2;
+        assert_eq!(r.to_quat(QuatSign::Positive), [h, 0.0, h, 0.0]);
+        assert_eq!(r.to_rotvec(AngleUnit::Degrees), [0.0, 90.0, 0.0]);
+    }
+}

@@ -1,0 +1,160 @@
+//! Numbers as users write them: `1.5`, `-0.25`, `1e-7`, an angle with its unit (`90deg`, `90°`,
+//! `1.5708rad`), and lists of them separated by white space and/or commas.
+
+use crate::rotation::AngleUnit;
+
+/// One parsed value: a finite number and the unit written after it, if any.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Value {
+    /// The number.
+    pub number: f64,
+    /// The unit suffix, where one was written.
+    pub unit: Option<AngleUnit>,
+}
+
+impl Value {
+    /// A plain number with no unit.
+    pub const fn plain(number: f64) -> Value {
+        Value { number, unit: None }
+    }
+}
+
+/// Why a token is not a value.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum ValueError {
+    /// Empty text.
+    #[error("an empty value")]
+    Empty,
+    /// Not a decimal number.
+    #[error("'{0}' is not a number")]
+    NotANumber(String),
+    /// Too large for a 64-bit float.
+    #[error("'{0}' is out of range for a 64-bit float")]
+    OutOfRange(String),
+    /// NaN or infinity, written as such.
+    #[error("'{0}' is not a finite number")]
+    NotFinite(String),
+}
+
+/// Parses one value: a decimal number (the sign may also be U+2212 −), optionally followed by `deg`,
+/// `°` or `rad`.
+pub fn parse_value(token: &str) -> Result<Value, ValueError> {
+    let (number, unit) = split_unit(token);
+    if number.is_empty() {
+        return Err(if token.is_empty() {
+            ValueError::Empty
+        } else {
+            ValueError::NotANumber(token.to_string())
+        });
+    }
+    let x = parse_number(number).ok_or_else(|| ValueError::NotANumber(token.to_string()))?;
+    if !x.is_finite() {
+        // Rust accepts "inf", "nan" and "infinity"; a number that overflows has digits instead.
+        return Err(if number.bytes().any(|b| b.is_ascii_digit()) {
+            ValueError::OutOfRange(token.to_string())
+        } else {
+            ValueError::NotFinite(token.to_string())
+        });
+    }
+    Ok(Value { number: x, unit })
+}
+
+/// Parses a plain number (no unit), as option values such as `--tolerance` are written.
+pub fn parse_plain(token: &str) -> Result<f64, ValueError> {
+    match parse_value(token)? {
+        Value { number, unit: None } => Ok(number),
+        _ => Err(ValueError::NotANumber(token.to_string())),
+    }
+}
+
+fn split_unit(token: &str) -> (&str, Option<AngleUnit>) {
+    if let Some(rest) = token.strip_suffix('°') {
+        return (rest, Some(AngleUnit::Degrees));
+    }
+    let n = token.len();
+    if n > 3 && token.is_char_boundary(n - 3) {
+        let (rest, suffix) = token.split_at(n - 3);
+        if suffix.eq_ignore_ascii_case("deg") {
+            return (rest, Some(AngleUnit::Degrees));
+        }
+        if suffix.eq_ignore_ascii_case("rad") {
+            return (rest, Some(AngleUnit::Radians));
+        }
+    }
+    (token, None)
+}
+
+fn parse_number(s: &str) -> Option<f64> {
+    match s.strip_prefix('−') {
+        Some(rest) if !rest.starts_with(['+', '-']) => rest.parse::<f64>().ok().map(|x| -x),
+        Some(_) => None,
+        None => s.parse::<f64>().ok(),
+    }
+}
+
+/// The tokens of a list of values: split at white space and commas, empty pieces dropped.
+pub fn tokens(text: &str) -> impl Iterator<Item = &str> {
+    text.split(|c: char| c == ',' || c.is_whitespace())
+        .filter(|t| !t.is_empty())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_and_units() {
+        let v = |s| parse_value(s).unwrap();
+        assert_eq!(v("1.5"), Value::plain(1.5));
+        assert_eq!(v("-0.25"), Value::plain(-0.25));
+        assert_eq!(v("−2"), Value::plain(-2.0));
+        assert_eq!(v("+3e-3"), Value::plain(3e-3));
+        assert_eq!(v("90deg").unit, Some(AngleUnit::Degrees));
+        assert_eq!(v("90DEG").number, 90.0);
+        assert_eq!(
+            v("−90°"),
+            Value {
+                number: -90.0,
+                unit: Some(AngleUnit::Degrees)
+            }
+        );
+        assert_eq!(
+            v("1.2rad"),
+            Value {
+                number: 1.2,
+                unit: Some(AngleUnit::Radians)
+            }
+        );
+        assert_eq!(v("1e-320").number, 1e-320);
+    }
+
+    #[test]
+    fn rejects() {
+        for bad in [
+            "abc", "0x10", "1_000", "١٢٣", "deg", "°", "1,5", "--1", "−-1", "1 deg",
+        ] {
+            assert!(
+                matches!(parse_value(bad), Err(ValueError::NotANumber(_))),
+                "{bad}: {:?}",
+                parse_value(bad)
+            );
+        }
+        assert_eq!(parse_value(""), Err(ValueError::Empty));
+        assert!(matches!(
+            parse_value("1e309"),
+            Err(ValueError::OutOfRange(_))
+        ));
+        assert!(matches!(parse_value("-inf"), Err(ValueError::NotFinite(_))));
+        assert!(matches!(parse_value("NaN"), Err(ValueError::NotFinite(_))));
+        assert!(matches!(
+            parse_plain("1deg"),
+            Err(ValueError::NotANumber(_))
+        ));
+    }
+
+    #[test]
+    fn token_lists() {
+        let t: Vec<_> = tokens(" 1, 0 ,0\t0,").collect();
+        assert_eq!(t, ["1", "0", "0", "0"]);
+    }
+}

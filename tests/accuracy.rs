@@ -1,0 +1,393 @@
+//! The accuracy bar of the core, measured against double-double references.
+//!
+//! Error is the angle between the rotation the output values describe and the exact rotation the input
+//! values describe (for a matrix, its nearest rotation), in units of f64 epsilon. Limits: 5 eps; 6 eps
+//! where Euler angles are the input or the output; 8 eps for noisy matrices; and for tiny rotations,
+//! error / angle within 4 eps for the forms other than Euler angles.
+//!
+//! Each set has `ROT_ACCURACY_CASES` seed rotations (default 1000), and every seed is given in every
+//! input form (the 24 Euler conventions count as forms) and read back in every output form.
+//! `cargo test --test accuracy -- --nocapture` prints the worst error per set and pair of forms.
+
+mod common;
+
+use common::reference::{angle, angle_between, exact, Mat};
+use common::Rng;
+use rot::form::{Form, FormOptions};
+use rot::rotation::{Angle, AngleUnit, EulerSequence, QuatSign, Rotation};
+use rot::value::Value;
+use std::collections::BTreeMap;
+use std::f64::consts::{FRAC_PI_2, PI};
+
+const EPS: f64 = f64::EPSILON;
+
+fn cases() -> usize {
+    std::env::var("ROT_ACCURACY_CASES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(1000)
+}
+
+fn all_forms() -> Vec<Form> {
+    let mut forms = vec![Form::Matrix, Form::Quat, Form::AxisAngle, Form::Rotvec];
+    forms.extend(EulerSequence::all().map(Form::Euler));
+    forms
+}
+
+fn kind(f: Form) -> &'static str {
+    match f {
+        Form::Matrix => "matrix",
+        Form::Quat => "quat",
+        Form::AxisAngle => "axis-angle",
+        Form::Rotvec => "rotvec",
+        Form::Euler(_) => "euler",
+    }
+}
+
+fn is_euler(f: Form) -> bool {
+    matches!(f, Form::Euler(_))
+}
+
+/// Values of a form, with their unit.
+#[derive(Clone, Debug)]
+struct Input {
+    form: Form,
+    values: Vec<f64>,
+    degrees: bool,
+}
+
+fn options(degrees: bool) -> FormOptions {
+    FormOptions {
+        unit: if degrees {
+            AngleUnit::Degrees
+        } else {
+            AngleUnit::Radians
+        },
+        ..FormOptions::default()
+    }
+}
+
+fn write(form: Form, r: &Rotation) -> Vec<f64> {
+    let mut out = vec![0.0; form.len()];
+    form.write(r, &options(false), &mut out);
+    out
+}
+
+/// The rotation in every form, written by the library in radians.
+fn every_form(r: &Rotation) -> Vec<Input> {
+    all_forms()
+        .into_iter()
+        .map(|form| Input {
+            form,
+            values: write(form, r),
+            degrees: false,
+        })
+        .collect()
+}
+
+fn rotation(q: [f64; 4]) -> Rotation {
+    Rotation::from_quat(q, 1e-5).unwrap().0
+}
+
+fn qmul(a: [f64; 4], b: [f64; 4]) -> [f64; 4] {
+    [
+        a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
+        a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
+        a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
+        a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0],
+    ]
+}
+
+fn turn(axis: [f64; 3], angle: f64) -> [f64; 4] {
+    let (s, c) = (angle / 2.0).sin_cos();
+    [c, s * axis[0], s * axis[1], s * axis[2]]
+}
+
+/// The worst error per (input kind, output kind) of a set, and the case that gave it.
+#[derive(Default)]
+struct Worst {
+    table: BTreeMap<(&'static str, &'static str), (f64, String)>,
+    failures: Vec<String>,
+}
+
+impl Worst {
+    fn record(
+        &mut self,
+        input: &Input,
+        output: Form,
+        eps: f64,
+        limit: f64,
+        what: &str,
+        out: &[f64],
+    ) {
+        let key = (kind(input.form), kind(output));
+        let entry = self.table.entry(key).or_insert((0.0, String::new()));
+        if eps > entry.0 || eps.is_nan() {
+            *entry = (
+                eps,
+                format!("{} {:?} → {output} {out:?}", input.form, input.values),
+            );
+        }
+        if !(eps <= limit) && self.failures.len() < 20 {
+            self.failures.push(format!(
+                "{what} {eps:.2} eps > {limit}: {}{} {:?} → {output} {out:?}",
+                input.form,
+                if input.degrees { " (degrees)" } else { "" },
+                input.values
+            ));
+        }
+    }
+
+    fn report(self, set: &str) {
+        println!("\n{set}: worst error in eps (input → output)");
+        for ((i, o), (e, case)) in &self.table {
+            println!("  {i:>10} → {o:<10} {e:6.2}   {case}");
+        }
+        assert!(
+            self.failures.is_empty(),
+            "{set}: {} cases over the limit:\n{}",
+            self.failures.len(),
+            self.failures.join("\n")
+        );
+    }
+}
+
+/// Checks the ranges CONVENTIONS.md gives for output values.
+fn check_ranges(form: Form, v: &[f64]) {
+    let ok = match form {
+        Form::Quat => {
+            v[0] > 0.0 || (v[0] == 0.0 && v[1..].iter().find(|x| **x != 0.0) > Some(&0.0))
+        }
+        Form::AxisAngle => (0.0..=PI).contains(&v[3]),
+        Form::Rotvec => (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt() <= PI * (1.0 + 2.0 * EPS),
+        Form::Euler(seq) => {
+            let middle = if seq.is_proper() {
+                (0.0..=PI).contains(&v[1])
+            } else {
+                (-FRAC_PI_2..=FRAC_PI_2).contains(&v[1])
+            };
+            middle && v[0].abs() <= PI && v[2].abs() <= PI
+        }
+        Form::Matrix => true,
+    };
+    assert!(
+        ok && v.iter().all(|x| x.is_finite()),
+        "{form} out of range: {v:?}"
+    );
+}
+
+/// Measures every input against every output form.
+fn measure(worst: &mut Worst, inputs: &[Input], limit: impl Fn(Form, Form) -> f64, tiny: bool) {
+    for input in inputs {
+        let reference: Mat = exact(input.form, &input.values, false, input.degrees);
+        let values: Vec<Value> = input.values.iter().map(|&x| Value::plain(x)).collect();
+        let (r, _) = input
+            .form
+            .read(&values, &options(input.degrees))
+            .unwrap_or_else(|e| panic!("{} {:?}: {e}", input.form, input.values));
+        for output in all_forms() {
+            let out = write(output, &r);
+            check_ranges(output, &out);
+            let error = angle_between(&reference, &exact(output, &out, false, false));
+            worst.record(
+                input,
+                output,
+                error / EPS,
+                limit(input.form, output),
+                "error",
+                &out,
+            );
+            if tiny && !is_euler(input.form) && !is_euler(output) {
+                let relative = error / angle(&reference) / EPS;
+                worst.record(input, output, relative, 4.0, "error/angle", &out);
+            }
+        }
+    }
+}
+
+fn limit(input: Form, output: Form) -> f64 {
+    if is_euler(input) || is_euler(output) {
+        6.0
+    } else {
+        5.0
+    }
+}
+
+#[test]
+fn random_rotations() {
+    let mut rng = Rng::new(1);
+    let mut worst = Worst::default();
+    for _ in 0..cases() {
+        let r = rotation(rng.quaternion());
+        measure(&mut worst, &every_form(&r), limit, false);
+    }
+    worst.report("random rotations");
+}
+
+#[test]
+fn angles_near_zero() {
+    let mut rng = Rng::new(2);
+    let mut worst = Worst::default();
+    for _ in 0..cases() {
+        let angle = rng.sign() * rng.log_uniform(-12.0, -4.0);
+        let r = rotation(turn(rng.unit_vector(), angle));
+        measure(&mut worst, &every_form(&r), limit, true);
+    }
+    worst.report("angles 1e-12..1e-4 from 0");
+}
+
+#[test]
+fn angles_near_pi() {
+    let mut rng = Rng::new(3);
+    let mut worst = Worst::default();
+    for i in 0..cases() {
+        let axis = rng.unit_vector();
+        let q = if i % 10 == 0 {
+            // Exactly a half turn.
+            [0.0, axis[0], axis[1], axis[2]]
+        } else {
+            turn(axis, rng.sign() * (PI - rng.log_uniform(-12.0, -4.0)))
+        };
+        measure(&mut worst, &every_form(&rotation(q)), limit, false);
+    }
+    worst.report("angles 1e-12..1e-4 from π, and π");
+}
+
+/// The 24 rotations of the cube: quarter, half and third turns about axes, face and body diagonals.
+fn cube_rotations() -> Vec<[f64; 4]> {
+    let h = std::f64::consts::FRAC_1_SQRT_2;
+    let mut out = vec![[1.0, 0.0, 0.0, 0.0]];
+    for i in 1..4 {
+        let mut q = [0.0; 4];
+        q[i] = 1.0;
+        out.push(q);
+        for s in [1.0, -1.0] {
+            let mut q = [h, 0.0, 0.0, 0.0];
+            q[i] = s * h;
+            out.push(q);
+            let mut q = [0.0; 4];
+            q[i] = h;
+            q[1 + i % 3] = s * h;
+            out.push(q);
+        }
+    }
+    for n in 0..8 {
+        let s = |b: usize| if n >> b & 1 == 0 { 0.5 } else { -0.5 };
+        out.push([0.5, s(0), s(1), s(2)]);
+    }
+    out
+}
+
+#[test]
+fn axis_aligned_turns() {
+    let cube = cube_rotations();
+    assert_eq!(cube.len(), 24);
+    let mut rng = Rng::new(4);
+    let mut worst = Worst::default();
+    for (i, q) in cube.iter().cycle().take(cases().max(24)).enumerate() {
+        let q = if i < cube.len() {
+            *q
+        } else {
+            let tiny = turn(rng.unit_vector(), rng.sign() * rng.log_uniform(-12.0, -4.0));
+            qmul(*q, tiny)
+        };
+        measure(&mut worst, &every_form(&rotation(q)), limit, false);
+    }
+    // Quarter and half turns written in degrees, in every sequence.
+    let quarter = [-180.0, -90.0, 0.0, 90.0, 180.0];
+    for seq in EulerSequence::all() {
+        let inputs: Vec<Input> = (0..125)
+            .map(|n| Input {
+                form: Form::Euler(seq),
+                values: vec![quarter[n / 25], quarter[n / 5 % 5], quarter[n % 5]],
+                degrees: true,
+            })
+            .collect();
+        measure(&mut worst, &inputs, limit, false);
+    }
+    worst.report("axis-aligned quarter and half turns, and 1e-12..1e-4 from them");
+}
+
+#[test]
+fn exact_quarter_turns_give_exact_values() {
+    // rz(90°)·ry(90°) is the permutation x → −z... every entry 0 or ±1 exactly, in every form.
+    let d = Angle::degrees;
+    let r = Rotation::from_euler(EulerSequence::ZYX, [d(90.0), d(90.0), d(0.0)]).unwrap();
+    for v in r.to_matrix().iter().flatten() {
+        assert!([0.0, 1.0, -1.0].contains(v), "{:?}", r.to_matrix());
+    }
+    assert_eq!(r.to_quat(QuatSign::Positive), [0.5, -0.5, 0.5, 0.5]);
+}
+
+#[test]
+fn gimbal_lock() {
+    let mut rng = Rng::new(5);
+    let mut worst = Worst::default();
+    let n = cases();
+    for seq in EulerSequence::all() {
+        for i in 0..n {
+            let (a1, a3) = (rng.range(-PI, PI), rng.range(-PI, PI));
+            let high = rng.next_u64() & 1 == 0;
+            let euler = if i % 10 == 0 {
+                // Exactly at the singularity, which only degrees can write.
+                let middle = match (seq.is_proper(), high) {
+                    (true, false) => 0.0,
+                    (true, true) => 180.0,
+                    (false, s) => {
+                        if s {
+                            90.0
+                        } else {
+                            -90.0
+                        }
+                    }
+                };
+                Input {
+                    form: Form::Euler(seq),
+                    values: vec![a1.to_degrees(), middle, a3.to_degrees()],
+                    degrees: true,
+                }
+            } else {
+                let delta = rng.log_uniform(-12.0, -3.0);
+                let middle = match (seq.is_proper(), high) {
+                    (true, false) => delta,
+                    (true, true) => PI - delta,
+                    (false, s) => (FRAC_PI_2 - delta) * if s { 1.0 } else { -1.0 },
+                };
+                Input {
+                    form: Form::Euler(seq),
+                    values: vec![a1, middle, a3],
+                    degrees: false,
+                }
+            };
+            let values: Vec<Value> = euler.values.iter().map(|&x| Value::plain(x)).collect();
+            let (r, _) = euler.form.read(&values, &options(euler.degrees)).unwrap();
+            let mut inputs: Vec<Input> = every_form(&r)
+                .into_iter()
+                .filter(|inp| !is_euler(inp.form))
+                .collect();
+            inputs.push(euler);
+            measure(&mut worst, &inputs, limit, false);
+        }
+    }
+    worst.report("Euler middle angles 1e-12..1e-3 from the singularity, and at it");
+}
+
+#[test]
+fn noisy_matrices() {
+    let mut rng = Rng::new(6);
+    let mut worst = Worst::default();
+    for _ in 0..cases() {
+        let r = rotation(rng.quaternion());
+        let mut values = write(Form::Matrix, &r);
+        for v in values.iter_mut() {
+            *v += rng.range(-1.0, 1.0) * rng.log_uniform(-12.0, -7.0);
+        }
+        let input = Input {
+            form: Form::Matrix,
+            values,
+            degrees: false,
+        };
+        measure(&mut worst, &[input], |_, _| 8.0, false);
+    }
+    worst.report("noisy matrices (entries off by 1e-12..1e-7)");
+}
