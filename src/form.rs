@@ -22,38 +22,18 @@ pub enum Form {
     Euler(EulerSequence),
 }
 
-/// The names `--from` and `--to` take, with what each means, for help texts.
-pub const FORM_NAMES: &[(&str, &str)] = &[
-    (
-        "matrix",
-        "rotation matrix, 9 values row-major (aliases: mat, dcm)",
-    ),
-    (
-        "quat",
-        "quaternion w x y z, or x y z w with --scalar-last (aliases: quaternion, q)",
-    ),
-    (
-        "axis-angle",
-        "unit axis x y z then the angle (aliases: axisangle, aa)",
-    ),
-    (
-        "rotvec",
-        "rotation vector θ·n (aliases: rotation-vector, rv)",
-    ),
-    (
-        "euler",
-        "three Euler angles in the order of --seq (default ZYX: yaw pitch roll)",
-    ),
-    ("ypr", "yaw pitch roll: Euler ZYX whatever --seq says"),
-    (
-        "rpy",
-        "roll pitch yaw about the fixed axes: Euler xyz (the same rotation as ypr)",
-    ),
-    (
-        "ZYX, xyz, ZXZ, ...",
-        "Euler angles in that sequence (uppercase intrinsic, lowercase extrinsic)",
-    ),
-];
+/// The names `--from` and `--to` take, with their values in order, for help texts. Every name listed
+/// here is parsed by [`FormName`] (a test checks).
+pub const FORMS_HELP: &str = "\
+Forms (values in this order):
+  matrix, mat, dcm       r11 r12 r13 r21 r22 r23 r31 r32 r33 (row-major)
+  quat, quaternion, q    w x y z; x y z w with --scalar-last
+  axis-angle, aa         x y z angle (the axis may have any length)
+  rotvec, rv             x y z = angle times the unit axis
+  euler                  three angles in the order of --seq (default ZYX: yaw pitch roll)
+  ypr                    yaw pitch roll: Euler ZYX, whatever --seq says
+  rpy                    roll pitch yaw about the fixed axes: Euler xyz, the same rotation as ypr
+  ZYX, xyz, ZXZ, ...     Euler angles in that sequence (uppercase intrinsic, lowercase extrinsic)";
 
 /// Why a form name is not one.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
@@ -66,24 +46,46 @@ pub enum FormNameError {
     Sequence(#[from] ParseSequenceError),
 }
 
-impl Form {
-    /// The form of a name; `euler` takes the sequence `seq`.
-    pub fn parse(name: &str, seq: EulerSequence) -> Result<Form, FormNameError> {
-        if name.len() == 3 && name.bytes().all(|b| b"xyzXYZ".contains(&b)) {
-            return Ok(Form::Euler(name.parse()?));
+/// A form as named on the command line: `euler` waits for `--seq`, every other name is a form.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum FormName {
+    /// A form named completely.
+    Form(Form),
+    /// `euler`: Euler angles in the sequence of `--seq`.
+    Euler,
+}
+
+impl FormName {
+    /// The form this name stands for, `euler` taking the sequence `seq`.
+    pub fn resolve(self, seq: EulerSequence) -> Form {
+        match self {
+            FormName::Form(f) => f,
+            FormName::Euler => Form::Euler(seq),
         }
-        Ok(match name.to_ascii_lowercase().replace('_', "-").as_str() {
+    }
+}
+
+impl std::str::FromStr for FormName {
+    type Err = FormNameError;
+
+    fn from_str(name: &str) -> Result<FormName, FormNameError> {
+        if name.len() == 3 && name.bytes().all(|b| b"xyzXYZ".contains(&b)) {
+            return Ok(FormName::Form(Form::Euler(name.parse()?)));
+        }
+        Ok(FormName::Form(match name.to_ascii_lowercase().replace('_', "-").as_str() {
             "matrix" | "mat" | "dcm" => Form::Matrix,
             "quat" | "quaternion" | "q" => Form::Quat,
             "axis-angle" | "axisangle" | "aa" => Form::AxisAngle,
             "rotvec" | "rotation-vector" | "rv" => Form::Rotvec,
-            "euler" => Form::Euler(seq),
+            "euler" => return Ok(FormName::Euler),
             "ypr" => Form::Euler(EulerSequence::ZYX),
             "rpy" => Form::Euler("xyz".parse().expect("a valid sequence")),
             _ => return Err(FormNameError::Unknown(name.to_string())),
-        })
+        }))
     }
+}
 
+impl Form {
     /// How many values the form has.
     pub fn len(&self) -> usize {
         match self {
@@ -285,7 +287,7 @@ mod tests {
     #[test]
     fn names_and_aliases() {
         let zxz: EulerSequence = "ZXZ".parse().unwrap();
-        let p = |s| Form::parse(s, zxz).unwrap();
+        let p = |s: &str| s.parse::<FormName>().unwrap().resolve(zxz);
         assert_eq!(p("DCM"), Form::Matrix);
         assert_eq!(p("Quaternion"), Form::Quat);
         assert_eq!(p("axis_angle"), Form::AxisAngle);
@@ -293,14 +295,22 @@ mod tests {
         assert_eq!(p("euler"), Form::Euler(zxz));
         assert_eq!(p("ypr"), Form::Euler(EulerSequence::ZYX));
         assert_eq!(p("xyz"), Form::Euler("xyz".parse().unwrap()));
-        assert!(matches!(
-            Form::parse("Xyz", zxz),
-            Err(FormNameError::Sequence(_))
-        ));
-        assert!(matches!(
-            Form::parse("euler3", zxz),
-            Err(FormNameError::Unknown(_))
-        ));
+        assert!(matches!("Xyz".parse::<FormName>(), Err(FormNameError::Sequence(_))));
+        assert!(matches!("euler3".parse::<FormName>(), Err(FormNameError::Unknown(_))));
+    }
+
+    #[test]
+    fn every_name_in_the_help_parses() {
+        let names: Vec<&str> = FORMS_HELP
+            .lines()
+            .skip(1)
+            .flat_map(|l| l[2..23].split(", ").map(str::trim))
+            .filter(|n| *n != "...")
+            .collect();
+        assert_eq!(names.len(), 16, "{names:?}");
+        for n in names {
+            assert!(n.parse::<FormName>().is_ok(), "{n}");
+        }
     }
 
     #[test]

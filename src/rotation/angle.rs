@@ -32,6 +32,8 @@ const PI_180: (f64, f64) = (0.017453292519943295, 2.9486522708701687e-19);
 const D180_PI: (f64, f64) = (57.29577951308232, -1.9878495670576283e-15);
 /// 2π as a double-double.
 pub(crate) const TAU: (f64, f64) = (6.283185307179586, 2.4492935982947064e-16);
+/// The low part of π as a double-double.
+const PI_LO: f64 = 1.2246467991473532e-16;
 /// √3/2, correctly rounded.
 const SQRT_3_2: f64 = 0.8660254037844386;
 
@@ -61,6 +63,18 @@ impl Angle {
         }
     }
 
+    /// The sine and cosine of half of (this angle + `tail`), where `tail` is a low-order part far
+    /// below an ulp of the value, such as the rounding error of a norm.
+    pub(crate) fn half_sin_cos_dd(self, tail: f64) -> (f64, f64) {
+        let (s, c) = self.half_sin_cos();
+        let t = Angle {
+            value: tail * 0.5,
+            unit: self.unit,
+        }
+        .to_radians();
+        (t.mul_add(c, s), (-t).mul_add(s, c))
+    }
+
     /// The value in radians (rounded once).
     pub fn to_radians(self) -> f64 {
         match self.unit {
@@ -75,6 +89,31 @@ pub fn from_radians(radians: f64, unit: AngleUnit) -> f64 {
     match unit {
         AngleUnit::Radians => radians,
         AngleUnit::Degrees => mul_dd(radians, D180_PI),
+    }
+}
+
+/// The angle 2·atan2(n, w) of a turn whose quaternion has scalar part w ≥ 0 and vector part of norm
+/// n > 0, in `unit`, as a double-double (hi, lo).
+///
+/// Past a quarter turn it is taken as π − 2·atan2(w, n), so the result is good to a quarter of an ulp
+/// of π where 2·atan2(n, w) would only be good to half an ulp.
+pub(crate) fn turn_angle(n: f64, w: f64, unit: AngleUnit) -> (f64, f64) {
+    let (hi, lo) = if w >= n {
+        (2.0 * n.atan2(w), 0.0)
+    } else {
+        let a = 2.0 * w.atan2(n);
+        let hi = PI - a;
+        let err = (PI - hi) - a;
+        (hi, err + PI_LO)
+    };
+    match unit {
+        AngleUnit::Radians => (hi, lo),
+        AngleUnit::Degrees => {
+            let p = hi * D180_PI.0;
+            let e = hi.mul_add(D180_PI.0, -p) + (hi * D180_PI.1 + lo * D180_PI.0);
+            let s = p + e;
+            (s, e - (s - p))
+        }
     }
 }
 

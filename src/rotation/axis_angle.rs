@@ -1,6 +1,6 @@
 //! Axis-angle pairs `(x, y, z, θ)` (§3.1).
 
-use super::angle::{from_radians, Angle, AngleUnit};
+use super::angle::{turn_angle, Angle, AngleUnit};
 use super::quat::positive;
 use super::{norm, Rotation, RotationError};
 
@@ -33,8 +33,8 @@ impl Rotation {
         if n == 0.0 {
             return ([1.0, 0.0, 0.0], 0.0);
         }
-        let angle = 2.0 * n.atan2(w);
-        ([x / n, y / n, z / n], from_radians(angle, unit))
+        let (angle, tail) = turn_angle(n, w, unit);
+        ([x / n, y / n, z / n], angle + tail)
     }
 }
 

@@ -103,13 +103,16 @@ impl fmt::Display for Warning {
                 tolerance,
             } => write!(
                 f,
-                "matrix is not orthogonal: ‖RᵀR − I‖ = {error:.3e} (tolerance {tolerance:e}), \
-                 det = {det}; using the nearest rotation"
+                "matrix is not orthogonal: ‖RᵀR − I‖ = {} (tolerance {}), det = {det}; using the \
+                 nearest rotation",
+                short(error),
+                short(tolerance),
             ),
             Warning::NonUnitQuaternion { norm, tolerance } => write!(
                 f,
-                "quaternion norm is {norm} (off 1 by {:.3e}, tolerance {tolerance:e}); normalized",
-                (norm - 1.0).abs()
+                "quaternion norm is {norm} (off 1 by {}, tolerance {}); normalized",
+                short((norm - 1.0).abs()),
+                short(tolerance)
             ),
             Warning::GimbalLock {
                 sequence,
@@ -136,12 +139,31 @@ impl fmt::Display for Warning {
                 } else {
                     write!(
                         f,
-                        " is {distance:.3e} rad from the singularity at {singular}: the first and \
-                         third angles are ill-conditioned (the rotation they give is still exact)"
+                        " is {} rad from the singularity at {singular}: the first and third angles \
+                         are ill-conditioned (the rotation they give is still exact)",
+                        short(distance)
                     )
                 }
             }
         }
+    }
+}
+
+/// A number for a message, to 4 significant digits: `0.0003162`, `1.0001`, `2.5e-9`, `inf`.
+pub(crate) fn short(x: f64) -> String {
+    let a = x.abs();
+    if a == 0.0 || !a.is_finite() {
+        return format!("{x}");
+    }
+    if !(1e-4..1e6).contains(&a) {
+        return format!("{x:.3e}").replace(".000e", "e").replace("00e", "e").replace("0e", "e");
+    }
+    let decimals = (3 - a.log10().floor() as i32).max(0) as usize;
+    let s = format!("{x:.decimals$}");
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
     }
 }
 
@@ -195,9 +217,14 @@ impl Rotation {
 /// corrected by one Newton step, so a norm costs no more than half an ulp: at a half turn, an ulp of
 /// relative error in θ is already 1.4 eps of rotation.
 pub(crate) fn norm(v: &[f64]) -> f64 {
+    norm_dd(v).0
+}
+
+/// The norm as a double-double `(hi, lo)`: hi is [`norm`], lo what rounding it left out.
+pub(crate) fn norm_dd(v: &[f64]) -> (f64, f64) {
     let m = v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
     if m == 0.0 || !m.is_finite() {
-        return m;
+        return (m, 0.0);
     }
     // Scaling by powers of two is exact.
     let scale = if m > 1e150 {
@@ -217,7 +244,9 @@ pub(crate) fn norm(v: &[f64]) -> f64 {
         sum = s;
     }
     let r = sum.sqrt();
-    (r + ((-r).mul_add(r, sum) + err) / (2.0 * r)) / scale
+    let correction = ((-r).mul_add(r, sum) + err) / (2.0 * r);
+    let hi = r + correction;
+    ((hi) / scale, (correction - (hi - r)) / scale)
 }
 
 /// `q` divided by its norm.
@@ -245,6 +274,20 @@ pub(crate) fn quaternion_matrix([w, x, y, z]: [f64; 4]) -> [[f64; 3]; 3] {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn short_numbers() {
+        assert_eq!(short(1.0), "1");
+        assert_eq!(short(2.0), "2");
+        assert_eq!(short(1234.56), "1235");
+        assert_eq!(short(0.000316227), "0.0003162");
+        assert_eq!(short(2.5e-9), "2.5e-9");
+        assert_eq!(short(1e-5), "1e-5");
+        assert_eq!(short(1.2e-7), "1.2e-7");
+        assert_eq!(short(-1.0), "-1");
+        assert_eq!(short(f64::INFINITY), "inf");
+        assert_eq!(short(3e10), "3e10");
+    }
 
     #[test]
     fn norm_survives_extreme_scales() {

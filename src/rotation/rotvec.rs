@@ -1,8 +1,8 @@
 //! Rotation vectors `θ n` (§3.1).
 
-use super::angle::{from_radians, Angle, AngleUnit};
+use super::angle::{turn_angle, Angle, AngleUnit};
 use super::quat::positive;
-use super::{norm, Rotation, RotationError};
+use super::{norm, norm_dd, Rotation, RotationError};
 
 impl Rotation {
     /// The turn by ‖r‖ (in `unit`) about r/‖r‖; the zero vector is the identity.
@@ -12,11 +12,12 @@ impl Rotation {
                 what: "rotation vector",
             });
         }
-        let angle = norm(&r);
+        let (angle, tail) = norm_dd(&r);
         if angle == 0.0 {
             return Ok(Rotation::identity());
         }
-        let (s, c) = Angle { value: angle, unit }.half_sin_cos();
+        // θ is carried with its rounding error, which is worth an eps of rotation near a half turn.
+        let (s, c) = Angle { value: angle, unit }.half_sin_cos_dd(tail);
         let [x, y, z] = r.map(|a| s * (a / angle));
         Ok(Rotation::from_product([c, x, y, z]))
     }
@@ -29,9 +30,9 @@ impl Rotation {
             return [0.0; 3];
         }
         // k = θ/‖v‖ as a double-double, so that each component θ·v/‖v‖ is rounded once.
-        let angle = from_radians(2.0 * n.atan2(w), unit);
+        let (angle, tail) = turn_angle(n, w, unit);
         let k = angle / n;
-        let k_lo = (-k).mul_add(n, angle) / n;
+        let k_lo = ((-k).mul_add(n, angle) + tail) / n;
         [x, y, z].map(|c| c.mul_add(k, c * k_lo))
     }
 }

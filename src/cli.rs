@@ -1,0 +1,174 @@
+//! The command line, defined once: it parses the arguments and writes `--help`.
+
+use crate::form::{FormName, FORMS_HELP};
+use crate::rotation::EulerSequence;
+use crate::value::parse_plain;
+use clap::{Args, Parser, Subcommand};
+use std::ffi::OsString;
+
+const ABOUT: &str = "Convert and compose 3D rotations, exactly";
+
+const LONG_ABOUT: &str = "\
+Convert and compose 3D rotations, exactly.
+
+A rotation is read actively: it turns a vector, v = R v′, and its matrix has the body axes as columns. \
+Quaternions are w x y z (Hamilton, scalar first) unless --scalar-last; output quaternions have w ≥ 0. \
+Euler sequences are spelt as in scipy: uppercase intrinsic (ZYX = yaw pitch roll, the default), \
+lowercase extrinsic. Angles are radians unless --degrees or a suffix (90deg, 90°, 1.5rad).
+
+Warnings (gimbal lock, a non-orthogonal matrix, a non-unit quaternion) and errors go to stderr. \
+Exit status: 0 success (warnings allowed), 1 bad input, 2 bad usage.";
+
+const CONVERT_EXAMPLES: &str = "\
+Examples:
+  rot convert --from euler --to quat 90deg 0 0
+  rot convert --from quat --to euler --degrees 0.7071067811865476 0 0 0.7071067811865476
+  rot convert --from quat --scalar-last --to ypr -d 0 0 0.3826834323650898 0.9238795325112867
+  rot convert --from matrix --to axis-angle,rotvec 0,-1,0 1,0,0 0,0,1
+  printf '1 0 0 0\\n0 1 0 0\\n' | rot convert --from quat --to matrix";
+
+/// `rot`: convert and compose 3D rotations.
+#[derive(Parser, Debug)]
+#[command(name = "rot", version, about = ABOUT, long_about = LONG_ABOUT, max_term_width = 100)]
+pub struct Cli {
+    /// What to do.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The subcommands.
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Convert rotations from one form to others
+    ///
+    /// The rotation is given as VALUES, or, with none, read from standard input: one rotation per
+    /// line, values split by white space and/or commas, blank lines and lines starting with # skipped.
+    /// Each rotation gives one output line: the values of every --to form, separated by spaces.
+    #[command(after_help = format!("{FORMS_HELP}\n\n{CONVERT_EXAMPLES}"))]
+    Convert(ConvertArgs),
+}
+
+/// `rot convert`.
+#[derive(Args, Debug)]
+pub struct ConvertArgs {
+    /// The form of the input (forms below)
+    #[arg(long, short = 'f', value_name = "FORM")]
+    pub from: FormName,
+
+    /// The forms of the output, comma-separated or repeated; their values share each output line
+    #[arg(long, short = 't', value_name = "FORM", required = true, value_delimiter = ',')]
+    pub to: Vec<FormName>,
+
+    /// The input values, separate or comma-separated; none: read standard input
+    #[arg(value_name = "VALUES")]
+    pub values: Vec<String>,
+
+    #[command(flatten)]
+    pub rotation: RotationArgs,
+}
+
+/// How rotations are read and written, and how strictly; shared by every command.
+#[derive(Args, Debug)]
+pub struct RotationArgs {
+    /// Euler sequence of the form `euler`: uppercase intrinsic, lowercase extrinsic
+    #[arg(long, value_name = "SEQ", default_value = "ZYX", value_parser = parse_sequence,
+          long_help = "Euler sequence of the form `euler`: three of X, Y, Z with no two neighbours \
+equal; uppercase intrinsic (each turn about the axes already turned), lowercase extrinsic (about the \
+fixed axes). ZYX (the default) is yaw, pitch, roll: R = Rz(yaw)·Ry(pitch)·Rx(roll). Sequence names are \
+also forms of their own (--from ZYX --to xyz).")]
+    pub seq: EulerSequence,
+
+    /// Quaternions are x y z w (ROS, TUM, scipy) rather than w x y z
+    #[arg(long)]
+    pub scalar_last: bool,
+
+    /// Angles in degrees, for input and output (a value's own suffix still wins)
+    #[arg(long, short = 'd')]
+    pub degrees: bool,
+
+    /// Round output to N decimals, for people (default: shortest exact round-trip)
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u8).range(0..=40))]
+    pub precision: Option<u8>,
+
+    /// Largest ‖RᵀR − I‖ of a matrix, and |‖q‖ − 1| of a quaternion, accepted without a warning
+    #[arg(long, value_name = "TOL", default_value = "1e-5", value_parser = parse_tolerance)]
+    pub tolerance: f64,
+
+    /// Distance to gimbal lock (radians) within which Euler output gets a warning
+    #[arg(long, value_name = "RAD", default_value = "1e-6", value_parser = parse_tolerance)]
+    pub gimbal_tolerance: f64,
+
+    /// Turn every warning into an error (exit 1)
+    #[arg(long)]
+    pub strict: bool,
+
+    /// Do not print warnings
+    #[arg(long, short = 'q')]
+    pub quiet: bool,
+}
+
+fn parse_sequence(s: &str) -> Result<EulerSequence, String> {
+    s.parse().map_err(|e: crate::rotation::ParseSequenceError| e.to_string())
+}
+
+fn parse_tolerance(s: &str) -> Result<f64, String> {
+    match parse_plain(s) {
+        Ok(x) if x >= 0.0 => Ok(x),
+        Ok(_) => Err("a tolerance cannot be negative".to_string()),
+        Err(e) => Err(e.to_string()),
+    }
+}
+
+/// The arguments with negative values protected from being read as flags: a leading `-` followed by
+/// a digit, a point or `inf`/`nan` (`-90deg`, `-1,0,0`, `-.5`) becomes the minus sign U+2212, which
+/// values accept. No flag of `rot` looks like that; arguments after `--` are left alone.
+pub fn protect_negative_values(args: impl IntoIterator<Item = OsString>) -> Vec<OsString> {
+    let mut after_dashes = false;
+    args.into_iter()
+        .map(|arg| {
+            if after_dashes {
+                return arg;
+            }
+            match arg.to_str() {
+                Some("--") => {
+                    after_dashes = true;
+                    arg
+                }
+                Some(s) if is_negative_value(s) => format!("−{}", &s[1..]).into(),
+                _ => arg,
+            }
+        })
+        .collect()
+}
+
+fn is_negative_value(s: &str) -> bool {
+    let Some(rest) = s.strip_prefix('-') else {
+        return false;
+    };
+    let lower = rest.to_ascii_lowercase();
+    rest.starts_with(|c: char| c.is_ascii_digit())
+        || (rest.starts_with('.') && rest[1..].starts_with(|c: char| c.is_ascii_digit()))
+        || lower.starts_with("inf")
+        || lower.starts_with("nan")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::CommandFactory;
+
+    #[test]
+    fn definition_is_consistent() {
+        Cli::command().debug_assert();
+    }
+
+    #[test]
+    fn negative_values() {
+        let args = ["rot", "-d", "-90deg", "-1,0", "-.5", "-", "--quiet", "--", "-1"];
+        let out = protect_negative_values(args.map(OsString::from));
+        assert_eq!(
+            out,
+            ["rot", "-d", "−90deg", "−1,0", "−.5", "-", "--quiet", "--", "-1"].map(OsString::from)
+        );
+    }
+}

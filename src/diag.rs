@@ -1,0 +1,141 @@
+//! Diagnostics: where a record stood, the errors that end a run with their exit status, and the
+//! warnings on stderr (`rot: warning:`), shown up to a limit per kind and then summarised.
+
+use crate::rotation::Warning;
+use std::fmt;
+use std::io::{self, Write};
+
+/// Where a record came from, for messages.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Location {
+    /// The values on the command line.
+    Arguments,
+    /// A line of an input stream, from 1.
+    Line(u64),
+}
+
+impl fmt::Display for Location {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Location::Arguments => Ok(()),
+            Location::Line(n) => write!(f, "line {n}: "),
+        }
+    }
+}
+
+/// What ends a run.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// The command line asks for something that cannot be done (exit 2).
+    #[error("{0}")]
+    Usage(String),
+    /// Input that is not a rotation, or not readable as one (exit 1).
+    #[error("{at}{message}")]
+    Input {
+        /// Where.
+        at: Location,
+        /// What was wrong, and what to do.
+        message: String,
+    },
+    /// A warning under `--strict` (exit 1).
+    #[error("{at}{warning} (an error under --strict)")]
+    Strict {
+        /// Where.
+        at: Location,
+        /// The warning.
+        warning: Warning,
+    },
+    /// Reading the input failed (exit 1).
+    #[error("reading {what}: {source}")]
+    Read {
+        /// What was read.
+        what: String,
+        /// Why it failed.
+        source: io::Error,
+    },
+    /// Writing the output failed (exit 1; a closed pipe ends the run quietly with 0).
+    #[error("writing the output: {0}")]
+    Write(#[from] io::Error),
+}
+
+impl Error {
+    /// An input error at `at`.
+    pub fn input(at: Location, message: impl fmt::Display) -> Error {
+        Error::Input {
+            at,
+            message: message.to_string(),
+        }
+    }
+
+    /// The exit status this error ends the run with; `None` for a closed pipe, which is no error.
+    pub fn exit_code(&self) -> Option<u8> {
+        match self {
+            Error::Usage(_) => Some(2),
+            Error::Write(e) if e.kind() == io::ErrorKind::BrokenPipe => None,
+            _ => Some(1),
+        }
+    }
+}
+
+/// How many messages of one kind are shown before the rest are only counted.
+pub const SHOWN_PER_KIND: usize = 20;
+
+/// The warnings of a run: shown on stderr, turned into errors under `--strict`, or silenced.
+#[derive(Debug, Default)]
+pub struct Diagnostics {
+    quiet: bool,
+    strict: bool,
+    counts: Vec<(&'static str, usize)>,
+}
+
+impl Diagnostics {
+    /// Warnings are silenced when `quiet`, and are errors when `strict`.
+    pub fn new(quiet: bool, strict: bool) -> Diagnostics {
+        Diagnostics {
+            quiet,
+            strict,
+            counts: Vec::new(),
+        }
+    }
+
+    /// Reports `warning` for the record at `at`; under `--strict` it is returned as an error.
+    pub fn warn(&mut self, at: Location, warning: Warning) -> Result<(), Error> {
+        if self.strict {
+            return Err(Error::Strict { at, warning });
+        }
+        if self.quiet {
+            return Ok(());
+        }
+        let kind = warning.kind();
+        let count = match self.counts.iter_mut().find(|(k, _)| *k == kind) {
+            Some((_, n)) => n,
+            None => {
+                self.counts.push((kind, 0));
+                &mut self.counts.last_mut().expect("just pushed").1
+            }
+        };
+        *count += 1;
+        if *count <= SHOWN_PER_KIND {
+            message(&format!("warning: {at}{warning}"));
+        }
+        Ok(())
+    }
+
+    /// Prints the summary of the warnings that were counted but not shown.
+    pub fn finish(&self) {
+        for (kind, n) in &self.counts {
+            if *n > SHOWN_PER_KIND {
+                message(&format!(
+                    "warning: ... and {} more {kind} warnings ({n} in all)",
+                    n - SHOWN_PER_KIND
+                ));
+            }
+        }
+    }
+}
+
+/// Writes `rot: {text}` to stderr as one line; a failing stderr is ignored, as there is nowhere left
+/// to report it.
+pub fn message(text: &str) {
+    let _ = writeln!(io::stderr().lock(), "rot: {text}");
+}

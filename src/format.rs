@@ -1,0 +1,79 @@
+//! Numbers as `rot` prints them: the shortest decimal that reads back to the same f64, `1` rather than
+//! `1.0`, never `-0`; or, for people, rounded to a number of decimals.
+
+use std::io::Write;
+
+/// Formats numbers into a byte buffer without allocating.
+pub struct NumberFormat {
+    precision: Option<usize>,
+    ryu: ryu::Buffer,
+}
+
+impl NumberFormat {
+    /// Shortest round-trip output, or `precision` decimals (trailing zeros dropped).
+    pub fn new(precision: Option<usize>) -> NumberFormat {
+        NumberFormat {
+            precision,
+            ryu: ryu::Buffer::new(),
+        }
+    }
+
+    /// Appends `x` (finite) to `out`.
+    pub fn write(&mut self, out: &mut Vec<u8>, x: f64) {
+        let start = out.len();
+        match self.precision {
+            None => {
+                let s = self.ryu.format_finite(x).as_bytes();
+                out.extend_from_slice(s.strip_suffix(b".0").unwrap_or(s));
+            }
+            Some(p) => {
+                write!(out, "{x:.p$}").expect("writing to a Vec cannot fail");
+                if p > 0 {
+                    while out.last() == Some(&b'0') {
+                        out.pop();
+                    }
+                    if out.last() == Some(&b'.') {
+                        out.pop();
+                    }
+                }
+            }
+        }
+        if out[start..] == *b"-0" {
+            out.remove(start);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn fmt(x: f64, p: Option<usize>) -> String {
+        let mut out = Vec::new();
+        NumberFormat::new(p).write(&mut out, x);
+        String::from_utf8(out).unwrap()
+    }
+
+    #[test]
+    fn shortest() {
+        assert_eq!(fmt(1.0, None), "1");
+        assert_eq!(fmt(-0.0, None), "0");
+        assert_eq!(fmt(0.5, None), "0.5");
+        assert_eq!(fmt(-1e-7, None), "-1e-7");
+        assert_eq!(fmt(6.123233995736766e-17, None), "6.123233995736766e-17");
+        assert_eq!(fmt(180.0, None), "180");
+        assert_eq!(fmt(0.7071067811865476, None), "0.7071067811865476");
+        assert_eq!(fmt(5e-324, None), "5e-324");
+    }
+
+    #[test]
+    fn rounded() {
+        assert_eq!(fmt(0.7071067811865476, Some(3)), "0.707");
+        assert_eq!(fmt(1.0, Some(3)), "1");
+        assert_eq!(fmt(-1e-9, Some(3)), "0");
+        assert_eq!(fmt(-0.25, Some(1)), "-0.2");
+        assert_eq!(fmt(89.99999, Some(2)), "90");
+        assert_eq!(fmt(-0.4, Some(0)), "0");
+        assert_eq!(fmt(12.0, Some(0)), "12");
+    }
+}
