@@ -29,7 +29,14 @@ Examples:
 
 /// `rot`: convert and compose 3D rotations.
 #[derive(Parser, Debug)]
-#[command(name = "rot", version, about = ABOUT, long_about = LONG_ABOUT, max_term_width = 100)]
+#[command(
+    name = "rot",
+    version,
+    about = ABOUT,
+    long_about = LONG_ABOUT,
+    max_term_width = 100,
+    args_override_self = true
+)]
 pub struct Cli {
     /// What to do.
     #[command(subcommand)]
@@ -56,7 +63,13 @@ pub struct ConvertArgs {
     pub from: FormName,
 
     /// The forms of the output, comma-separated or repeated; their values share each output line
-    #[arg(long, short = 't', value_name = "FORM", required = true, value_delimiter = ',')]
+    #[arg(
+        long,
+        short = 't',
+        value_name = "FORM",
+        required = true,
+        value_delimiter = ','
+    )]
     pub to: Vec<FormName>,
 
     /// The input values, separate or comma-separated; none: read standard input
@@ -108,7 +121,8 @@ also forms of their own (--from ZYX --to xyz).")]
 }
 
 fn parse_sequence(s: &str) -> Result<EulerSequence, String> {
-    s.parse().map_err(|e: crate::rotation::ParseSequenceError| e.to_string())
+    s.parse()
+        .map_err(|e: crate::rotation::ParseSequenceError| e.to_string())
 }
 
 fn parse_tolerance(s: &str) -> Result<f64, String> {
@@ -164,7 +178,9 @@ mod tests {
 
     #[test]
     fn negative_values() {
-        let args = ["rot", "-d", "-90deg", "-1,0", "-.5", "-", "--quiet", "--", "-1"];
+        let args = [
+            "rot", "-d", "-90deg", "-1,0", "-.5", "-", "--quiet", "--", "-1",
+        ];
         let out = protect_negative_values(args.map(OsString::from));
         assert_eq!(
             out,

@@ -72,22 +72,24 @@ impl std::str::FromStr for FormName {
         if name.len() == 3 && name.bytes().all(|b| b"xyzXYZ".contains(&b)) {
             return Ok(FormName::Form(Form::Euler(name.parse()?)));
         }
-        Ok(FormName::Form(match name.to_ascii_lowercase().replace('_', "-").as_str() {
-            "matrix" | "mat" | "dcm" => Form::Matrix,
-            "quat" | "quaternion" | "q" => Form::Quat,
-            "axis-angle" | "axisangle" | "aa" => Form::AxisAngle,
-            "rotvec" | "rotation-vector" | "rv" => Form::Rotvec,
-            "euler" => return Ok(FormName::Euler),
-            "ypr" => Form::Euler(EulerSequence::ZYX),
-            "rpy" => Form::Euler("xyz".parse().expect("a valid sequence")),
-            _ => return Err(FormNameError::Unknown(name.to_string())),
-        }))
+        Ok(FormName::Form(
+            match name.to_ascii_lowercase().replace('_', "-").as_str() {
+                "matrix" | "mat" | "dcm" => Form::Matrix,
+                "quat" | "quaternion" | "q" => Form::Quat,
+                "axis-angle" | "axisangle" | "aa" => Form::AxisAngle,
+                "rotvec" | "rotation-vector" | "rv" => Form::Rotvec,
+                "euler" => return Ok(FormName::Euler),
+                "ypr" => Form::Euler(EulerSequence::ZYX),
+                "rpy" => Form::Euler("xyz".parse().expect("a valid sequence")),
+                _ => return Err(FormNameError::Unknown(name.to_string())),
+            },
+        ))
     }
 }
 
 impl Form {
     /// How many values the form has.
-    pub fn len(&self) -> usize {
+    pub fn value_count(&self) -> usize {
         match self {
             Form::Matrix => 9,
             Form::Quat | Form::AxisAngle => 4,
@@ -125,7 +127,7 @@ impl Form {
         values: &[Value],
         options: &FormOptions,
     ) -> Result<(Rotation, Option<Warning>), FormError> {
-        if values.len() != self.len() {
+        if values.len() != self.value_count() {
             return Err(FormError::Count {
                 form: *self,
                 names: self.value_names(options.scalar_last),
@@ -295,8 +297,14 @@ mod tests {
         assert_eq!(p("euler"), Form::Euler(zxz));
         assert_eq!(p("ypr"), Form::Euler(EulerSequence::ZYX));
         assert_eq!(p("xyz"), Form::Euler("xyz".parse().unwrap()));
-        assert!(matches!("Xyz".parse::<FormName>(), Err(FormNameError::Sequence(_))));
-        assert!(matches!("euler3".parse::<FormName>(), Err(FormNameError::Unknown(_))));
+        assert!(matches!(
+            "Xyz".parse::<FormName>(),
+            Err(FormNameError::Sequence(_))
+        ));
+        assert!(matches!(
+            "euler3".parse::<FormName>(),
+            Err(FormNameError::Unknown(_))
+        ));
     }
 
     #[test]

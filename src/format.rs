@@ -62,13 +62,16 @@ mod tests {
         assert_eq!(fmt(-1e-7, None), "-1e-7");
         assert_eq!(fmt(6.123233995736766e-17, None), "6.123233995736766e-17");
         assert_eq!(fmt(180.0, None), "180");
-        assert_eq!(fmt(0.7071067811865476, None), "0.7071067811865476");
+        assert_eq!(
+            fmt(std::f64::consts::FRAC_1_SQRT_2, None),
+            "0.7071067811865476"
+        );
         assert_eq!(fmt(5e-324, None), "5e-324");
     }
 
     #[test]
     fn rounded() {
-        assert_eq!(fmt(0.7071067811865476, Some(3)), "0.707");
+        assert_eq!(fmt(std::f64::consts::FRAC_1_SQRT_2, Some(3)), "0.707");
         assert_eq!(fmt(1.0, Some(3)), "1");
         assert_eq!(fmt(-1e-9, Some(3)), "0");
         assert_eq!(fmt(-0.25, Some(1)), "-0.2");

@@ -68,7 +68,7 @@ fn options(degrees: bool) -> FormOptions {
 }
 
 fn write(form: Form, r: &Rotation) -> Vec<f64> {
-    let mut out = vec![0.0; form.len()];
+    let mut out = vec![0.0; form.value_count()];
     form.write(r, &options(false), &mut out);
     out
 }
@@ -128,7 +128,8 @@ impl Worst {
                 format!("{} {:?} → {output} {out:?}", input.form, input.values),
             );
         }
-        if !(eps <= limit) && self.failures.len() < 20 {
+        let over = eps.is_nan() || eps > limit;
+        if over && self.failures.len() < 20 {
             self.failures.push(format!(
                 "{what} {eps:.2} eps > {limit}: {}{} {:?} → {output} {out:?}",
                 input.form,

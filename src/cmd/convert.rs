@@ -26,7 +26,7 @@ impl Converter {
         diag: &mut Diagnostics,
         out: &mut Output,
     ) -> Result<(), Error> {
-        if count != self.from.len() {
+        if count != self.from.value_count() {
             let names = self.from.value_names(self.options.scalar_last);
             let e = FormError::Count {
                 form: self.from,
@@ -44,8 +44,12 @@ impl Converter {
         }
         let mut offset = 0;
         for form in &self.to {
-            let n = form.len();
-            if let Some(w) = form.write(&rotation, &self.options, &mut self.results[offset..offset + n]) {
+            let n = form.value_count();
+            if let Some(w) = form.write(
+                &rotation,
+                &self.options,
+                &mut self.results[offset..offset + n],
+            ) {
                 diag.warn(at, w)?;
             }
             offset += n;
@@ -60,7 +64,7 @@ pub fn run(args: &ConvertArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     let to: Vec<Form> = args.to.iter().map(|name| name.resolve(r.seq)).collect();
     let mut converter = Converter {
         from: args.from.resolve(r.seq),
-        results: vec![0.0; to.iter().map(Form::len).sum()],
+        results: vec![0.0; to.iter().map(Form::value_count).sum()],
         to,
         options: FormOptions {
             unit: if r.degrees {
@@ -101,14 +105,19 @@ fn arguments(
     converter.record(&values, values.len(), at, diag, out)
 }
 
-fn stream(converter: &mut Converter, diag: &mut Diagnostics, out: &mut Output) -> Result<(), Error> {
+fn stream(
+    converter: &mut Converter,
+    diag: &mut Diagnostics,
+    out: &mut Output,
+) -> Result<(), Error> {
     let mut reader = TextReader::new(std::io::stdin(), "standard input");
-    let mut values = Vec::with_capacity(converter.from.len());
+    let mut values = Vec::with_capacity(converter.from.value_count());
     loop {
         if reader.would_wait() {
             out.flush()?;
         }
-        let Some((at, count)) = reader.next_record(&mut values, converter.from.len())? else {
+        let Some((at, count)) = reader.next_record(&mut values, converter.from.value_count())?
+        else {
             return Ok(());
         };
         converter.record(&values, count, at, diag, out)?;

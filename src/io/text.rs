@@ -53,7 +53,12 @@ impl<R: Read> TextReader<R> {
             self.number += 1;
             let at = Location::Line(self.number);
             let text = std::str::from_utf8(&self.line)
-                .map_err(|e| Error::input(at, format!("not valid UTF-8 (at byte {})", e.valid_up_to() + 1)))?
+                .map_err(|e| {
+                    Error::input(
+                        at,
+                        format!("not valid UTF-8 (at byte {})", e.valid_up_to() + 1),
+                    )
+                })?
                 .trim();
             if text.is_empty() || text.starts_with('#') {
                 continue;

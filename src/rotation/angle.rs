@@ -31,7 +31,7 @@ const PI_180: (f64, f64) = (0.017453292519943295, 2.9486522708701687e-19);
 /// 180/π as a double-double.
 const D180_PI: (f64, f64) = (57.29577951308232, -1.9878495670576283e-15);
 /// 2π as a double-double.
-pub(crate) const TAU: (f64, f64) = (6.283185307179586, 2.4492935982947064e-16);
+pub(crate) const TAU: (f64, f64) = (std::f64::consts::TAU, 2.4492935982947064e-16);
 /// The low part of π as a double-double.
 const PI_LO: f64 = 1.2246467991473532e-16;
 /// √3/2, correctly rounded.
@@ -134,7 +134,7 @@ fn sin_cos_degrees(x: f64) -> (f64, f64) {
     let quadrant = (r / 90.0).round();
     let y = r - 90.0 * quadrant;
     let (s, c) = match y.abs() {
-        a if a == 0.0 => (y, 1.0),
+        0.0 => (y, 1.0),
         30.0 => (0.5f64.copysign(y), SQRT_3_2),
         45.0 => (FRAC_1_SQRT_2.copysign(y), FRAC_1_SQRT_2),
         _ => mul_dd(y, PI_180).sin_cos(),

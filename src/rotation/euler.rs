@@ -3,6 +3,7 @@
 use super::angle::{from_radians, wrapped_sum, Angle, AngleUnit};
 use super::quat::positive;
 use super::{Rotation, RotationError, Warning};
+use std::f64::consts::FRAC_PI_2;
 use std::fmt;
 use std::str::FromStr;
 
@@ -244,9 +245,14 @@ impl Rotation {
         let (ab, cd) = (a.hypot(b), c.hypot(d));
         let middle = if proper {
             2.0 * cd.atan2(ab)
+        } else if ab == 0.0 || cd == 0.0 {
+            FRAC_PI_2.copysign(cd - ab)
         } else {
-            // 2·atan2(cd, ab) − π/2, without the rounding of π/2 or the cancellation.
-            2.0 * (cd - ab).atan2(cd + ab)
+            // 2·atan2(cd, ab) − π/2 = 2·atan2(cd − ab, cd + ab), with cd − ab from
+            // cd² − ab² = 4(w·v_j − s·v_i·v_k), which keeps the relative precision of a small angle.
+            // Rounding can put diff a hair past cd + ab; the angle stays within [−π/2, π/2].
+            let diff = 4.0 * w.mul_add(v[j], -(sign * v[i]) * v[k]) / (cd + ab);
+            (2.0 * diff.atan2(cd + ab)).clamp(-FRAC_PI_2, FRAC_PI_2)
         };
         let lock_distance = 2.0 * ab.min(cd).atan2(ab.max(cd));
         let half_sum = b.atan2(a);
@@ -289,7 +295,6 @@ impl Rotation {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use std::f64::consts::FRAC_PI_2;
 
     fn seq(s: &str) -> EulerSequence {
         s.parse().unwrap()

@@ -188,7 +188,8 @@ fn newton_step(f: &Matrix, s: [f64; 3]) -> [f64; 3] {
         ],
     ];
     let d = det(&a);
-    if !(d > 0.0 && a[0][0] > 0.0 && adj[2][2] > 0.0) || !d.is_finite() {
+    let positive_definite = d > 0.0 && a[0][0] > 0.0 && adj[2][2] > 0.0;
+    if !positive_definite || !d.is_finite() {
         return s;
     }
     let scale = 2.0 / d;
@@ -200,7 +201,7 @@ fn newton_step(f: &Matrix, s: [f64; 3]) -> [f64; 3] {
 fn polar_newton(mut x: Matrix) -> Matrix {
     for _ in 0..100 {
         let d = det(&x);
-        if !(d > 0.0) || !d.is_finite() {
+        if d.is_nan() || d <= 0.0 || d.is_infinite() {
             break;
         }
         let g = d.cbrt().recip();

@@ -156,7 +156,10 @@ pub(crate) fn short(x: f64) -> String {
         return format!("{x}");
     }
     if !(1e-4..1e6).contains(&a) {
-        return format!("{x:.3e}").replace(".000e", "e").replace("00e", "e").replace("0e", "e");
+        return format!("{x:.3e}")
+            .replace(".000e", "e")
+            .replace("00e", "e")
+            .replace("0e", "e");
     }
     let decimals = (3 - a.log10().floor() as i32).max(0) as usize;
     let s = format!("{x:.decimals$}");
