@@ -352,4 +352,53 @@ mod tests {
         let h = std::f64::consts::FRAC_1_SQRT_2;
         assert_eq!(r.to_quat(QuatSign::Positive), [h, 0.0, 0.0, h]);
     }
+
+    use crate::rotation::EulerSequence;
+    use proptest::prelude::*;
+
+    /// Finite numbers of every magnitude, from subnormal to the largest, with the small ones common.
+    fn number() -> impl Strategy<Value = f64> {
+        prop_oneof![
+            -2.0f64..2.0,
+            prop::num::f64::NORMAL | prop::num::f64::SUBNORMAL | prop::num::f64::ZERO,
+            Just(0.0),
+            Just(1.0),
+            Just(-1.0),
+        ]
+    }
+
+    fn any_form() -> impl Strategy<Value = Form> {
+        let mut forms = vec![Form::Matrix, Form::Quat, Form::AxisAngle, Form::Rotvec];
+        forms.extend(EulerSequence::all().map(Form::Euler));
+        prop::sample::select(forms)
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(20000))]
+
+        /// Whatever finite values come in, a rotation comes out whose every form is finite and in
+        /// range, or an error does; never a panic, never NaN.
+        #[test]
+        fn any_values_give_finite_output_or_an_error(
+            from in any_form(), values in prop::collection::vec(number(), 9), degrees: bool,
+        ) {
+            let options = FormOptions {
+                unit: if degrees { AngleUnit::Degrees } else { AngleUnit::Radians },
+                ..FormOptions::default()
+            };
+            let values: Vec<Value> = values[..from.value_count()].iter().map(|&x| Value::plain(x)).collect();
+            if let Ok((rotation, _)) = from.read(&values, &options) {
+                let q = rotation.to_quat(QuatSign::Keep);
+                let n = q.iter().map(|c| c * c).sum::<f64>().sqrt();
+                prop_assert!((n - 1.0).abs() < 1e-15, "{q:?}");
+                let mut forms = vec![Form::Matrix, Form::Quat, Form::AxisAngle, Form::Rotvec];
+                forms.extend(EulerSequence::all().map(Form::Euler));
+                for to in forms {
+                    let mut out = [0.0; 9];
+                    to.write(&rotation, &options, &mut out[..to.value_count()]);
+                    prop_assert!(out.iter().all(|x| x.is_finite()), "{to}: {out:?}");
+                }
+            }
+        }
+    }
 }

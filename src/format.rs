@@ -79,4 +79,26 @@ mod tests {
         assert_eq!(fmt(-0.4, Some(0)), "0");
         assert_eq!(fmt(12.0, Some(0)), "12");
     }
+
+    use proptest::prelude::*;
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(20000))]
+
+        #[test]
+        fn shortest_output_reads_back_exactly(x in prop::num::f64::NORMAL | prop::num::f64::SUBNORMAL | prop::num::f64::ZERO) {
+            let s = fmt(x, None);
+            let back: f64 = s.parse().unwrap();
+            prop_assert_eq!(back, if x == 0.0 { 0.0 } else { x });
+            prop_assert!(!s.starts_with("-0") || s.starts_with("-0."), "{}", s);
+            prop_assert!(!s.ends_with(".0"), "{}", s);
+        }
+
+        #[test]
+        fn rounded_output_is_never_minus_zero(x in -1.0f64..1.0, p in 0usize..6) {
+            let s = fmt(x * 1e-3, Some(p));
+            let negative_zero = s.starts_with('-') && s[1..].chars().all(|c| c == '0' || c == '.');
+            prop_assert!(!negative_zero, "{}", s);
+        }
+    }
 }

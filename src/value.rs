@@ -157,4 +157,21 @@ mod tests {
         let t: Vec<_> = tokens(" 1, 0 ,0\t0,").collect();
         assert_eq!(t, ["1", "0", "0", "0"]);
     }
+
+    use proptest::prelude::*;
+
+    proptest! {
+        #[test]
+        fn any_text_parses_or_fails_without_panic(s in "\\PC*") {
+            if let Ok(v) = parse_value(&s) {
+                prop_assert!(v.number.is_finite());
+            }
+        }
+
+        #[test]
+        fn numbers_read_back(x in prop::num::f64::NORMAL, unit in prop::sample::select(vec!["", "deg", "°", "rad"])) {
+            let v = parse_value(&format!("{x:e}{unit}")).unwrap();
+            prop_assert_eq!(v.number, x);
+        }
+    }
 }

@@ -392,3 +392,202 @@ fn noisy_matrices() {
     }
     worst.report("noisy matrices (entries off by 1e-12..1e-7)");
 }
+
+/// The fixture that mpmath wrote: its reference rotations, and the library measured against them.
+#[test]
+fn mpmath_references() {
+    use common::dd::Dd;
+    use common::reference::quat_matrix;
+    let text = include_str!("fixtures/reference.txt");
+    let mut worst = Worst::default();
+    let mut count = 0;
+    for line in text.lines().filter(|l| !l.starts_with('#')) {
+        let parts: Vec<&str> = line.split(" | ").collect();
+        let head: Vec<&str> = parts[0].split(' ').collect();
+        let form = match head[0] {
+            "euler" => Form::Euler(head[1].parse().unwrap()),
+            name => name
+                .parse::<rot::form::FormName>()
+                .unwrap()
+                .resolve(EulerSequence::ZYX),
+        };
+        let degrees = head[2] == "deg";
+        let values: Vec<f64> = parts[1].split(' ').map(|v| v.parse().unwrap()).collect();
+        let q: Vec<Dd> = parts[2]
+            .split(' ')
+            .map(|p| {
+                let (hi, lo) = p.split_once(',').unwrap();
+                Dd {
+                    hi: hi.parse().unwrap(),
+                    lo: lo.parse().unwrap(),
+                }
+            })
+            .collect();
+        let mpmath = quat_matrix([q[0], q[1], q[2], q[3]]);
+        // The tests' own double-double reference agrees with mpmath to far below an ulp...
+        let ours = exact(form, &values, false, degrees);
+        let gap = angle_between(&mpmath, &ours);
+        assert!(
+            gap < 1e-28,
+            "{line}: double-double reference off by {gap:e} rad"
+        );
+        // ...and the library meets the bar against mpmath directly.
+        let input = Input {
+            form,
+            values,
+            degrees,
+        };
+        let noisy = form == Form::Matrix
+            && rot::rotation::Rotation::from_matrix(
+                [
+                    [input.values[0], input.values[1], input.values[2]],
+                    [input.values[3], input.values[4], input.values[5]],
+                    [input.values[6], input.values[7], input.values[8]],
+                ],
+                1e-13,
+            )
+            .unwrap()
+            .1
+            .is_some();
+        let vals: Vec<Value> = input.values.iter().map(|&x| Value::plain(x)).collect();
+        let (r, _) = form.read(&vals, &options(degrees)).unwrap();
+        for output in all_forms() {
+            let out = write(output, &r);
+            let error = angle_between(&mpmath, &exact(output, &out, false, false)) / EPS;
+            let bar = if noisy { 8.0 } else { limit(form, output) };
+            worst.record(&input, output, error, bar, "error", &out);
+        }
+        count += 1;
+    }
+    assert!(count > 1000, "{count} cases");
+    worst.report("mpmath fixture");
+}
+
+/// The largest error over every output form of one input, against the double-double reference, and
+/// (for tiny rotations) the largest error / angle over the forms other than Euler angles.
+fn worst_of(input: &Input) -> Result<(f64, f64), String> {
+    let reference = exact(input.form, &input.values, false, input.degrees);
+    let values: Vec<Value> = input.values.iter().map(|&x| Value::plain(x)).collect();
+    let opts = FormOptions {
+        tolerance: f64::INFINITY,
+        ..options(input.degrees)
+    };
+    let (r, _) = input.form.read(&values, &opts).map_err(|e| e.to_string())?;
+    let (mut worst, mut worst_relative) = (0.0f64, 0.0f64);
+    for output in all_forms() {
+        let out = write(output, &r);
+        check_ranges(output, &out);
+        let error = angle_between(&reference, &exact(output, &out, false, false));
+        let eps = error / EPS;
+        if eps.is_nan() || eps > limit(input.form, output) {
+            return Err(format!("{eps} eps in {output}: {out:?}"));
+        }
+        worst = worst.max(eps);
+        let turned = angle(&reference);
+        if !is_euler(input.form) && !is_euler(output) && turned > 0.0 {
+            let relative = error / turned / EPS;
+            if !relative.is_finite() {
+                return Err(format!("error/angle is {relative} in {output}: {out:?}"));
+            }
+            worst_relative = worst_relative.max(relative);
+        }
+    }
+    Ok((worst, worst_relative))
+}
+
+fn sequence() -> impl Strategy<Value = EulerSequence> {
+    (0..24usize).prop_map(|i| EulerSequence::all().nth(i).unwrap())
+}
+
+use proptest::prelude::*;
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(4096))]
+
+    #[test]
+    fn any_quaternion(q in prop::array::uniform4(-1.0f64..1.0)) {
+        prop_assume!(q.iter().map(|x| x * x).sum::<f64>() > 1e-6);
+        let input = Input { form: Form::Quat, values: q.to_vec(), degrees: false };
+        prop_assert!(worst_of(&input).is_ok(), "{:?}", worst_of(&input));
+    }
+
+    #[test]
+    fn any_euler_angles(seq in sequence(), a in prop::array::uniform3(-7.0f64..7.0), degrees: bool) {
+        let values = a.iter().map(|x| if degrees { x * 100.0 } else { *x }).collect();
+        let input = Input { form: Form::Euler(seq), values, degrees };
+        prop_assert!(worst_of(&input).is_ok(), "{:?}", worst_of(&input));
+    }
+
+    #[test]
+    fn euler_angles_next_to_gimbal_lock(
+        seq in sequence(), a1 in -3.2f64..3.2, a3 in -3.2f64..3.2, e in -15.0f64..-1.0, side: bool,
+    ) {
+        let delta = 10f64.powf(e);
+        let middle = match (seq.is_proper(), side) {
+            (true, false) => delta,
+            (true, true) => PI - delta,
+            (false, s) => (FRAC_PI_2 - delta) * if s { 1.0 } else { -1.0 },
+        };
+        let input = Input { form: Form::Euler(seq), values: vec![a1, middle, a3], degrees: false };
+        prop_assert!(worst_of(&input).is_ok(), "{:?}", worst_of(&input));
+        // And the rotation of these angles read back as Euler angles in the same sequence.
+        let r = rotation_of(&input);
+        let out = write(Form::Euler(seq), &r);
+        let back = Input { form: Form::Euler(seq), values: out, degrees: false };
+        prop_assert!(worst_of(&back).is_ok(), "{:?}", worst_of(&back));
+    }
+
+    #[test]
+    fn any_axis_angle(axis in prop::array::uniform3(-1.0f64..1.0), scale in -3.0f64..3.0, theta in -7.0f64..7.0) {
+        prop_assume!(axis.iter().map(|x| x * x).sum::<f64>() > 1e-6);
+        let mut values: Vec<f64> = axis.iter().map(|x| x * 10f64.powf(scale)).collect();
+        values.push(theta);
+        let input = Input { form: Form::AxisAngle, values, degrees: false };
+        prop_assert!(worst_of(&input).is_ok(), "{:?}", worst_of(&input));
+    }
+
+    #[test]
+    fn any_rotation_vector(r in prop::array::uniform3(-4.0f64..4.0)) {
+        let input = Input { form: Form::Rotvec, values: r.to_vec(), degrees: false };
+        prop_assert!(worst_of(&input).is_ok(), "{:?}", worst_of(&input));
+    }
+
+    #[test]
+    fn tiny_rotations_keep_relative_precision(
+        // Below 1e-150 the double-double reference itself would underflow.
+        axis in prop::array::uniform3(-1.0f64..1.0), e in -150.0f64..-4.0, form in 0..4usize,
+    ) {
+        let n = axis.iter().map(|x| x * x).sum::<f64>().sqrt();
+        prop_assume!(n > 1e-3);
+        let theta = 10f64.powf(e);
+        let r = Rotation::from_rotvec(axis.map(|x| x / n * theta), AngleUnit::Radians).unwrap();
+        let form = [Form::Matrix, Form::Quat, Form::AxisAngle, Form::Rotvec][form];
+        let input = Input { form, values: write(form, &r), degrees: false };
+        let (_, relative) = worst_of(&input).map_err(TestCaseError::fail)?;
+        prop_assert!(relative <= 4.0, "error/angle {relative} eps");
+    }
+
+    #[test]
+    fn noisy_matrices_find_the_nearest_rotation(q in prop::array::uniform4(-1.0f64..1.0), noise in prop::array::uniform9(-1.0f64..1.0), e in -12.0f64..-7.0) {
+        prop_assume!(q.iter().map(|x| x * x).sum::<f64>() > 1e-6);
+        let m = write(Form::Matrix, &rotation(q));
+        let values = m.iter().zip(noise).map(|(x, d)| x + d * 10f64.powf(e)).collect();
+        let input = Input { form: Form::Matrix, values, degrees: false };
+        let reference = exact(Form::Matrix, &input.values, false, false);
+        let r = rotation_of(&input);
+        for output in all_forms() {
+            let out = write(output, &r);
+            let eps = angle_between(&reference, &exact(output, &out, false, false)) / EPS;
+            prop_assert!(eps <= 8.0, "{eps} eps in {output}");
+        }
+    }
+}
+
+fn rotation_of(input: &Input) -> Rotation {
+    let values: Vec<Value> = input.values.iter().map(|&x| Value::plain(x)).collect();
+    let opts = FormOptions {
+        tolerance: f64::INFINITY,
+        ..options(input.degrees)
+    };
+    input.form.read(&values, &opts).unwrap().0
+}
