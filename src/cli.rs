@@ -76,6 +76,7 @@ pub struct ConvertArgs {
     #[arg(value_name = "VALUES")]
     pub values: Vec<String>,
 
+    /// How rotations are read and written.
     #[command(flatten)]
     pub rotation: RotationArgs,
 }

@@ -174,7 +174,7 @@ impl Form {
         result.map_err(FormError::Rotation)
     }
 
-    /// Writes the values of `rotation` in this form into `out` (which has [`Form::len`] places), and
+    /// Writes the values of `rotation` in this form into `out` (which has [`Form::value_count`] places), and
     /// returns the warning the output deserves, if any (gimbal lock).
     pub fn write(
         &self,

@@ -1,0 +1,54 @@
+//! The README's examples, run: in every ```console block, each `$ command` line runs in bash with the
+//! built `rot` first on the PATH, and its output must be the lines that follow it.
+
+use std::path::Path;
+use std::process::Command;
+
+#[test]
+fn readme_examples_print_what_they_say() {
+    let readme = include_str!("../README.md");
+    let bin_dir = Path::new(env!("CARGO_BIN_EXE_rot")).parent().unwrap();
+    let path = format!("{}:{}", bin_dir.display(), std::env::var("PATH").unwrap_or_default());
+    let mut examples = 0;
+    let mut in_block = false;
+    let mut current: Option<(String, String)> = None;
+    let mut all = Vec::new();
+    for line in readme.lines() {
+        if line.starts_with("```console") {
+            in_block = true;
+            continue;
+        }
+        if !in_block {
+            continue;
+        }
+        if line.starts_with("```") || line.starts_with("$ ") {
+            all.extend(current.take());
+            if line.starts_with("```") {
+                in_block = false;
+            } else {
+                current = Some((line[2..].to_string(), String::new()));
+            }
+            continue;
+        }
+        if let Some((_, expected)) = current.as_mut() {
+            expected.push_str(line);
+            expected.push('\n');
+        }
+    }
+    for (command, expected) in all {
+        let out = Command::new("bash")
+            .arg("-c")
+            .arg(&command)
+            .env("PATH", &path)
+            .output()
+            .unwrap();
+        assert_eq!(
+            String::from_utf8_lossy(&out.stdout),
+            expected,
+            "README example `{command}` printed otherwise (stderr: {})",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        examples += 1;
+    }
+    assert!(examples >= 8, "only {examples} examples found");
+}
