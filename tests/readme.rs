@@ -8,7 +8,11 @@ use std::process::Command;
 fn readme_examples_print_what_they_say() {
     let readme = include_str!("../README.md");
     let bin_dir = Path::new(env!("CARGO_BIN_EXE_rot")).parent().unwrap();
-    let path = format!("{}:{}", bin_dir.display(), std::env::var("PATH").unwrap_or_default());
+    let path = format!(
+        "{}:{}",
+        bin_dir.display(),
+        std::env::var("PATH").unwrap_or_default()
+    );
     let mut examples = 0;
     let mut in_block = false;
     let mut current: Option<(String, String)> = None;
