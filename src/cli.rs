@@ -1,10 +1,12 @@
 //! The command line, defined once: it parses the arguments and writes `--help`.
 
 use crate::form::{FormName, FORMS_HELP};
+use crate::io::Format;
 use crate::rotation::EulerSequence;
 use crate::value::parse_plain;
 use clap::{Args, Parser, Subcommand};
 use std::ffi::OsString;
+use std::path::PathBuf;
 
 const ABOUT: &str = "Convert and compose 3D rotations, exactly";
 
@@ -79,6 +81,88 @@ pub struct ConvertArgs {
     /// How rotations are read and written.
     #[command(flatten)]
     pub rotation: RotationArgs,
+
+    /// Where records come from and go, and in what format.
+    #[command(flatten)]
+    pub stream: StreamArgs,
+}
+
+/// What `--on-error` does with a bad record.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum OnError {
+    /// Stop with status 1, after writing every earlier record
+    Fail,
+    /// Drop the record (with a message), and go on
+    Skip,
+    /// Write the record with empty (CSV, text) or null (JSON) results, so no row is lost
+    Pass,
+}
+
+/// The sign of output quaternions in a stream.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum SignPolicy {
+    /// w ≥ 0 (where w = 0, the first non-zero of x, y, z positive)
+    Positive,
+    /// Each quaternion takes the sign nearer to the previous one: no jumps, as plots and interpolation need
+    Continuous,
+    /// The sign the input had, where the input is a quaternion (otherwise as positive)
+    Keep,
+}
+
+/// Streams: formats, files, CSV columns, and what to do with bad records.
+#[derive(Args, Debug)]
+#[command(next_help_heading = "Streams")]
+pub struct StreamArgs {
+    /// Input format [default: from the --file extension, else text]
+    #[arg(long = "input", short = 'i', value_name = "FORMAT", value_enum)]
+    pub input: Option<Format>,
+
+    /// Output format [default: from the --out extension, else the input's]
+    #[arg(long = "output", short = 'o', value_name = "FORMAT", value_enum)]
+    pub output: Option<Format>,
+
+    /// Read from this file rather than standard input (- is standard input)
+    #[arg(long, value_name = "PATH")]
+    pub file: Option<PathBuf>,
+
+    /// Write to this file rather than standard output (- is standard output)
+    #[arg(long, value_name = "PATH")]
+    pub out: Option<PathBuf>,
+
+    /// CSV columns of the rotation's values, in the form's order [default: qw,qx,qy,qz; r11,...,r33; ax,ay,az,angle; rx,ry,rz; yaw,pitch,roll (ZYX) or e1,e2,e3]
+    #[arg(long, value_name = "NAMES", value_delimiter = ',')]
+    pub columns: Vec<String>,
+
+    /// CSV without a header: the rotation is the first fields, and no header is written
+    #[arg(long)]
+    pub no_header: bool,
+
+    /// CSV delimiter: one character, or tab [default: tab for .tsv files, else ,]
+    #[arg(long, value_name = "CHAR", value_parser = parse_delimiter)]
+    pub delimiter: Option<u8>,
+
+    /// Keep the input's rotation columns, and add the output's after them
+    #[arg(long)]
+    pub keep_input: bool,
+
+    /// What to do with a bad record
+    #[arg(long, value_name = "POLICY", value_enum, default_value = "fail")]
+    pub on_error: OnError,
+
+    /// Sign of output quaternions
+    #[arg(long, value_name = "POLICY", value_enum, default_value = "positive")]
+    pub quat_sign: SignPolicy,
+}
+
+fn parse_delimiter(s: &str) -> Result<u8, String> {
+    match s {
+        "tab" | "\\t" | "\t" => Ok(b'\t'),
+        _ if s.len() == 1 && s != "\"" && s != "\n" && s != "\r" => Ok(s.as_bytes()[0]),
+        _ => Err(
+            "a delimiter is one ASCII character other than a quote or a line break, or tab"
+                .to_string(),
+        ),
+    }
 }
 
 /// How rotations are read and written, and how strictly; shared by every command.

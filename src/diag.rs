@@ -34,6 +34,8 @@ pub enum Error {
     Input {
         /// Where.
         at: Location,
+        /// The kind of problem, for summaries: "bad value", "malformed CSV", ...
+        kind: &'static str,
         /// What was wrong, and what to do.
         message: String,
     },
@@ -59,11 +61,32 @@ pub enum Error {
 }
 
 impl Error {
-    /// An input error at `at`.
+    /// An input error at `at` that concerns the whole input (not one record).
     pub fn input(at: Location, message: impl fmt::Display) -> Error {
         Error::Input {
             at,
+            kind: "bad input",
             message: message.to_string(),
+        }
+    }
+
+    /// Whether this error concerns one record, so that `--on-error skip|pass` may go on past it.
+    pub fn is_record_error(&self) -> bool {
+        matches!(
+            self,
+            Error::Input {
+                at: Location::Line(_),
+                ..
+            } | Error::Strict { .. }
+        )
+    }
+
+    /// The kind of a record error, for summaries.
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Error::Input { kind, .. } => kind,
+            Error::Strict { warning, .. } => warning.kind(),
+            _ => "error",
         }
     }
 
@@ -80,12 +103,27 @@ impl Error {
 /// How many messages of one kind are shown before the rest are only counted.
 pub const SHOWN_PER_KIND: usize = 20;
 
-/// The warnings of a run: shown on stderr, turned into errors under `--strict`, or silenced.
+/// The warnings and record errors of a run: shown on stderr up to a number per kind and then only
+/// counted, warnings turned into errors under `--strict` or silenced under `--quiet`.
 #[derive(Debug, Default)]
 pub struct Diagnostics {
     quiet: bool,
     strict: bool,
-    counts: Vec<(&'static str, usize)>,
+    warnings: Vec<(&'static str, usize)>,
+    errors: Vec<(&'static str, usize)>,
+}
+
+/// Counts one more of `kind` in `counts`, and says whether it is still to be shown.
+fn count(counts: &mut Vec<(&'static str, usize)>, kind: &'static str) -> bool {
+    let n = match counts.iter_mut().find(|(k, _)| *k == kind) {
+        Some((_, n)) => n,
+        None => {
+            counts.push((kind, 0));
+            &mut counts.last_mut().expect("just pushed").1
+        }
+    };
+    *n += 1;
+    *n <= SHOWN_PER_KIND
 }
 
 impl Diagnostics {
@@ -94,7 +132,7 @@ impl Diagnostics {
         Diagnostics {
             quiet,
             strict,
-            counts: Vec::new(),
+            ..Diagnostics::default()
         }
     }
 
@@ -103,32 +141,39 @@ impl Diagnostics {
         if self.strict {
             return Err(Error::Strict { at, warning });
         }
-        if self.quiet {
-            return Ok(());
-        }
-        let kind = warning.kind();
-        let count = match self.counts.iter_mut().find(|(k, _)| *k == kind) {
-            Some((_, n)) => n,
-            None => {
-                self.counts.push((kind, 0));
-                &mut self.counts.last_mut().expect("just pushed").1
-            }
-        };
-        *count += 1;
-        if *count <= SHOWN_PER_KIND {
+        if !self.quiet && count(&mut self.warnings, warning.kind()) {
             message(&format!("warning: {at}{warning}"));
         }
         Ok(())
     }
 
-    /// Prints the summary of the warnings that were counted but not shown.
+    /// Reports a bad record that the run goes on past (`--on-error skip|pass`).
+    pub fn record_error(&mut self, error: &Error) {
+        if count(&mut self.errors, error.kind()) {
+            message(&format!("error: {error}"));
+        }
+    }
+
+    /// How many bad records were gone past.
+    pub fn record_errors(&self) -> usize {
+        self.errors.iter().map(|(_, n)| n).sum()
+    }
+
+    /// Whether bad records make the run fail although it went on (`--strict`).
+    pub fn strict(&self) -> bool {
+        self.strict
+    }
+
+    /// Prints the summary of what was counted but not shown.
     pub fn finish(&self) {
-        for (kind, n) in &self.counts {
-            if *n > SHOWN_PER_KIND {
-                message(&format!(
-                    "warning: ... and {} more {kind} warnings ({n} in all)",
-                    n - SHOWN_PER_KIND
-                ));
+        for (label, counts) in [("warning", &self.warnings), ("error", &self.errors)] {
+            for (kind, n) in counts {
+                if *n > SHOWN_PER_KIND {
+                    message(&format!(
+                        "{label}: ... and {} more {kind} {label}s ({n} in all)",
+                        n - SHOWN_PER_KIND
+                    ));
+                }
             }
         }
     }

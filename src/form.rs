@@ -112,6 +112,29 @@ impl Form {
         }
     }
 
+    /// The default CSV column names of the values, in order.
+    pub fn columns(&self, scalar_last: bool) -> &'static [&'static str] {
+        match self {
+            Form::Matrix => self.value_names(scalar_last),
+            Form::Quat if scalar_last => &["qx", "qy", "qz", "qw"],
+            Form::Quat => &["qw", "qx", "qy", "qz"],
+            Form::AxisAngle => &["ax", "ay", "az", "angle"],
+            Form::Rotvec => &["rx", "ry", "rz"],
+            Form::Euler(_) => self.value_names(scalar_last),
+        }
+    }
+
+    /// The key of the form in a JSON object.
+    pub fn json_key(&self) -> &'static str {
+        match self {
+            Form::Matrix => "matrix",
+            Form::Quat => "quat",
+            Form::AxisAngle => "axis_angle",
+            Form::Rotvec => "rotvec",
+            Form::Euler(_) => "euler",
+        }
+    }
+
     /// Whether value `index` is an angle (which may carry a unit).
     fn is_angle(&self, index: usize) -> bool {
         match self {

@@ -6,7 +6,7 @@ use std::io::Write;
 /// Formats numbers into a byte buffer without allocating.
 pub struct NumberFormat {
     precision: Option<usize>,
-    ryu: ryu::Buffer,
+    shortest: zmij::Buffer,
 }
 
 impl NumberFormat {
@@ -14,19 +14,21 @@ impl NumberFormat {
     pub fn new(precision: Option<usize>) -> NumberFormat {
         NumberFormat {
             precision,
-            ryu: ryu::Buffer::new(),
+            shortest: zmij::Buffer::new(),
         }
     }
 
     /// Appends `x` (finite) to `out`.
     pub fn write(&mut self, out: &mut Vec<u8>, x: f64) {
-        let start = out.len();
         match self.precision {
+            // -0 prints as 0.
+            None if x == 0.0 => out.push(b'0'),
             None => {
-                let s = self.ryu.format_finite(x).as_bytes();
+                let s = self.shortest.format_finite(x).as_bytes();
                 out.extend_from_slice(s.strip_suffix(b".0").unwrap_or(s));
             }
             Some(p) => {
+                let start = out.len();
                 write!(out, "{x:.p$}").expect("writing to a Vec cannot fail");
                 if p > 0 {
                     while out.last() == Some(&b'0') {
@@ -36,10 +38,10 @@ impl NumberFormat {
                         out.pop();
                     }
                 }
+                if out[start..] == *b"-0" {
+                    out.remove(start);
+                }
             }
-        }
-        if out[start..] == *b"-0" {
-            out.remove(start);
         }
     }
 }

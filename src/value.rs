@@ -59,6 +59,26 @@ pub fn parse_value(token: &str) -> Result<Value, ValueError> {
     Ok(Value { number: x, unit })
 }
 
+/// Parses one value from bytes (a CSV field): [`parse_value`], with a quick path for a plain decimal
+/// number, which most fields are.
+pub fn parse_field(field: &[u8]) -> Result<Value, ValueError> {
+    let field = field.trim_ascii();
+    // A value ending in a digit has no unit; fast-float2 reads what std reads, to the same f64.
+    if field.last().is_some_and(u8::is_ascii_digit) {
+        if let Ok(x) = fast_float2::parse::<f64, _>(field) {
+            if x.is_finite() {
+                return Ok(Value::plain(x));
+            }
+        }
+    }
+    match std::str::from_utf8(field) {
+        Ok(text) => parse_value(text),
+        Err(_) => Err(ValueError::NotANumber(
+            String::from_utf8_lossy(field).into_owned(),
+        )),
+    }
+}
+
 /// Parses a plain number (no unit), as option values such as `--tolerance` are written.
 pub fn parse_plain(token: &str) -> Result<f64, ValueError> {
     match parse_value(token)? {
@@ -153,6 +173,32 @@ mod tests {
     }
 
     #[test]
+    fn fields_parse_as_values() {
+        assert_eq!(parse_field(b" 1.5 "), Ok(Value::plain(1.5)));
+        assert_eq!(
+            parse_field(b"90deg").unwrap().unit,
+            Some(AngleUnit::Degrees)
+        );
+        assert!(matches!(
+            parse_field(b"0x10"),
+            Err(ValueError::NotANumber(_))
+        ));
+        assert!(matches!(
+            parse_field(b"1_000"),
+            Err(ValueError::NotANumber(_))
+        ));
+        assert!(matches!(
+            parse_field(b"1e999"),
+            Err(ValueError::OutOfRange(_))
+        ));
+        assert!(matches!(
+            parse_field(b"\xff1"),
+            Err(ValueError::NotANumber(_))
+        ));
+        assert_eq!(parse_field(b""), Err(ValueError::Empty));
+    }
+
+    #[test]
     fn token_lists() {
         let t: Vec<_> = tokens(" 1, 0 ,0\t0,").collect();
         assert_eq!(t, ["1", "0", "0", "0"]);
@@ -166,6 +212,14 @@ mod tests {
             if let Ok(v) = parse_value(&s) {
                 prop_assert!(v.number.is_finite());
             }
+        }
+
+        /// The quick path of CSV fields agrees with the general one, on number-like text of every shape.
+        #[test]
+        fn fields_agree_with_values(s in "[-+]?[0-9]{0,20}(\\.[0-9]{0,20})?([eE][-+]?[0-9]{1,3})?") {
+            let general = parse_value(&s).map(|v| v.number.to_bits()).ok();
+            let quick = parse_field(s.as_bytes()).map(|v| v.number.to_bits()).ok();
+            prop_assert_eq!(quick, general, "{}", s);
         }
 
         #[test]

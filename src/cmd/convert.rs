@@ -1,70 +1,82 @@
-//! `rot convert`: from one form to others, for values on the command line or a text stream.
+//! `rot convert`: from one form to others, for values on the command line or a stream.
 
-use crate::cli::ConvertArgs;
+use super::stream::{self, Records};
+use crate::cli::{ConvertArgs, SignPolicy};
 use crate::diag::{Diagnostics, Error, Location};
 use crate::form::{Form, FormError, FormOptions};
-use crate::io::text::TextReader;
-use crate::io::Output;
-use crate::rotation::{AngleUnit, QuatSign};
-use crate::value::{parse_value, tokens, Value};
+use crate::rotation::{AngleUnit, QuatSign, Warning};
+use crate::value::Value;
 
 /// One conversion: the input form, the output forms, and a reused buffer for the results.
 struct Converter {
     from: Form,
     to: Vec<Form>,
     options: FormOptions,
-    results: Vec<f64>,
+    sign: SignPolicy,
+    previous: Option<[f64; 4]>,
 }
 
 impl Converter {
-    /// Converts one record and writes its line.
-    fn record(
+    /// Converts one record into `results`.
+    fn convert(
         &mut self,
         values: &[Value],
-        count: usize,
         at: Location,
         diag: &mut Diagnostics,
-        out: &mut Output,
+        results: &mut [f64],
     ) -> Result<(), Error> {
-        if count != self.from.value_count() {
-            let names = self.from.value_names(self.options.scalar_last);
-            let e = FormError::Count {
-                form: self.from,
-                names,
-                got: count,
-            };
-            return Err(Error::input(at, e));
-        }
         let (rotation, warning) = self
             .from
             .read(values, &self.options)
-            .map_err(|e| Error::input(at, e))?;
-        if let Some(w) = warning {
-            diag.warn(at, w)?;
-        }
+            .map_err(|e| record_error(e, at))?;
+        warn(diag, at, warning)?;
+        let mut options = self.options;
+        options.quat_sign = match (self.sign, self.previous) {
+            (SignPolicy::Positive, _) | (SignPolicy::Continuous, None) => QuatSign::Positive,
+            (SignPolicy::Continuous, Some(q)) => QuatSign::Near(q),
+            (SignPolicy::Keep, _) if self.from == Form::Quat => QuatSign::Keep,
+            (SignPolicy::Keep, _) => QuatSign::Positive,
+        };
         let mut offset = 0;
         for form in &self.to {
             let n = form.value_count();
-            if let Some(w) = form.write(
-                &rotation,
-                &self.options,
-                &mut self.results[offset..offset + n],
-            ) {
-                diag.warn(at, w)?;
-            }
+            let warning = form.write(&rotation, &options, &mut results[offset..offset + n]);
+            warn(diag, at, warning)?;
             offset += n;
         }
-        out.values_line(&self.results)?;
+        if self.sign == SignPolicy::Continuous {
+            self.previous = Some(rotation.to_quat(options.quat_sign));
+        }
         Ok(())
     }
 }
 
+fn warn(diag: &mut Diagnostics, at: Location, warning: Option<Warning>) -> Result<(), Error> {
+    warning.map_or(Ok(()), |w| diag.warn(at, w))
+}
+
+/// A form's error as the error of the record at `at`.
+pub(super) fn record_error(e: FormError, at: Location) -> Error {
+    let kind = match e {
+        FormError::Count { .. } => "wrong number of values",
+        FormError::Unit { .. } => "bad value",
+        FormError::Rotation(_) => "not a rotation",
+    };
+    Error::Input {
+        at,
+        kind,
+        message: e.to_string(),
+    }
+}
+
+/// Runs `rot convert`.
 pub fn run(args: &ConvertArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     let r = &args.rotation;
+    let from = args.from.resolve(r.seq);
     let to: Vec<Form> = args.to.iter().map(|name| name.resolve(r.seq)).collect();
+    let records = Records::open(&args.stream, &args.values, from, &to, r)?;
     let mut converter = Converter {
-        from: args.from.resolve(r.seq),
-        results: vec![0.0; to.iter().map(Form::value_count).sum()],
+        from,
         to,
         options: FormOptions {
             unit: if r.degrees {
@@ -77,49 +89,10 @@ pub fn run(args: &ConvertArgs, diag: &mut Diagnostics) -> Result<(), Error> {
             gimbal_tolerance: r.gimbal_tolerance,
             quat_sign: QuatSign::Positive,
         },
+        sign: args.stream.quat_sign,
+        previous: None,
     };
-    let mut out = Output::stdout(r.precision.map(usize::from));
-    let result = if args.values.is_empty() {
-        stream(&mut converter, diag, &mut out)
-    } else {
-        arguments(&args.values, &mut converter, diag, &mut out)
-    };
-    // Every result before a failure is written out before the failure is reported.
-    let flushed = out.flush().map_err(Error::Write);
-    result.and(flushed)
-}
-
-fn arguments(
-    args: &[String],
-    converter: &mut Converter,
-    diag: &mut Diagnostics,
-    out: &mut Output,
-) -> Result<(), Error> {
-    let at = Location::Arguments;
-    let values = args
-        .iter()
-        .flat_map(|arg| tokens(arg))
-        .enumerate()
-        .map(|(i, t)| parse_value(t).map_err(|e| Error::input(at, format!("value {}: {e}", i + 1))))
-        .collect::<Result<Vec<Value>, Error>>()?;
-    converter.record(&values, values.len(), at, diag, out)
-}
-
-fn stream(
-    converter: &mut Converter,
-    diag: &mut Diagnostics,
-    out: &mut Output,
-) -> Result<(), Error> {
-    let mut reader = TextReader::new(std::io::stdin(), "standard input");
-    let mut values = Vec::with_capacity(converter.from.value_count());
-    loop {
-        if reader.would_wait() {
-            out.flush()?;
-        }
-        let Some((at, count)) = reader.next_record(&mut values, converter.from.value_count())?
-        else {
-            return Ok(());
-        };
-        converter.record(&values, count, at, diag, out)?;
-    }
+    stream::run(records, &args.stream, diag, |values, at, diag, results| {
+        converter.convert(values, at, diag, results)
+    })
 }

@@ -1,6 +1,7 @@
 //! The commands: one module each, all reporting through one [`Diagnostics`].
 
 mod convert;
+mod stream;
 
 use crate::cli::{Cli, Command};
 use crate::diag::{message, Diagnostics};

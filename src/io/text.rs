@@ -1,7 +1,9 @@
 //! Text streams: one rotation per line, values split by white space and/or commas; blank lines and
 //! lines starting with `#` are skipped.
 
+use super::RecordError;
 use crate::diag::{Error, Location};
+use crate::form::{Form, FormError};
 use crate::value::{parse_value, tokens, Value};
 use std::io::{BufRead, BufReader, Read};
 
@@ -15,29 +17,22 @@ pub struct TextReader<R> {
 
 impl<R: Read> TextReader<R> {
     /// Reads `input`, called `what` in messages ("standard input", a file name).
-    pub fn new(input: R, what: impl Into<String>) -> TextReader<R> {
+    pub fn new(input: R, what: &str) -> TextReader<R> {
         TextReader {
             input: BufReader::with_capacity(1 << 16, input),
-            what: what.into(),
+            what: what.to_string(),
             line: Vec::with_capacity(256),
             number: 0,
         }
     }
 
-    /// Whether the next read has to wait for the operating system, so that results written so far
-    /// should be flushed first (an interactive or slow producer then sees each result at once).
+    /// Whether the next read has to wait for the operating system.
     pub fn would_wait(&self) -> bool {
         self.input.buffer().is_empty()
     }
 
-    /// Reads the next record into `values` (at most `max` of them are kept; the rest are counted in
-    /// the returned total) and returns its location and the number of values on the line, or `None`
-    /// at the end of the input.
-    pub fn next_record(
-        &mut self,
-        values: &mut Vec<Value>,
-        max: usize,
-    ) -> Result<Option<(Location, usize)>, Error> {
+    /// Advances to the next line that holds a record; `None` at the end of the input.
+    pub fn next_record(&mut self) -> Result<Option<Location>, Error> {
         loop {
             self.line.clear();
             let n = self
@@ -51,29 +46,46 @@ impl<R: Read> TextReader<R> {
                 return Ok(None);
             }
             self.number += 1;
-            let at = Location::Line(self.number);
-            let text = std::str::from_utf8(&self.line)
-                .map_err(|e| {
-                    Error::input(
-                        at,
-                        format!("not valid UTF-8 (at byte {})", e.valid_up_to() + 1),
-                    )
-                })?
-                .trim();
-            if text.is_empty() || text.starts_with('#') {
+            let text = self.line.trim_ascii();
+            if text.is_empty() || text.starts_with(b"#") {
                 continue;
             }
-            values.clear();
-            let mut count = 0;
-            for (i, token) in tokens(text).enumerate() {
-                count += 1;
-                if i < max {
-                    let v = parse_value(token)
-                        .map_err(|e| Error::input(at, format!("value {}: {e}", i + 1)))?;
-                    values.push(v);
-                }
-            }
-            return Ok(Some((at, count)));
+            return Ok(Some(Location::Line(self.number)));
         }
+    }
+
+    /// The values of the current line, which must be those of `form`.
+    pub fn values(
+        &self,
+        form: Form,
+        scalar_last: bool,
+        values: &mut Vec<Value>,
+    ) -> Result<(), RecordError> {
+        values.clear();
+        let text = std::str::from_utf8(self.line.trim_ascii()).map_err(|e| {
+            RecordError::new(
+                "bad value",
+                format!("not valid UTF-8 (at byte {})", e.valid_up_to() + 1),
+            )
+        })?;
+        let wanted = form.value_count();
+        let mut count = 0;
+        for (i, token) in tokens(text).enumerate() {
+            count += 1;
+            if i < wanted {
+                let v = parse_value(token)
+                    .map_err(|e| RecordError::new("bad value", format!("value {}: {e}", i + 1)))?;
+                values.push(v);
+            }
+        }
+        if count != wanted {
+            let e = FormError::Count {
+                form,
+                names: form.value_names(scalar_last),
+                got: count,
+            };
+            return Err(RecordError::new("wrong number of values", e.to_string()));
+        }
+        Ok(())
     }
 }

@@ -148,18 +148,32 @@ pub struct EulerAngles {
     pub angles: [f64; 3],
     /// The middle angle in radians.
     pub middle: f64,
-    /// The distance of the middle angle to the singularity of the sequence (gimbal lock), in radians;
-    /// 0 exactly where only a1 ± a3 is determined, and a3 was set to 0.
-    pub lock_distance: f64,
+    /// The norms of the two half-angle pairs; the smaller over the larger is the tangent of half the
+    /// distance to the singularity.
+    pairs: (f64, f64),
 }
 
 impl EulerAngles {
+    /// The distance of the middle angle to the singularity of the sequence (gimbal lock), in radians;
+    /// 0 exactly where only a1 ± a3 is determined, and a3 was set to 0.
+    pub fn lock_distance(&self) -> f64 {
+        let (ab, cd) = self.pairs;
+        2.0 * ab.min(cd).atan2(ab.max(cd))
+    }
+
     /// A [`Warning::GimbalLock`] when the middle angle is within `tolerance` (radians) of the singularity.
     pub fn warning(&self, tolerance: f64) -> Option<Warning> {
-        (self.lock_distance <= tolerance).then_some(Warning::GimbalLock {
+        // 2x/(1 + x²) ≤ 2·atan(x): most rotations are told far from the lock without an atan2.
+        let (ab, cd) = self.pairs;
+        let x = ab.min(cd) / ab.max(cd);
+        if 2.0 * x / (1.0 + x * x) > tolerance {
+            return None;
+        }
+        let distance = self.lock_distance();
+        (distance <= tolerance).then_some(Warning::GimbalLock {
             sequence: self.sequence,
             middle: self.middle,
-            distance: self.lock_distance,
+            distance,
         })
     }
 }
@@ -242,7 +256,9 @@ impl Rotation {
             // The Tait–Bryan case is the proper one for the quaternion turned by a quarter about j.
             (w - v[j], v[i] + sign * v[k], v[j] + w, sign * v[k] - v[i])
         };
-        let (ab, cd) = (a.hypot(b), c.hypot(d));
+        // a, b, c, d are at most √2, so the plain norm neither overflows nor underflows harmfully
+        // (and is four times quicker than hypot).
+        let (ab, cd) = ((a * a + b * b).sqrt(), (c * c + d * d).sqrt());
         let middle = if proper {
             2.0 * cd.atan2(ab)
         } else if ab == 0.0 || cd == 0.0 {
@@ -254,7 +270,6 @@ impl Rotation {
             let diff = 4.0 * w.mul_add(v[j], -(sign * v[i]) * v[k]) / (cd + ab);
             (2.0 * diff.atan2(cd + ab)).clamp(-FRAC_PI_2, FRAC_PI_2)
         };
-        let lock_distance = 2.0 * ab.min(cd).atan2(ab.max(cd));
         let half_sum = b.atan2(a);
         let half_diff = (-d).atan2(c);
         let extrinsic = !sequence.intrinsic;
@@ -287,7 +302,7 @@ impl Rotation {
             sequence,
             angles: radians.map(|r| from_radians(r, unit)),
             middle,
-            lock_distance,
+            pairs: (ab, cd),
         }
     }
 }
@@ -329,7 +344,7 @@ mod tests {
         );
         let e = r.to_euler(EulerSequence::ZYX, AngleUnit::Degrees);
         assert_eq!(e.angles, [90.0, 90.0, 0.0]);
-        assert_eq!(e.lock_distance, 0.0);
+        assert_eq!(e.lock_distance(), 0.0);
         assert!(e.warning(1e-6).is_some());
     }
 
@@ -357,7 +372,7 @@ mod tests {
                 }
                 let r = Rotation::from_euler(s, [0.7, m, 0.2].map(Angle::radians)).unwrap();
                 let e = r.to_euler(s, AngleUnit::Radians);
-                if e.lock_distance == 0.0 {
+                if e.lock_distance() == 0.0 {
                     assert_eq!(e.angles[2], 0.0, "{s} {m}");
                 }
             }

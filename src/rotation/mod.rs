@@ -252,10 +252,21 @@ pub(crate) fn norm_dd(v: &[f64]) -> (f64, f64) {
     ((hi) / scale, (correction - (hi - r)) / scale)
 }
 
-/// `q` divided by its norm.
+/// `q` divided by its norm. Every extraction is independent of the scale of the quaternion, so the
+/// norm need not be correctly rounded: the plain one, guarded against overflow and underflow.
 pub(crate) fn normalized<const N: usize>(q: [f64; N]) -> [f64; N] {
-    let n = norm(&q);
-    q.map(|c| c / n)
+    let k = 1.0 / plain_norm(&q);
+    q.map(|c| c * k)
+}
+
+/// The norm as sqrt of the sum of squares, where that cannot overflow or underflow; [`norm`] elsewhere.
+pub(crate) fn plain_norm(v: &[f64]) -> f64 {
+    let sum: f64 = v.iter().map(|x| x * x).sum();
+    if (1e-280..1e280).contains(&sum) {
+        sum.sqrt()
+    } else {
+        norm(v)
+    }
 }
 
 /// The rotation matrix of a quaternion, R = v vᵀ + s² I + 2s v^ + (v^)² (§3.3.4), divided by ‖q‖².

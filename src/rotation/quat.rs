@@ -1,15 +1,18 @@
 //! Quaternions `[w, x, y, z]` (scalar first, the seed's `[s, v]`, §3.3.2; Hamilton product).
 
-use super::{norm, Rotation, RotationError, Warning};
+use super::{plain_norm, Rotation, RotationError, Warning};
 
 /// Which of q and −q (one rotation) an output quaternion takes.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub enum QuatSign {
     /// w ≥ 0; where w = 0, the first non-zero of x, y, z is positive.
     #[default]
     Positive,
     /// The sign the rotation was made with (for a quaternion input: the input's).
     Keep,
+    /// The sign that puts the quaternion nearer to this one (a non-negative dot product; where the dot
+    /// product is 0, `Positive`), so that a stream of quaternions has no sign jumps.
+    Near([f64; 4]),
 }
 
 impl Rotation {
@@ -24,13 +27,14 @@ impl Rotation {
         if q.iter().any(|x| !x.is_finite()) {
             return Err(RotationError::NotFinite { what: "quaternion" });
         }
-        let n = norm(&q);
+        let n = plain_norm(&q);
         if n == 0.0 {
             return Err(RotationError::ZeroQuaternion);
         }
         let warning = ((n - 1.0).abs() > tolerance)
             .then_some(Warning::NonUnitQuaternion { norm: n, tolerance });
-        Ok((Rotation::from_unit(q.map(|c| c / n)), warning))
+        let k = 1.0 / n;
+        Ok((Rotation::from_unit(q.map(|c| c * k)), warning))
     }
 
     /// The unit quaternion `[w, x, y, z]`, with its sign chosen by `sign`.
@@ -39,6 +43,16 @@ impl Rotation {
         match sign {
             QuatSign::Keep => q,
             QuatSign::Positive => positive(q),
+            QuatSign::Near(p) => {
+                let dot = q.iter().zip(p).map(|(a, b)| a * b).sum::<f64>();
+                if dot > 0.0 {
+                    q
+                } else if dot < 0.0 {
+                    q.map(|c| -c)
+                } else {
+                    positive(q)
+                }
+            }
         }
     }
 }
@@ -63,6 +77,23 @@ mod tests {
         assert_eq!(positive([0.0, 0.0, -1.0, 0.0]), [-0.0, -0.0, 1.0, -0.0]);
         assert_eq!(positive([-0.0, -0.6, 0.8, 0.0]), [0.0, 0.6, -0.8, -0.0]);
         assert_eq!(positive([0.6, -0.8, 0.0, 0.0]), [0.6, -0.8, 0.0, 0.0]);
+    }
+
+    #[test]
+    fn near_sign() {
+        let (r, _) = Rotation::from_quat([0.6, 0.8, 0.0, 0.0], 1e-5).unwrap();
+        assert_eq!(
+            r.to_quat(QuatSign::Near([-1.0, 0.0, 0.0, 0.0])),
+            [-0.6, -0.8, -0.0, -0.0]
+        );
+        assert_eq!(
+            r.to_quat(QuatSign::Near([0.0, 1.0, 0.0, 0.0])),
+            [0.6, 0.8, 0.0, 0.0]
+        );
+        assert_eq!(
+            r.to_quat(QuatSign::Near([0.0, 0.0, 1.0, 0.0])),
+            [0.6, 0.8, 0.0, 0.0]
+        );
     }
 
     #[test]

@@ -1,0 +1,327 @@
+//! The record loop that every command reading rotations shares: where records come from (the
+//! command line or a stream), where results go, and what a bad record does (`--on-error`).
+
+use crate::cli::{OnError, RotationArgs, StreamArgs};
+use crate::diag::{Diagnostics, Error, Location};
+use crate::form::Form;
+use crate::io::csv::{Columns, CsvReader};
+use crate::io::json::JsonReader;
+use crate::io::text::TextReader;
+use crate::io::{Fields, Format, Layout, Reader, Writer};
+use crate::value::{parse_value, tokens, Value};
+use std::fs::File;
+use std::io::{self, Read, Write};
+use std::path::Path;
+
+/// Where the records of a run come from.
+enum Source {
+    /// One record of values given on the command line.
+    Arguments(Vec<Value>),
+    /// A stream.
+    Stream(Box<Reader>),
+}
+
+/// The records of a run and the writer of its results.
+pub struct Records {
+    source: Source,
+    writer: Writer,
+    from: Form,
+    scalar_last: bool,
+    width: usize,
+}
+
+fn usage(message: impl Into<String>) -> Error {
+    Error::Usage(message.into())
+}
+
+/// Whether `path` is a file name rather than `-` (standard input or output).
+fn named(path: &Option<std::path::PathBuf>) -> Option<&Path> {
+    path.as_deref().filter(|p| p.as_os_str() != "-")
+}
+
+impl Records {
+    /// Opens the input (`values`, or the stream of `stream`) of rotations in form `from`, and the
+    /// writer of the values of the forms `to`.
+    pub fn open(
+        stream: &StreamArgs,
+        values: &[String],
+        from: Form,
+        to: &[Form],
+        rotation: &RotationArgs,
+    ) -> Result<Records, Error> {
+        let file = named(&stream.file);
+        let out = named(&stream.out);
+        let input = if values.is_empty() {
+            stream
+                .input
+                .or_else(|| file.and_then(Format::of_path))
+                .unwrap_or(Format::Text)
+        } else {
+            if stream.file.is_some() {
+                return Err(usage("give VALUES or --file, not both"));
+            }
+            if stream.input.is_some_and(|f| f != Format::Text) {
+                return Err(usage("VALUES on the command line are text; -i/--input is for --file or standard input"));
+            }
+            Format::Text
+        };
+        let output = stream
+            .output
+            .or_else(|| out.and_then(Format::of_path))
+            .unwrap_or(input);
+        let tsv = [file, out]
+            .iter()
+            .flatten()
+            .any(|p| p.extension().is_some_and(|e| e.eq_ignore_ascii_case("tsv")));
+        let delimiter = stream.delimiter.unwrap_or(if tsv { b'\t' } else { b',' });
+        check_options(stream, from, to, input, output, rotation.scalar_last)?;
+
+        let source = if values.is_empty() {
+            let (reader, what) = open_input(file)?;
+            Source::Stream(Box::new(match input {
+                Format::Text => Reader::Text(TextReader::new(reader, &what)),
+                Format::Json => Reader::Json(JsonReader::new(reader, &what, from)),
+                Format::Csv => {
+                    let names: Vec<String>;
+                    let columns = if stream.no_header {
+                        Columns::Positional(from.value_count())
+                    } else if stream.columns.is_empty() {
+                        names = from
+                            .columns(rotation.scalar_last)
+                            .iter()
+                            .map(|s| s.to_string())
+                            .collect();
+                        Columns::Named(&names)
+                    } else {
+                        Columns::Named(&stream.columns)
+                    };
+                    Reader::Csv(CsvReader::new(reader, &what, delimiter, columns)?)
+                }
+            }))
+        } else {
+            let at = Location::Arguments;
+            let values = values
+                .iter()
+                .flat_map(|arg| tokens(arg))
+                .enumerate()
+                .map(|(i, t)| {
+                    parse_value(t).map_err(|e| Error::input(at, format!("value {}: {e}", i + 1)))
+                })
+                .collect::<Result<Vec<Value>, Error>>()?;
+            Source::Arguments(values)
+        };
+        if let Source::Stream(reader) = &source {
+            if let Reader::Csv(r) = reader.as_ref() {
+                check_kept_columns(stream, r.names(), r.rotation(), to, rotation.scalar_last)?;
+            }
+        }
+        let sink: Box<dyn Write> = match out {
+            Some(path) => Box::new(File::create(path).map_err(|source| Error::Read {
+                what: format!("{} (to write the output)", path.display()),
+                source,
+            })?),
+            None => Box::new(io::stdout().lock()),
+        };
+        let layout = Layout {
+            forms: to.to_vec(),
+            scalar_last: rotation.scalar_last,
+            keep_input: stream.keep_input,
+            delimiter,
+            header: !stream.no_header,
+        };
+        Ok(Records {
+            source,
+            writer: Writer::new(sink, output, layout, rotation.precision.map(usize::from)),
+            from,
+            scalar_last: rotation.scalar_last,
+            width: to.iter().map(Form::value_count).sum(),
+        })
+    }
+}
+
+fn open_input(file: Option<&Path>) -> Result<(Box<dyn Read>, String), Error> {
+    match file {
+        None => Ok((Box::new(io::stdin()), "standard input".to_string())),
+        Some(path) => {
+            let what = path.display().to_string();
+            let f = File::open(path).map_err(|source| Error::Read {
+                what: what.clone(),
+                source,
+            })?;
+            Ok((Box::new(f), what))
+        }
+    }
+}
+
+/// The usage errors that can be told before anything is read.
+fn check_options(
+    stream: &StreamArgs,
+    from: Form,
+    to: &[Form],
+    input: Format,
+    output: Format,
+    scalar_last: bool,
+) -> Result<(), Error> {
+    if input != Format::Csv && (!stream.columns.is_empty() || stream.no_header) {
+        return Err(usage(
+            "--columns and --no-header are for CSV input (-i csv)",
+        ));
+    }
+    if !stream.columns.is_empty() {
+        if stream.no_header {
+            return Err(usage(
+                "--columns names header columns, which --no-header says there are none of",
+            ));
+        }
+        if stream.columns.len() != from.value_count() {
+            return Err(usage(format!(
+                "--columns names {} columns, but {from} has {} values ({})",
+                stream.columns.len(),
+                from.value_count(),
+                from.value_names(scalar_last).join(" ")
+            )));
+        }
+    }
+    if stream.no_header && output == Format::Json {
+        return Err(usage(
+            "JSON output needs names for the other columns; a CSV with --no-header has none",
+        ));
+    }
+    let names: Vec<&str> = match output {
+        Format::Json => to.iter().map(Form::json_key).collect(),
+        _ => to
+            .iter()
+            .flat_map(|f| f.columns(scalar_last).iter().copied())
+            .collect(),
+    };
+    if let Some(dup) = duplicate(&names) {
+        return Err(usage(format!(
+            "two outputs would both be written as '{dup}'; convert to them in separate runs"
+        )));
+    }
+    if stream.keep_input
+        && input == Format::Json
+        && output == Format::Json
+        && names.contains(&from.json_key())
+    {
+        return Err(usage(format!(
+            "--keep-input: the input's \"{}\" would stand twice; convert to another form, or drop --keep-input",
+            from.json_key()
+        )));
+    }
+    Ok(())
+}
+
+/// Under `--keep-input`, the kept rotation columns must not share names with the new ones.
+fn check_kept_columns(
+    stream: &StreamArgs,
+    header: &[String],
+    rotation: &[usize],
+    to: &[Form],
+    scalar_last: bool,
+) -> Result<(), Error> {
+    if !stream.keep_input {
+        return Ok(());
+    }
+    let outputs: Vec<&str> = to
+        .iter()
+        .flat_map(|f| f.columns(scalar_last).iter().copied())
+        .collect();
+    match rotation.iter().filter_map(|&i| header.get(i)).find(|n| outputs.contains(&n.as_str())) {
+        Some(name) => Err(usage(format!(
+            "--keep-input: the column '{name}' would stand twice; convert to another form, or drop --keep-input"
+        ))),
+        None => Ok(()),
+    }
+}
+
+fn duplicate<'a>(names: &[&'a str]) -> Option<&'a str> {
+    names
+        .iter()
+        .enumerate()
+        .find(|(i, n)| names[..*i].contains(n))
+        .map(|(_, n)| *n)
+}
+
+/// Runs `compute` on every record and writes its results, `width` values that it puts in the slice it
+/// is given. A bad record stops the run, or is skipped or passed, as `--on-error` says.
+pub fn run(
+    mut records: Records,
+    stream: &StreamArgs,
+    diag: &mut Diagnostics,
+    mut compute: impl FnMut(&[Value], Location, &mut Diagnostics, &mut [f64]) -> Result<(), Error>,
+) -> Result<(), Error> {
+    let mut results = vec![0.0; records.width];
+    let result = each(
+        &mut records,
+        stream.on_error,
+        diag,
+        &mut results,
+        &mut compute,
+    );
+    // Every result before a failure is written out before the failure is reported.
+    let flushed = records.writer.flush().map_err(Error::Write);
+    result.and(flushed)?;
+    let bad = diag.record_errors();
+    if bad > 0 && diag.strict() {
+        return Err(Error::Input {
+            at: Location::Arguments,
+            kind: "bad input",
+            message: format!("{bad} records were bad (an error under --strict)"),
+        });
+    }
+    Ok(())
+}
+
+fn each(
+    records: &mut Records,
+    on_error: OnError,
+    diag: &mut Diagnostics,
+    results: &mut [f64],
+    compute: &mut impl FnMut(&[Value], Location, &mut Diagnostics, &mut [f64]) -> Result<(), Error>,
+) -> Result<(), Error> {
+    let Records {
+        source,
+        writer,
+        from,
+        scalar_last,
+        ..
+    } = records;
+    let reader = match source {
+        Source::Arguments(values) => {
+            writer.begin(None)?;
+            compute(values, Location::Arguments, diag, results)?;
+            writer.record(Fields::None, Some(results))?;
+            return Ok(());
+        }
+        Source::Stream(reader) => reader.as_mut(),
+    };
+    writer.begin(Some(reader))?;
+    let mut values = Vec::with_capacity(16);
+    loop {
+        if reader.would_wait() {
+            writer.flush()?;
+        }
+        let Some(at) = reader.next_record()? else {
+            return Ok(());
+        };
+        let outcome = writer
+            .accept(reader.fields(), at)
+            .and_then(|()| {
+                reader
+                    .values(*from, *scalar_last, &mut values)
+                    .map_err(|e| e.at(at))
+            })
+            .and_then(|()| compute(&values, at, diag, results));
+        match outcome {
+            Ok(()) => writer.record(reader.fields(), Some(results))?,
+            Err(e) if e.is_record_error() && on_error != OnError::Fail => {
+                diag.record_error(&e);
+                if on_error == OnError::Pass {
+                    writer.record(reader.fields(), None)?;
+                }
+            }
+            Err(e) => return Err(e),
+        }
+    }
+}
