@@ -1,45 +1,10 @@
 //! `rot convert` driven through the real binary: every flag, alias, warning, error and exit code.
 
-use assert_cmd::assert::Assert;
-use assert_cmd::Command;
+mod common;
+
+use common::cli::{close, convert, numbers, ok, piped, rot, run};
 use predicates::prelude::*;
 use predicates::str::contains;
-
-fn rot(args: &[&str]) -> Command {
-    let mut cmd = Command::new(env!("CARGO_BIN_EXE_rot"));
-    cmd.args(args).write_stdin("");
-    cmd
-}
-
-fn run(args: &[&str]) -> Assert {
-    rot(args).assert()
-}
-
-fn piped(args: &[&str], input: &str) -> Assert {
-    let mut cmd = rot(args);
-    cmd.write_stdin(input.as_bytes().to_vec());
-    cmd.assert()
-}
-
-/// The output of a successful run with no warnings.
-fn ok(args: &[&str]) -> String {
-    let out = run(args).success().stderr("").get_output().stdout.clone();
-    String::from_utf8(out).unwrap()
-}
-
-fn convert(from: &str, to: &str, rest: &[&str]) -> String {
-    let mut args = vec!["convert", "--from", from, "--to", to];
-    args.extend_from_slice(rest);
-    ok(&args)
-}
-
-fn numbers(s: &str) -> Vec<f64> {
-    s.split_whitespace().map(|t| t.parse().unwrap()).collect()
-}
-
-fn close(a: &[f64], b: &[f64], tol: f64) -> bool {
-    a.len() == b.len() && a.iter().zip(b).all(|(x, y)| (x - y).abs() <= tol)
-}
 
 // ---------------------------------------------------------------- forms and conventions
 

@@ -177,7 +177,7 @@ impl<R: Read> JsonReader<R> {
     fn parse_object(&mut self) {
         let text = &self.buf[self.object.0..self.object.1];
         if let Err(e) = serde_json::from_slice::<IgnoredAny>(text) {
-            self.problem = Some(format!("not valid JSON: {e}"));
+            self.problem = Some(format!("not valid JSON: {} (column {})", describe(&e), e.column()));
             return;
         }
         if text.first() != Some(&b'{') {
@@ -252,8 +252,9 @@ impl<R: Read> JsonReader<R> {
             RecordError::new(
                 "bad value",
                 format!(
-                    "\"{}\": {e}; expected {}",
+                    "\"{}\": {}; expected {}",
                     form.json_key(),
+                    describe(&e),
                     shape(form, scalar_last)
                 ),
             )
@@ -282,6 +283,15 @@ impl<R: Read> JsonReader<R> {
 struct AxisAngle {
     axis: [f64; 3],
     angle: f64,
+}
+
+/// A serde_json error without its position, which is within one record's text, not the input's.
+fn describe(e: &serde_json::Error) -> String {
+    let text = e.to_string();
+    match text.rfind(" at line ") {
+        Some(i) => text[..i].to_string(),
+        None => text,
+    }
 }
 
 /// What the value of a form's key looks like, for messages.

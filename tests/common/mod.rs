@@ -1,6 +1,7 @@
 //! Shared helpers of the integration tests.
 #![allow(dead_code)] // each test binary uses a different part
 
+pub mod cli;
 pub mod dd;
 pub mod reference;
 
