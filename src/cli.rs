@@ -27,7 +27,9 @@ Examples:
   rot convert --from quat --to euler --degrees 0.7071067811865476 0 0 0.7071067811865476
   rot convert --from quat --scalar-last --to ypr -d 0 0 0.3826834323650898 0.9238795325112867
   rot convert --from matrix --to axis-angle,rotvec 0,-1,0 1,0,0 0,0,1
-  printf '1 0 0 0\\n0 1 0 0\\n' | rot convert --from quat --to matrix";
+  printf '1 0 0 0\\n0 1 0 0\\n' | rot convert --from quat --to matrix
+  printf 'qw,qx,qy,qz\\n1,0,0,0\\n' | rot convert -i csv --from quat --to ypr,rotvec
+  printf '{\"quat\": [1, 0, 0, 0]}\\n' | rot convert -i json --from quat --to axis-angle";
 
 /// `rot`: convert and compose 3D rotations.
 #[derive(Parser, Debug)]
@@ -50,9 +52,11 @@ pub struct Cli {
 pub enum Command {
     /// Convert rotations from one form to others
     ///
-    /// The rotation is given as VALUES, or, with none, read from standard input: one rotation per
-    /// line, values split by white space and/or commas, blank lines and lines starting with # skipped.
-    /// Each rotation gives one output line: the values of every --to form, separated by spaces.
+    /// The rotation is given as VALUES, or, with none, read from standard input or --file: text (one
+    /// rotation per line, values split by white space and/or commas, blank lines and lines starting
+    /// with # skipped), CSV with named columns, or JSON Lines. Each rotation gives one output record:
+    /// the values of every --to form, in the order given; in CSV and JSON every other column passes
+    /// through.
     #[command(after_help = format!("{FORMS_HELP}\n\n{CONVERT_EXAMPLES}"))]
     Convert(ConvertArgs),
 }

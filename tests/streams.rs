@@ -29,13 +29,22 @@ fn every_format_to_every_format() {
     let out_json = "{\"euler\":[0,0,0]}\n{\"euler\":[1.5707963267948966,0,0]}\n";
     for (input, format) in [(&text, "text"), (&csv, "csv"), (&json, "json")] {
         for (expected, out) in [(out_text, "text"), (out_csv, "csv"), (out_json, "json")] {
-            let got = convert(input, &["--from", "quat", "--to", "ypr", "-i", format, "-o", out]);
+            let got = convert(
+                input,
+                &["--from", "quat", "--to", "ypr", "-i", format, "-o", out],
+            );
             assert_eq!(got, expected, "{format} -> {out}");
         }
     }
     // The output format defaults to the input's.
-    assert_eq!(convert(&csv, &["--from", "quat", "--to", "ypr", "-i", "csv"]), out_csv);
-    assert_eq!(convert(&json, &["--from", "quat", "--to", "ypr", "-i", "json"]), out_json);
+    assert_eq!(
+        convert(&csv, &["--from", "quat", "--to", "ypr", "-i", "csv"]),
+        out_csv
+    );
+    assert_eq!(
+        convert(&json, &["--from", "quat", "--to", "ypr", "-i", "json"]),
+        out_json
+    );
 }
 
 #[test]
@@ -51,28 +60,55 @@ fn every_form_as_csv_columns_and_json_keys() {
         "{\"matrix\":[[1,0,0],[0,1,0],[0,0,1]],\"axis_angle\":{\"axis\":[1,0,0],\"angle\":0},\"rotvec\":[0,0,0]}\n"
     );
     assert_eq!(
-        convert("0 0 0 1\n", &["--from", "quat", "--to", "quat", "--scalar-last", "-o", "csv"]),
+        convert(
+            "0 0 0 1\n",
+            &[
+                "--from",
+                "quat",
+                "--to",
+                "quat",
+                "--scalar-last",
+                "-o",
+                "csv"
+            ]
+        ),
         "qx,qy,qz,qw\n0,0,0,1\n"
     );
     // Each form read back from its own CSV and JSON.
     for to in ["matrix", "quat", "axis-angle", "rotvec", "ypr", "ZXZ"] {
         for format in ["csv", "json"] {
-            let written = convert(&format!("{H} 0 0 {H}\n"), &["--from", "quat", "--to", to, "-o", format, "-q"]);
-            let back = convert(&written, &["--from", to, "--to", "quat", "-i", format, "-o", "text"]);
-            let q: Vec<f64> = back.split_whitespace().map(|v| v.parse().unwrap()).collect();
-            assert!((q[0] - q[3]).abs() < 1e-15 && q[1] == 0.0 && q[2] == 0.0, "{to} {format}: {back}");
+            let written = convert(
+                &format!("{H} 0 0 {H}\n"),
+                &["--from", "quat", "--to", to, "-o", format, "-q"],
+            );
+            let back = convert(
+                &written,
+                &["--from", to, "--to", "quat", "-i", format, "-o", "text"],
+            );
+            let q: Vec<f64> = back
+                .split_whitespace()
+                .map(|v| v.parse().unwrap())
+                .collect();
+            assert!(
+                (q[0] - q[3]).abs() < 1e-15 && q[1] == 0.0 && q[2] == 0.0,
+                "{to} {format}: {back}"
+            );
         }
     }
 }
 
 #[test]
 fn values_on_the_command_line_can_be_written_as_csv_and_json() {
-    run(&["convert", "--from", "quat", "--to", "ypr", "-o", "csv", "1", "0", "0", "0"])
-        .success()
-        .stdout("yaw,pitch,roll\n0,0,0\n");
-    run(&["convert", "--from", "quat", "--to", "ypr", "-o", "json", "1,0,0,0"])
-        .success()
-        .stdout("{\"euler\":[0,0,0]}\n");
+    run(&[
+        "convert", "--from", "quat", "--to", "ypr", "-o", "csv", "1", "0", "0", "0",
+    ])
+    .success()
+    .stdout("yaw,pitch,roll\n0,0,0\n");
+    run(&[
+        "convert", "--from", "quat", "--to", "ypr", "-o", "json", "1,0,0,0",
+    ])
+    .success()
+    .stdout("{\"euler\":[0,0,0]}\n");
 }
 
 // ---------------------------------------------------------------- CSV pass-through
@@ -95,12 +131,35 @@ fn csv_other_columns_pass_through_byte_for_byte() {
 fn csv_keep_input_adds_the_new_columns_after_the_rotation() {
     let input = "t,qw,qx,qy,qz,x\n1,1,0,0,0,a\n";
     assert_eq!(
-        convert(input, &["--from", "quat", "--to", "ypr,rotvec", "-i", "csv", "--keep-input"]),
+        convert(
+            input,
+            &[
+                "--from",
+                "quat",
+                "--to",
+                "ypr,rotvec",
+                "-i",
+                "csv",
+                "--keep-input"
+            ]
+        ),
         "t,qw,qx,qy,qz,yaw,pitch,roll,rx,ry,rz,x\n1,1,0,0,0,0,0,0,0,0,0,a\n"
     );
-    piped(&["convert", "--from", "quat", "--to", "quat", "-i", "csv", "--keep-input"], "qw,qx,qy,qz\n")
-        .code(2)
-        .stderr(contains("'qw' would stand twice"));
+    piped(
+        &[
+            "convert",
+            "--from",
+            "quat",
+            "--to",
+            "quat",
+            "-i",
+            "csv",
+            "--keep-input",
+        ],
+        "qw,qx,qy,qz\n",
+    )
+    .code(2)
+    .stderr(contains("'qw' would stand twice"));
 }
 
 #[test]
@@ -116,55 +175,156 @@ fn csv_crlf_line_ends_survive() {
 fn csv_columns_picks_other_names_in_value_order() {
     let input = "time,x,y,z,w\n5,0,0,0.7071067811865475,0.7071067811865476\n";
     assert_eq!(
-        convert(input, &["--from", "quat", "--to", "ypr", "-i", "csv", "-d", "--columns", "w,x,y,z"]),
+        convert(
+            input,
+            &[
+                "--from",
+                "quat",
+                "--to",
+                "ypr",
+                "-i",
+                "csv",
+                "-d",
+                "--columns",
+                "w,x,y,z"
+            ]
+        ),
         "time,yaw,pitch,roll\n5,90,0,0\n"
     );
     // --scalar-last reads the default names qx,qy,qz,qw; the order of columns never matters.
     let input = "qz,qw,qy,qx\n0,1,0,0\n";
-    assert_eq!(convert(input, &["--from", "quat", "--to", "ypr", "-i", "csv", "--scalar-last"]), "yaw,pitch,roll\n0,0,0\n");
-    run(&["convert", "--from", "quat", "--to", "ypr", "-i", "csv", "--columns", "a,b"])
-        .code(2)
-        .stderr(contains("--columns names 2 columns, but quat has 4 values"));
+    assert_eq!(
+        convert(
+            input,
+            &[
+                "--from",
+                "quat",
+                "--to",
+                "ypr",
+                "-i",
+                "csv",
+                "--scalar-last"
+            ]
+        ),
+        "yaw,pitch,roll\n0,0,0\n"
+    );
+    run(&[
+        "convert",
+        "--from",
+        "quat",
+        "--to",
+        "ypr",
+        "-i",
+        "csv",
+        "--columns",
+        "a,b",
+    ])
+    .code(2)
+    .stderr(contains("--columns names 2 columns, but quat has 4 values"));
 }
 
 #[test]
 fn csv_no_header_takes_the_first_fields() {
     assert_eq!(
-        convert("1,0,0,0,extra\n0,0,0,1,more\n", &["--from", "quat", "--to", "ypr", "-i", "csv", "--no-header", "-d"]),
+        convert(
+            "1,0,0,0,extra\n0,0,0,1,more\n",
+            &[
+                "--from",
+                "quat",
+                "--to",
+                "ypr",
+                "-i",
+                "csv",
+                "--no-header",
+                "-d"
+            ]
+        ),
         "0,0,0,extra\n180,0,0,more\n"
     );
-    run(&["convert", "--from", "quat", "--to", "ypr", "-i", "csv", "--no-header", "-o", "json"])
-        .code(2)
-        .stderr(contains("needs names"));
+    run(&[
+        "convert",
+        "--from",
+        "quat",
+        "--to",
+        "ypr",
+        "-i",
+        "csv",
+        "--no-header",
+        "-o",
+        "json",
+    ])
+    .code(2)
+    .stderr(contains("needs names"));
 }
 
 #[test]
 fn csv_delimiters() {
     assert_eq!(
-        convert("qw;qx;qy;qz;n\n1;0;0;0;\"a;b\"\n", &["--from", "quat", "--to", "rotvec", "-i", "csv", "--delimiter", ";"]),
+        convert(
+            "qw;qx;qy;qz;n\n1;0;0;0;\"a;b\"\n",
+            &[
+                "--from",
+                "quat",
+                "--to",
+                "rotvec",
+                "-i",
+                "csv",
+                "--delimiter",
+                ";"
+            ]
+        ),
         "rx;ry;rz;n\n0;0;0;\"a;b\"\n"
     );
     assert_eq!(
-        convert("qw\tqx\tqy\tqz\n1\t0\t0\t0\n", &["--from", "quat", "--to", "rotvec", "-i", "csv", "--delimiter", "tab"]),
+        convert(
+            "qw\tqx\tqy\tqz\n1\t0\t0\t0\n",
+            &[
+                "--from",
+                "quat",
+                "--to",
+                "rotvec",
+                "-i",
+                "csv",
+                "--delimiter",
+                "tab"
+            ]
+        ),
         "rx\try\trz\n0\t0\t0\n"
     );
     let dir = tempdir();
     let tsv = dir.join("in.tsv");
     fs::write(&tsv, "qw\tqx\tqy\tqz\n1\t0\t0\t0\n").unwrap();
-    run(&["convert", "--from", "quat", "--to", "rotvec", "--file", tsv.to_str().unwrap()])
-        .success()
-        .stdout("rx\try\trz\n0\t0\t0\n");
+    run(&[
+        "convert",
+        "--from",
+        "quat",
+        "--to",
+        "rotvec",
+        "--file",
+        tsv.to_str().unwrap(),
+    ])
+    .success()
+    .stdout("rx\try\trz\n0\t0\t0\n");
 }
 
 #[test]
 fn csv_to_json_and_back() {
     let csv = "t,qw,qx,qy,qz,name\n1,1,0,0,0,\"a,b\"\n2,0,1,0,0,\"say \"\"hi\"\"\"\n";
-    let json = convert(csv, &["--from", "quat", "--to", "quat", "-i", "csv", "-o", "json"]);
+    let json = convert(
+        csv,
+        &["--from", "quat", "--to", "quat", "-i", "csv", "-o", "json"],
+    );
     assert_eq!(
         json,
         "{\"t\":1,\"quat\":[1,0,0,0],\"name\":\"a,b\"}\n{\"t\":2,\"quat\":[0,1,0,0],\"name\":\"say \\\"hi\\\"\"}\n"
     );
-    assert_eq!(convert(&json, &["--from", "quat", "--to", "quat", "-i", "json", "-o", "csv"]), csv);
+    assert_eq!(
+        convert(
+            &json,
+            &["--from", "quat", "--to", "quat", "-i", "json", "-o", "csv"]
+        ),
+        csv
+    );
 }
 
 // ---------------------------------------------------------------- JSON
@@ -186,30 +346,46 @@ fn json_other_keys_pass_through_unchanged_and_in_order() {
 fn json_forms_in_their_shapes() {
     let input = "{\"matrix\":[[0,-1,0],[1,0,0],[0,0,1]]}\n{\"matrix\":[0,-1,0,1,0,0,0,0,1]}\n";
     assert_eq!(
-        convert(input, &["--from", "matrix", "--to", "ypr", "-i", "json", "-d"]),
+        convert(
+            input,
+            &["--from", "matrix", "--to", "ypr", "-i", "json", "-d"]
+        ),
         "{\"euler\":[90,0,0]}\n{\"euler\":[90,0,0]}\n"
     );
     let input = "{\"axis_angle\":{\"axis\":[0,0,2],\"angle\":90}}\n";
     assert_eq!(
-        convert(input, &["--from", "axis-angle", "--to", "rotvec", "-i", "json", "-d"]),
+        convert(
+            input,
+            &["--from", "axis-angle", "--to", "rotvec", "-i", "json", "-d"]
+        ),
         "{\"rotvec\":[0,0,90]}\n"
     );
 }
 
 #[test]
 fn json_top_level_array() {
-    let input = "[\n  {\"quat\": [1, 0, 0, 0], \"n\": 1},\n  {\"n\": 2,\n   \"quat\": [0, 0, 0, 1]}\n]\n";
+    let input =
+        "[\n  {\"quat\": [1, 0, 0, 0], \"n\": 1},\n  {\"n\": 2,\n   \"quat\": [0, 0, 0, 1]}\n]\n";
     assert_eq!(
-        convert(input, &["--from", "quat", "--to", "ypr", "-i", "json", "-d"]),
+        convert(
+            input,
+            &["--from", "quat", "--to", "ypr", "-i", "json", "-d"]
+        ),
         "{\"euler\":[0,0,0],\"n\":1}\n{\"n\":2,\"euler\":[180,0,0]}\n"
     );
-    piped(&["convert", "--from", "quat", "--to", "ypr", "-i", "json"], "[\n{\"quat\": [1, 0, 0]}\n]\n")
-        .code(1)
-        .stderr(contains("line 2: \"quat\": invalid length 3"));
-    piped(&["convert", "--from", "quat", "--to", "ypr", "-i", "json"], "[{\"quat\": [1, 0, 0, 0]}\n")
-        .code(1)
-        .stdout("{\"euler\":[0,0,0]}\n")
-        .stderr(contains("not closed with ]"));
+    piped(
+        &["convert", "--from", "quat", "--to", "ypr", "-i", "json"],
+        "[\n{\"quat\": [1, 0, 0]}\n]\n",
+    )
+    .code(1)
+    .stderr(contains("line 2: \"quat\": invalid length 3"));
+    piped(
+        &["convert", "--from", "quat", "--to", "ypr", "-i", "json"],
+        "[{\"quat\": [1, 0, 0, 0]}\n",
+    )
+    .code(1)
+    .stdout("{\"euler\":[0,0,0]}\n")
+    .stderr(contains("not closed with ]"));
 }
 
 #[test]
@@ -218,9 +394,19 @@ fn json_from_files_by_extension() {
     let path = dir.join("poses.jsonl");
     fs::write(&path, "{\"quat\":[1,0,0,0]}\n").unwrap();
     let out = dir.join("out.csv");
-    run(&["convert", "--from", "quat", "--to", "rotvec", "--file", path.to_str().unwrap(), "--out", out.to_str().unwrap()])
-        .success()
-        .stdout("");
+    run(&[
+        "convert",
+        "--from",
+        "quat",
+        "--to",
+        "rotvec",
+        "--file",
+        path.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ])
+    .success()
+    .stdout("");
     assert_eq!(fs::read_to_string(&out).unwrap(), "rx,ry,rz\n0,0,0\n");
 }
 
@@ -236,9 +422,9 @@ fn malformed_csv_names_line_and_column() {
     piped(&args, "qw,qx,qy,qz\n1,0,0\n")
         .code(1)
         .stderr(contains("line 2: the record has 3 fields, the header 4"));
-    piped(&args, "qw,qx,qz\n1,0,0\n")
-        .code(1)
-        .stderr(contains("line 1: the header has no column 'qy' (its columns: qw, qx, qz)"));
+    piped(&args, "qw,qx,qz\n1,0,0\n").code(1).stderr(contains(
+        "line 1: the header has no column 'qy' (its columns: qw, qx, qz)",
+    ));
     piped(&args, "qw,qx,qy,qz\n1,0,0,\"0\n")
         .code(1)
         .stderr(contains("line 2: a quoted field is not closed"));
@@ -254,66 +440,157 @@ fn malformed_json_names_the_line() {
         .code(1)
         .stdout("{\"euler\":[0,0,0]}\n")
         .stderr(contains("line 2: not valid JSON"));
-    piped(&args, "\n{\"q\":[1,0,0,0]}\n").code(1).stderr(contains("line 2: the object has no \"quat\" key"));
+    piped(&args, "\n{\"q\":[1,0,0,0]}\n")
+        .code(1)
+        .stderr(contains("line 2: the object has no \"quat\" key"));
     piped(&args, "{\"quat\":[1,\"a\",0,0]}\n")
         .code(1)
-        .stderr(contains("line 1: \"quat\": invalid type: string \"a\", expected f64; expected [w, x, y, z]"));
-    piped(&args, "[1,0,0,0]\n").code(1).stderr(contains("line 1: not valid JSON").or(contains("expected a JSON object")));
-    piped(&args, "{\"quat\":[1,0,0,0],\"quat\":[0,1,0,0]}\n").code(1).stderr(contains("appears twice"));
+        .stderr(contains(
+            "line 1: \"quat\": invalid type: string \"a\", expected f64; expected [w, x, y, z]",
+        ));
+    piped(&args, "[1,0,0,0]\n")
+        .code(1)
+        .stderr(contains("line 1: not valid JSON").or(contains("expected a JSON object")));
+    piped(&args, "{\"quat\":[1,0,0,0],\"quat\":[0,1,0,0]}\n")
+        .code(1)
+        .stderr(contains("appears twice"));
     // Deep nesting is read without recursion: it passes through, or is an error of its record.
     let nest = |n| format!("{}{}", "[".repeat(n), "]".repeat(n));
     let deep = format!("{{\"quat\":[1,0,0,0],\"x\":{}}}\n", nest(100_000));
     let a = piped(&args, &deep).success();
-    assert_eq!(stdout(&a), format!("{{\"euler\":[0,0,0],\"x\":{}}}\n", nest(100_000)));
-    let a = piped(&["convert", "--from", "quat", "--to", "ypr", "-i", "json", "-o", "csv"], &deep).success();
-    assert!(stdout(&a).starts_with("yaw,pitch,roll,x\n0,0,0,[[[["), "{}", &stdout(&a)[..40]);
+    assert_eq!(
+        stdout(&a),
+        format!("{{\"euler\":[0,0,0],\"x\":{}}}\n", nest(100_000))
+    );
+    let a = piped(
+        &[
+            "convert", "--from", "quat", "--to", "ypr", "-i", "json", "-o", "csv",
+        ],
+        &deep,
+    )
+    .success();
+    assert!(
+        stdout(&a).starts_with("yaw,pitch,roll,x\n0,0,0,[[[["),
+        "{}",
+        &stdout(&a)[..40]
+    );
     piped(&args, &format!("{{\"quat\":{}}}\n", nest(100_000)))
         .code(1)
-        .stderr(contains("line 1: \"quat\": invalid type: sequence, expected f64"));
+        .stderr(contains(
+            "line 1: \"quat\": invalid type: sequence, expected f64",
+        ));
 }
 
 #[test]
 fn empty_input_gives_empty_output() {
     for format in ["text", "json"] {
-        piped(&["convert", "--from", "quat", "--to", "ypr", "-i", format], "").success().stdout("");
-    }
-    piped(&["convert", "--from", "quat", "--to", "ypr", "-i", "csv"], "")
-        .code(1)
-        .stderr(contains("the CSV input is empty: it has no header"));
-    piped(&["convert", "--from", "quat", "--to", "ypr", "-i", "csv"], "qw,qx,qy,qz\n")
+        piped(
+            &["convert", "--from", "quat", "--to", "ypr", "-i", format],
+            "",
+        )
         .success()
-        .stdout("yaw,pitch,roll\n");
-    piped(&["convert", "--from", "quat", "--to", "ypr", "-i", "csv", "--no-header"], "").success().stdout("");
+        .stdout("");
+    }
+    piped(
+        &["convert", "--from", "quat", "--to", "ypr", "-i", "csv"],
+        "",
+    )
+    .code(1)
+    .stderr(contains("the CSV input is empty: it has no header"));
+    piped(
+        &["convert", "--from", "quat", "--to", "ypr", "-i", "csv"],
+        "qw,qx,qy,qz\n",
+    )
+    .success()
+    .stdout("yaw,pitch,roll\n");
+    piped(
+        &[
+            "convert",
+            "--from",
+            "quat",
+            "--to",
+            "ypr",
+            "-i",
+            "csv",
+            "--no-header",
+        ],
+        "",
+    )
+    .success()
+    .stdout("");
 }
 
 // ---------------------------------------------------------------- --on-error
 
 /// Seven records: good, bad number, good with a warning, short, zero quaternion, good, bad number.
-const MIXED: &str = "id,qw,qx,qy,qz\na,1,0,0,0\nb,1,x,0,0\nc,2,0,0,0\nd,1,0\ne,0,0,0,0\nf,0,1,0,0\ng,?,0,0,0\n";
+const MIXED: &str =
+    "id,qw,qx,qy,qz\na,1,0,0,0\nb,1,x,0,0\nc,2,0,0,0\nd,1,0\ne,0,0,0,0\nf,0,1,0,0\ng,?,0,0,0\n";
 
 #[test]
 fn on_error_fail_stops_after_writing_every_earlier_record() {
-    piped(&["convert", "--from", "quat", "--to", "quat", "-i", "csv"], MIXED)
-        .code(1)
-        .stdout("id,qw,qx,qy,qz\na,1,0,0,0\n")
-        .stderr("rot: error: line 3: column qx: 'x' is not a number\n");
+    piped(
+        &["convert", "--from", "quat", "--to", "quat", "-i", "csv"],
+        MIXED,
+    )
+    .code(1)
+    .stdout("id,qw,qx,qy,qz\na,1,0,0,0\n")
+    .stderr("rot: error: line 3: column qx: 'x' is not a number\n");
 }
 
 #[test]
 fn on_error_skip_drops_the_bad_records() {
-    let a = piped(&["convert", "--from", "quat", "--to", "quat", "-i", "csv", "--on-error", "skip"], MIXED).success();
-    assert_eq!(stdout(&a), "id,qw,qx,qy,qz\na,1,0,0,0\nc,1,0,0,0\nf,0,1,0,0\n");
+    let a = piped(
+        &[
+            "convert",
+            "--from",
+            "quat",
+            "--to",
+            "quat",
+            "-i",
+            "csv",
+            "--on-error",
+            "skip",
+        ],
+        MIXED,
+    )
+    .success();
+    assert_eq!(
+        stdout(&a),
+        "id,qw,qx,qy,qz\na,1,0,0,0\nc,1,0,0,0\nf,0,1,0,0\n"
+    );
     let err = stderr(&a);
-    for line in ["line 3: column qx", "line 5: the record has 3 fields", "line 6: the quaternion is zero", "line 8: column qw: '?'"] {
+    for line in [
+        "line 3: column qx",
+        "line 5: the record has 3 fields",
+        "line 6: the quaternion is zero",
+        "line 8: column qw: '?'",
+    ] {
         assert!(err.contains(line), "{line}: {err}");
     }
-    assert!(err.contains("warning: line 4: quaternion norm is 2"), "{err}");
+    assert!(
+        err.contains("warning: line 4: quaternion norm is 2"),
+        "{err}"
+    );
     assert_eq!(err.lines().count(), 5, "{err}");
 }
 
 #[test]
 fn on_error_pass_keeps_every_record() {
-    let a = piped(&["convert", "--from", "quat", "--to", "quat", "-i", "csv", "--on-error", "pass"], MIXED).success();
+    let a = piped(
+        &[
+            "convert",
+            "--from",
+            "quat",
+            "--to",
+            "quat",
+            "-i",
+            "csv",
+            "--on-error",
+            "pass",
+        ],
+        MIXED,
+    )
+    .success();
     assert_eq!(
         stdout(&a),
         "id,qw,qx,qy,qz\na,1,0,0,0\nb,,,,\nc,1,0,0,0\nd,,,,\ne,,,,\nf,0,1,0,0\ng,,,,\n"
@@ -326,32 +603,96 @@ fn on_error_pass_keeps_every_record() {
             format!("{{\"id\":\"{id}\",\"quat\":[{q}]}}\n")
         })
         .collect::<String>();
-    let a = piped(&["convert", "--from", "quat", "--to", "ypr", "-i", "json", "--on-error", "pass"], &json).success();
+    let a = piped(
+        &[
+            "convert",
+            "--from",
+            "quat",
+            "--to",
+            "ypr",
+            "-i",
+            "json",
+            "--on-error",
+            "pass",
+        ],
+        &json,
+    )
+    .success();
     let out = stdout(&a);
     assert_eq!(out.lines().count(), 7, "{out}");
-    assert_eq!(out.lines().filter(|l| l.contains("\"euler\":null")).count(), 4, "{out}");
-    let a = piped(&["convert", "--from", "quat", "--to", "ypr", "--on-error", "pass"], "1 0 0 0\nx\n0 1 0 0\n").success();
+    assert_eq!(
+        out.lines().filter(|l| l.contains("\"euler\":null")).count(),
+        4,
+        "{out}"
+    );
+    let a = piped(
+        &[
+            "convert",
+            "--from",
+            "quat",
+            "--to",
+            "ypr",
+            "--on-error",
+            "pass",
+        ],
+        "1 0 0 0\nx\n0 1 0 0\n",
+    )
+    .success();
     assert_eq!(stdout(&a), "0 0 0\n\n0 0 3.141592653589793\n");
 }
 
 #[test]
 fn on_error_summarises_after_twenty_of_a_kind() {
     let input = format!("qw,qx,qy,qz\n{}1,0,0,0\n", "1,x,0,0\n".repeat(1254));
-    let a = piped(&["convert", "--from", "quat", "--to", "quat", "-i", "csv", "--on-error", "skip"], &input).success();
+    let a = piped(
+        &[
+            "convert",
+            "--from",
+            "quat",
+            "--to",
+            "quat",
+            "-i",
+            "csv",
+            "--on-error",
+            "skip",
+        ],
+        &input,
+    )
+    .success();
     assert_eq!(stdout(&a), "qw,qx,qy,qz\n1,0,0,0\n");
     let err = stderr(&a);
     assert_eq!(err.lines().count(), 21, "{err}");
-    assert!(err.ends_with("rot: error: ... and 1234 more bad value errors (1254 in all)\n"), "{err}");
+    assert!(
+        err.ends_with("rot: error: ... and 1234 more bad value errors (1254 in all)\n"),
+        "{err}"
+    );
 }
 
 #[test]
 fn strict_makes_skipped_records_fail_the_run() {
-    let a = piped(&["convert", "--from", "quat", "--to", "quat", "-i", "csv", "--on-error", "pass", "--strict"], MIXED)
-        .code(1);
+    let a = piped(
+        &[
+            "convert",
+            "--from",
+            "quat",
+            "--to",
+            "quat",
+            "-i",
+            "csv",
+            "--on-error",
+            "pass",
+            "--strict",
+        ],
+        MIXED,
+    )
+    .code(1);
     assert_eq!(stdout(&a).lines().count(), 8);
     let err = stderr(&a);
     assert!(err.contains("line 4: quaternion norm is 2 (off 1 by 1, tolerance 1e-5); normalized (an error under --strict)"), "{err}");
-    assert!(err.ends_with("rot: error: 5 records were bad (an error under --strict)\n"), "{err}");
+    assert!(
+        err.ends_with("rot: error: 5 records were bad (an error under --strict)\n"),
+        "{err}"
+    );
 }
 
 // ---------------------------------------------------------------- --quat-sign
@@ -359,22 +700,41 @@ fn strict_makes_skipped_records_fail_the_run() {
 #[test]
 fn quat_sign_policies() {
     let input = "0.6 0.8 0 0\n-0.6 -0.79 -0.1 0\n0 -1 0 0\n-0.1 0.9 0 0.1\n";
-    let args = |policy| ["convert", "--from", "quat", "--to", "quat", "--quat-sign", policy, "-q"];
+    let args = |policy| {
+        [
+            "convert",
+            "--from",
+            "quat",
+            "--to",
+            "quat",
+            "--quat-sign",
+            policy,
+            "-q",
+        ]
+    };
     let a = piped(&args("positive"), input).success();
     assert_eq!(
-        stdout(&a).lines().map(|l| l.split(' ').next().unwrap().starts_with('-')).collect::<Vec<_>>(),
+        stdout(&a)
+            .lines()
+            .map(|l| l.split(' ').next().unwrap().starts_with('-'))
+            .collect::<Vec<_>>(),
         [false, false, false, false]
     );
     assert!(stdout(&a).contains("\n0 1 0 0\n"));
     let a = piped(&args("keep"), input).success();
-    let first: Vec<String> = stdout(&a).lines().map(|l| l.split(' ').nth(1).unwrap().to_string()).collect();
+    let first: Vec<String> = stdout(&a)
+        .lines()
+        .map(|l| l.split(' ').nth(1).unwrap().to_string())
+        .collect();
     assert_eq!(first[0], "0.8");
     assert!(first[1].starts_with("-0.79"));
     assert_eq!(first[2], "-1");
     // Continuous: each takes the sign nearer the previous one: no jumps between neighbours.
     let a = piped(&args("continuous"), input).success();
-    let q: Vec<Vec<f64>> =
-        stdout(&a).lines().map(|l| l.split(' ').map(|v| v.parse().unwrap()).collect()).collect();
+    let q: Vec<Vec<f64>> = stdout(&a)
+        .lines()
+        .map(|l| l.split(' ').map(|v| v.parse().unwrap()).collect())
+        .collect();
     assert!(q[0][0] > 0.0, "the first is positive: {q:?}");
     for pair in q.windows(2) {
         let dot: f64 = pair[0].iter().zip(&pair[1]).map(|(a, b)| a * b).sum();
@@ -391,32 +751,120 @@ fn files_in_and_out() {
     let input = dir.join("in.csv");
     fs::write(&input, "qw,qx,qy,qz\n1,0,0,0\n").unwrap();
     let out = dir.join("out.csv");
-    run(&["convert", "--from", "quat", "--to", "ypr", "--file", input.to_str().unwrap(), "--out", out.to_str().unwrap()])
-        .success()
-        .stdout("");
+    run(&[
+        "convert",
+        "--from",
+        "quat",
+        "--to",
+        "ypr",
+        "--file",
+        input.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ])
+    .success()
+    .stdout("");
     assert_eq!(fs::read_to_string(&out).unwrap(), "yaw,pitch,roll\n0,0,0\n");
     // - is standard input and output.
-    piped(&["convert", "--from", "quat", "--to", "ypr", "--file", "-", "--out", "-"], "1 0 0 0\n").success().stdout("0 0 0\n");
-    run(&["convert", "--from", "quat", "--to", "ypr", "--file", dir.join("missing.csv").to_str().unwrap()])
-        .code(1)
-        .stderr(contains("missing.csv: No such file or directory"));
-    run(&["convert", "--from", "quat", "--to", "ypr", "--file", dir.to_str().unwrap()])
-        .code(1)
-        .stderr(contains("rot: error: reading").and(contains("directory")));
-    run(&["convert", "--from", "quat", "--to", "ypr", "--file", input.to_str().unwrap(), "1", "0", "0", "0"])
-        .code(2)
-        .stderr(contains("give VALUES or --file, not both"));
+    piped(
+        &[
+            "convert", "--from", "quat", "--to", "ypr", "--file", "-", "--out", "-",
+        ],
+        "1 0 0 0\n",
+    )
+    .success()
+    .stdout("0 0 0\n");
+    run(&[
+        "convert",
+        "--from",
+        "quat",
+        "--to",
+        "ypr",
+        "--file",
+        dir.join("missing.csv").to_str().unwrap(),
+    ])
+    .code(1)
+    .stderr(contains("missing.csv: No such file or directory"));
+    run(&[
+        "convert",
+        "--from",
+        "quat",
+        "--to",
+        "ypr",
+        "--file",
+        dir.to_str().unwrap(),
+    ])
+    .code(1)
+    .stderr(contains("rot: error: reading").and(contains("directory")));
+    run(&[
+        "convert",
+        "--from",
+        "quat",
+        "--to",
+        "ypr",
+        "--file",
+        input.to_str().unwrap(),
+        "1",
+        "0",
+        "0",
+        "0",
+    ])
+    .code(2)
+    .stderr(contains("give VALUES or --file, not both"));
 }
 
 #[test]
 fn usage_errors_of_streams() {
-    run(&["convert", "--from", "quat", "--to", "ypr,euler", "-o", "csv"]).code(2).stderr(contains("'yaw'"));
-    run(&["convert", "--from", "quat", "--to", "ypr,ZXZ", "-o", "json"]).code(2).stderr(contains("'euler'"));
-    run(&["convert", "--from", "quat", "--to", "ypr", "--columns", "a,b,c,d"]).code(2).stderr(contains("for CSV input"));
+    run(&[
+        "convert",
+        "--from",
+        "quat",
+        "--to",
+        "ypr,euler",
+        "-o",
+        "csv",
+    ])
+    .code(2)
+    .stderr(contains("'yaw'"));
+    run(&["convert", "--from", "quat", "--to", "ypr,ZXZ", "-o", "json"])
+        .code(2)
+        .stderr(contains("'euler'"));
+    run(&[
+        "convert",
+        "--from",
+        "quat",
+        "--to",
+        "ypr",
+        "--columns",
+        "a,b,c,d",
+    ])
+    .code(2)
+    .stderr(contains("for CSV input"));
     run(&["convert", "--from", "quat", "--to", "ypr", "-i", "xml"]).code(2);
-    run(&["convert", "--from", "quat", "--to", "ypr", "--on-error", "ignore"]).code(2);
-    run(&["convert", "--from", "quat", "--to", "ypr", "--delimiter", "ab"]).code(2);
-    run(&["convert", "--from", "quat", "--to", "ypr", "-i", "csv", "1", "0", "0", "0"]).code(2);
+    run(&[
+        "convert",
+        "--from",
+        "quat",
+        "--to",
+        "ypr",
+        "--on-error",
+        "ignore",
+    ])
+    .code(2);
+    run(&[
+        "convert",
+        "--from",
+        "quat",
+        "--to",
+        "ypr",
+        "--delimiter",
+        "ab",
+    ])
+    .code(2);
+    run(&[
+        "convert", "--from", "quat", "--to", "ypr", "-i", "csv", "1", "0", "0", "0",
+    ])
+    .code(2);
 }
 
 #[test]
@@ -448,7 +896,11 @@ fn results_stream_as_input_arrives() {
 fn tempdir() -> std::path::PathBuf {
     use std::sync::atomic::{AtomicUsize, Ordering};
     static N: AtomicUsize = AtomicUsize::new(0);
-    let dir = std::env::temp_dir().join(format!("rot-test-{}-{}", std::process::id(), N.fetch_add(1, Ordering::SeqCst)));
+    let dir = std::env::temp_dir().join(format!(
+        "rot-test-{}-{}",
+        std::process::id(),
+        N.fetch_add(1, Ordering::SeqCst)
+    ));
     fs::create_dir_all(&dir).unwrap();
     dir
 }

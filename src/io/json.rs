@@ -177,7 +177,11 @@ impl<R: Read> JsonReader<R> {
     fn parse_object(&mut self) {
         let text = &self.buf[self.object.0..self.object.1];
         if let Err(e) = serde_json::from_slice::<IgnoredAny>(text) {
-            self.problem = Some(format!("not valid JSON: {} (column {})", describe(&e), e.column()));
+            self.problem = Some(format!(
+                "not valid JSON: {} (column {})",
+                describe(&e),
+                e.column()
+            ));
             return;
         }
         if text.first() != Some(&b'{') {

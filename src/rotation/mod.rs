@@ -254,12 +254,24 @@ pub(crate) fn norm_dd(v: &[f64]) -> (f64, f64) {
 
 /// `q` divided by its norm. Every extraction is independent of the scale of the quaternion, so the
 /// norm need not be correctly rounded: the plain one, guarded against overflow and underflow.
+#[inline]
 pub(crate) fn normalized<const N: usize>(q: [f64; N]) -> [f64; N] {
-    let k = 1.0 / plain_norm(&q);
-    q.map(|c| c * k)
+    divided(q, plain_norm(&q))
+}
+
+/// `q / n`, by one division and N multiplications where 1/n is finite (n is not subnormal).
+#[inline]
+pub(crate) fn divided<const N: usize>(q: [f64; N], n: f64) -> [f64; N] {
+    let k = 1.0 / n;
+    if k.is_finite() {
+        q.map(|c| c * k)
+    } else {
+        q.map(|c| c / n)
+    }
 }
 
 /// The norm as sqrt of the sum of squares, where that cannot overflow or underflow; [`norm`] elsewhere.
+#[inline]
 pub(crate) fn plain_norm(v: &[f64]) -> f64 {
     let sum: f64 = v.iter().map(|x| x * x).sum();
     if (1e-280..1e280).contains(&sum) {

@@ -1,6 +1,6 @@
 //! Quaternions `[w, x, y, z]` (scalar first, the seed's `[s, v]`, §3.3.2; Hamilton product).
 
-use super::{plain_norm, Rotation, RotationError, Warning};
+use super::{divided, plain_norm, Rotation, RotationError, Warning};
 
 /// Which of q and −q (one rotation) an output quaternion takes.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
@@ -33,8 +33,7 @@ impl Rotation {
         }
         let warning = ((n - 1.0).abs() > tolerance)
             .then_some(Warning::NonUnitQuaternion { norm: n, tolerance });
-        let k = 1.0 / n;
-        Ok((Rotation::from_unit(q.map(|c| c * k)), warning))
+        Ok((Rotation::from_unit(divided(q, n)), warning))
     }
 
     /// The unit quaternion `[w, x, y, z]`, with its sign chosen by `sign`.
@@ -112,6 +111,8 @@ mod tests {
                 tolerance: 1e-5
             })
         );
+        let (r, _) = Rotation::from_quat([0.0, 0.0, 5e-324, 0.0], 1e-5).unwrap();
+        assert_eq!(r.to_quat(QuatSign::Keep), [0.0, 0.0, 1.0, 0.0]);
         let (r, w) = Rotation::from_quat([-1.0, 0.0, 0.0, 1e-300], 1e-5).unwrap();
         assert_eq!(w, None);
         assert_eq!(r.to_quat(QuatSign::Keep), [-1.0, 0.0, 0.0, 1e-300]);
