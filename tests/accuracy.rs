@@ -106,7 +106,7 @@ fn turn(axis: [f64; 3], angle: f64) -> [f64; 4] {
 /// The worst error per (input kind, output kind) of a set, and the case that gave it.
 #[derive(Default)]
 struct Worst {
-    table: BTreeMap<(&'static str, &'static str), (f64, String)>,
+    table: BTreeMap<(String, &'static str, &'static str), (f64, String)>,
     failures: Vec<String>,
 }
 
@@ -120,7 +120,7 @@ impl Worst {
         what: &str,
         out: &[f64],
     ) {
-        let key = (kind(input.form), kind(output));
+        let key = (what.to_string(), kind(input.form), kind(output));
         let entry = self.table.entry(key).or_insert((0.0, String::new()));
         if eps > entry.0 || eps.is_nan() {
             *entry = (
@@ -140,10 +140,14 @@ impl Worst {
     }
 
     fn report(self, set: &str) {
-        println!("\n{set}: worst error in eps (input → output)");
-        for ((i, o), (e, case)) in &self.table {
-            println!("  {i:>10} → {o:<10} {e:6.2}   {case}");
+        // One print, so that tests running side by side do not interleave their tables.
+        let mut text = format!("\n{set}: worst error in eps (input → output)\n");
+        for ((what, i, o), (e, case)) in &self.table {
+            text.push_str(&format!(
+                "  {what:<11} {i:>10} → {o:<10} {e:6.2}   {case}\n"
+            ));
         }
+        print!("{text}");
         assert!(
             self.failures.is_empty(),
             "{set}: {} cases over the limit:\n{}",
@@ -590,4 +594,74 @@ fn rotation_of(input: &Input) -> Rotation {
         ..options(input.degrees)
     };
     input.form.read(&values, &opts).unwrap().0
+}
+
+// ---------------------------------------------------------------- operations
+
+fn quat_of(r: &Rotation) -> Vec<f64> {
+    r.to_quat(QuatSign::Keep).to_vec()
+}
+
+fn exact_of(r: &Rotation) -> Mat {
+    exact(Form::Quat, &quat_of(r), false, false)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(4096))]
+
+    /// A·B within 4 eps of the exact product of the rotations A and B are.
+    #[test]
+    fn composition_is_exact(a in prop::array::uniform4(-1.0f64..1.0), b in prop::array::uniform4(-1.0f64..1.0)) {
+        prop_assume!(a.iter().map(|x| x * x).sum::<f64>() > 1e-6 && b.iter().map(|x| x * x).sum::<f64>() > 1e-6);
+        let (ra, rb) = (rotation(a), rotation(b));
+        let reference = common::reference::mul(&exact_of(&ra), &exact_of(&rb));
+        let eps = angle_between(&reference, &exact_of(&ra.compose(&rb))) / EPS;
+        prop_assert!(eps <= 4.0, "{eps} eps");
+        // A·A⁻¹ is the identity, and the angle of A to itself exactly 0.
+        let id = ra.compose(&ra.inverse());
+        prop_assert!(angle(&exact_of(&id)) / EPS <= 2.0);
+        prop_assert_eq!(ra.angle_to(&ra).0, 0.0);
+    }
+
+    #[test]
+    fn composition_is_associative(q in prop::array::uniform3(prop::array::uniform4(-1.0f64..1.0))) {
+        prop_assume!(q.iter().all(|q| q.iter().map(|x| x * x).sum::<f64>() > 1e-6));
+        let [a, b, c] = q.map(rotation);
+        let left = a.compose(&b).compose(&c);
+        let right = a.compose(&b.compose(&c));
+        let eps = angle_between(&exact_of(&left), &exact_of(&right)) / EPS;
+        prop_assert!(eps <= 8.0, "{eps} eps");
+    }
+
+    /// rz(a)·rz(b) = rz(a + b), to the accuracy of the turns themselves.
+    #[test]
+    fn turns_about_one_axis_add(a in -3.0f64..3.0, b in -3.0f64..3.0) {
+        let rz = |t: f64| Rotation::from_axis_angle([0.0, 0.0, 1.0], Angle::radians(t)).unwrap();
+        let composed = rz(a).compose(&rz(b));
+        let reference = exact(Form::AxisAngle, &[0.0, 0.0, 1.0, a], false, false);
+        let reference = common::reference::mul(&reference, &exact(Form::AxisAngle, &[0.0, 0.0, 1.0, b], false, false));
+        let eps = angle_between(&reference, &exact_of(&composed)) / EPS;
+        prop_assert!(eps <= 4.0, "{eps} eps");
+    }
+
+    /// R v within a few eps of ‖v‖, and apply(A·B, v) = apply(A, apply(B, v)).
+    #[test]
+    fn turning_vectors(q in prop::array::uniform4(-1.0f64..1.0), p in prop::array::uniform4(-1.0f64..1.0),
+                       v in prop::array::uniform3(-1e3f64..1e3)) {
+        prop_assume!(q.iter().map(|x| x * x).sum::<f64>() > 1e-6 && p.iter().map(|x| x * x).sum::<f64>() > 1e-6);
+        let (a, b) = (rotation(q), rotation(p));
+        let norm = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        prop_assume!(norm > 0.0);
+        let exact_v = common::reference::apply(&exact_of(&a), v);
+        let out = a.apply(v);
+        for i in 0..3 {
+            let e = ((common::dd::dd(out[i]) - exact_v[i]).to_f64()).abs() / norm / EPS;
+            prop_assert!(e <= 3.0, "{e} eps of |v|");
+        }
+        let one = a.compose(&b).apply(v);
+        let two = a.apply(b.apply(v));
+        for i in 0..3 {
+            prop_assert!((one[i] - two[i]).abs() / norm / EPS <= 8.0);
+        }
+    }
 }

@@ -13,11 +13,13 @@ mod angle;
 mod axis_angle;
 mod euler;
 mod matrix;
+mod ops;
 mod quat;
 mod rotvec;
 
 pub use angle::{from_radians, Angle, AngleUnit};
 pub use euler::{Axis, EulerAngles, EulerSequence, ParseSequenceError};
+pub use ops::hat;
 pub use quat::QuatSign;
 
 use nalgebra::{Quaternion, UnitQuaternion};

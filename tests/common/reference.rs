@@ -239,3 +239,19 @@ pub fn angle(m: &Mat) -> f64 {
     let cos = ((m[0][0] + m[1][1] + m[2][2]).to_f64() - 1.0) * 0.5;
     sin.atan2(cos)
 }
+
+/// a·b.
+pub fn mul(a: &Mat, b: &Mat) -> Mat {
+    let mut out = [[dd(0.0); 3]; 3];
+    for (i, row) in out.iter_mut().enumerate() {
+        for (j, o) in row.iter_mut().enumerate() {
+            *o = a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j];
+        }
+    }
+    out
+}
+
+/// m·v.
+pub fn apply(m: &Mat, v: [f64; 3]) -> [Dd; 3] {
+    [0, 1, 2].map(|i| m[i][0] * v[0] + m[i][1] * v[1] + m[i][2] * v[2])
+}

@@ -1,0 +1,140 @@
+//! The operations of the seed on rotations: composition (§2.3), inversion (§2.2), turning vectors
+//! (§3.3.3), the angle between two rotations, the quaternion multiplication matrices (§3.3.4) and the
+//! skew matrix (§1.3).
+//!
+//! Sums of products are compensated (each product's rounding error is kept with fma and added back),
+//! so each result is rounded about once, as if computed exactly.
+
+use super::quat::positive;
+use super::{normalized, quaternion_matrix, Rotation};
+
+/// Σ aᵢ·bᵢ, rounded about once (Ogita–Rump–Oishi Dot2).
+fn dot<const N: usize>(a: [f64; N], b: [f64; N]) -> f64 {
+    let (mut sum, mut err) = (0.0f64, 0.0f64);
+    for i in 0..N {
+        let p = a[i] * b[i];
+        let e = a[i].mul_add(b[i], -p);
+        let s = sum + p;
+        let z = s - sum;
+        err += ((sum - (s - z)) + (p - z)) + e;
+        sum = s;
+    }
+    sum + err
+}
+
+/// The Hamilton product a ⊗ b of quaternions [w, x, y, z]. The terms are summed in pairs (w·v with
+/// v·w, and the two of each cross product), so that the vector part of q* ⊗ q is exactly zero.
+fn product([w1, x1, y1, z1]: [f64; 4], [w2, x2, y2, z2]: [f64; 4]) -> [f64; 4] {
+    [
+        dot([w1, -x1, -y1, -z1], [w2, x2, y2, z2]),
+        dot([w1, x1, y1, -z1], [x2, w2, z2, y2]),
+        dot([w1, y1, z1, -x1], [y2, w2, x2, z2]),
+        dot([w1, z1, x1, -y1], [z2, w2, y2, x2]),
+    ]
+}
+
+impl Rotation {
+    /// The composition self·other: `other` acts on a vector first, as the seed's T₂T₁ (§2.3).
+    pub fn compose(&self, other: &Rotation) -> Rotation {
+        Rotation::from_unit(normalized(product(self.wxyz(), other.wxyz())))
+    }
+
+    /// The inverse, Rᵀ (§2.2): the conjugate quaternion.
+    pub fn inverse(&self) -> Rotation {
+        let [w, x, y, z] = self.wxyz();
+        Rotation::from_unit([w, -x, -y, -z])
+    }
+
+    /// R v: the vector turned by the rotation (the same as p v p*, §3.3.3).
+    pub fn apply(&self, v: [f64; 3]) -> [f64; 3] {
+        let r = quaternion_matrix(self.wxyz());
+        [dot(r[0], v), dot(r[1], v), dot(r[2], v)]
+    }
+
+    /// The angle θ ∈ [0, π] of the rotation self⁻¹·other (the geodesic distance, 2·atan2(‖v‖, |w|)),
+    /// and its unit axis ((1, 0, 0) where the angle is 0). The angle of a rotation to itself is exactly 0.
+    pub fn angle_to(&self, other: &Rotation) -> (f64, [f64; 3]) {
+        let (axis, angle) = self
+            .inverse()
+            .compose(other)
+            .to_axis_angle(super::AngleUnit::Radians);
+        (angle, axis)
+    }
+
+    /// The left multiplication matrix q⁺ of the quaternion (§3.3.4: q_a q_b = q_a⁺ q_b), row-major, of
+    /// the quaternion with w ≥ 0.
+    pub fn quat_left(&self) -> [[f64; 4]; 4] {
+        let [w, x, y, z] = positive(self.wxyz());
+        [[w, -x, -y, -z], [x, w, -z, y], [y, z, w, -x], [z, -y, x, w]]
+    }
+
+    /// The right multiplication matrix q⊕ (§3.3.4: q_a q_b = q_b⊕ q_a), row-major, of the quaternion with
+    /// w ≥ 0.
+    pub fn quat_right(&self) -> [[f64; 4]; 4] {
+        let [w, x, y, z] = positive(self.wxyz());
+        [[w, -x, -y, -z], [x, w, z, -y], [y, -z, w, x], [z, y, -x, w]]
+    }
+}
+
+/// The skew matrix v^ of §1.3, for which v^ u = v × u.
+pub fn hat([x, y, z]: [f64; 3]) -> [[f64; 3]; 3] {
+    [[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rotation::{Angle, AngleUnit, EulerSequence, QuatSign};
+
+    fn rz(deg: f64) -> Rotation {
+        Rotation::from_axis_angle([0.0, 0.0, 1.0], Angle::degrees(deg)).unwrap()
+    }
+
+    #[test]
+    fn composition_and_inverse() {
+        assert_eq!(
+            rz(30.0).compose(&rz(60.0)).to_matrix(),
+            rz(90.0).to_matrix()
+        );
+        let r =
+            Rotation::from_euler(EulerSequence::ZYX, [0.3, -1.1, 2.0].map(Angle::radians)).unwrap();
+        let id = r.compose(&r.inverse()).to_quat(QuatSign::Positive);
+        assert_eq!(id, [1.0, 0.0, 0.0, 0.0]);
+        assert_eq!(r.angle_to(&r), (0.0, [1.0, 0.0, 0.0]));
+        // The order: B acts first. Rx(90°) then Rz(90°) takes x to y, and y to z.
+        let rx = Rotation::from_axis_angle([1.0, 0.0, 0.0], Angle::degrees(90.0)).unwrap();
+        let m = rz(90.0).compose(&rx);
+        assert_eq!(m.apply([1.0, 0.0, 0.0]), [0.0, 1.0, 0.0]);
+        assert_eq!(m.apply([0.0, 1.0, 0.0]), [0.0, 0.0, 1.0]);
+    }
+
+    #[test]
+    fn angle_between() {
+        let (angle, axis) = rz(10.0).angle_to(&rz(-30.0));
+        assert!((angle - 40f64.to_radians()).abs() < 1e-15, "{angle}");
+        assert_eq!(axis, [0.0, 0.0, -1.0]);
+        let (angle, _) = rz(170.0).angle_to(&rz(-170.0));
+        assert!((angle - 20f64.to_radians()).abs() < 1e-15, "{angle}");
+        let _ = AngleUnit::Radians;
+    }
+
+    #[test]
+    fn multiplication_matrices() {
+        let a =
+            Rotation::from_euler(EulerSequence::ZYX, [0.3, -1.1, 2.0].map(Angle::radians)).unwrap();
+        let b =
+            Rotation::from_euler(EulerSequence::ZYX, [-0.7, 0.4, 1.0].map(Angle::radians)).unwrap();
+        let (qa, qb) = (a.to_quat(QuatSign::Positive), b.to_quat(QuatSign::Positive));
+        let ab = product(qa, qb);
+        let left = a.quat_left();
+        let right = b.quat_right();
+        for i in 0..4 {
+            assert!((dot(left[i], qb) - ab[i]).abs() < 1e-15);
+            assert!((dot(right[i], qa) - ab[i]).abs() < 1e-15);
+        }
+        assert_eq!(
+            hat([1.0, 2.0, 3.0]),
+            [[0.0, -3.0, 2.0], [3.0, 0.0, -1.0], [-2.0, 1.0, 0.0]]
+        );
+    }
+}
