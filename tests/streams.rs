@@ -482,6 +482,20 @@ fn malformed_json_names_the_line() {
 }
 
 #[test]
+fn a_byte_order_mark_is_not_part_of_the_first_field() {
+    let args = |f| ["convert", "--from", "quat", "--to", "ypr", "-i", f];
+    piped(&args("csv"), "\u{feff}qw,qx,qy,qz\n1,0,0,0\n")
+        .success()
+        .stdout("yaw,pitch,roll\n0,0,0\n");
+    piped(&args("text"), "\u{feff}1 0 0 0\n")
+        .success()
+        .stdout("0 0 0\n");
+    piped(&args("json"), "\u{feff}{\"quat\":[1,0,0,0]}\n")
+        .success()
+        .stdout("{\"euler\":[0,0,0]}\n");
+}
+
+#[test]
 fn empty_input_gives_empty_output() {
     for format in ["text", "json"] {
         piped(

@@ -107,6 +107,9 @@ pub enum Columns<'a> {
 
 const CHUNK: usize = 1 << 16;
 
+/// The UTF-8 byte order mark.
+pub(crate) const BOM: &[u8] = b"\xef\xbb\xbf";
+
 impl<R: Read> CsvReader<R> {
     /// Opens a stream, reading its header where it has one and finding the rotation's columns.
     pub fn new(
@@ -322,6 +325,13 @@ impl<R: Read> CsvReader<R> {
     fn read_raw(&mut self) -> Result<bool, RawError> {
         self.spans.clear();
         self.line = self.next_line + 1;
+        if self.line == 1 {
+            // A byte order mark, as spreadsheets write, is not part of the first field.
+            while self.end - self.start < BOM.len() && self.fill()? {}
+            if self.buf[self.start..self.end].starts_with(BOM) {
+                self.start += BOM.len();
+            }
+        }
         // Find the end of the line, reading more until there is one (or the input ends).
         let mut scanned = 0;
         let line_end = loop {

@@ -94,6 +94,9 @@ impl<R: Read> JsonReader<R> {
             if self.read_line()? == 0 {
                 return Ok(None);
             }
+            if self.next_line == 1 && self.buf.starts_with(super::csv::BOM) {
+                self.buf.drain(..super::csv::BOM.len());
+            }
             let Some(first) = self.buf.iter().position(|b| !b.is_ascii_whitespace()) else {
                 continue;
             };

@@ -46,6 +46,9 @@ impl<R: Read> TextReader<R> {
                 return Ok(None);
             }
             self.number += 1;
+            if self.number == 1 && self.line.starts_with(super::csv::BOM) {
+                self.line.drain(..super::csv::BOM.len());
+            }
             let text = self.line.trim_ascii();
             if text.is_empty() || text.starts_with(b"#") {
                 continue;
