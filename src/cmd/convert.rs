@@ -1,6 +1,7 @@
 //! `rot convert`: from one form to others, for values on the command line or a stream.
 
-use super::stream::{self, Records};
+use super::stream::{self, Input, Records};
+use crate::io::Item;
 use crate::cli::{ConvertArgs, SignPolicy};
 use crate::diag::{Diagnostics, Error, Location};
 use crate::form::{Form, FormError, FormOptions};
@@ -74,7 +75,13 @@ pub fn run(args: &ConvertArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     let r = &args.rotation;
     let from = args.from.resolve(r.seq);
     let to: Vec<Form> = args.to.iter().map(|name| name.resolve(r.seq)).collect();
-    let records = Records::open(&args.stream, &args.values, from, &to, r)?;
+    let input = if args.values.is_empty() {
+        Input::Stream
+    } else {
+        Input::Values(&args.values)
+    };
+    let outputs = to.iter().map(|f| Item::of(*f, r.scalar_last)).collect();
+    let records = Records::open(&args.stream, input, Item::of(from, r.scalar_last), outputs, r.precision)?;
     let mut converter = Converter {
         from,
         to,

@@ -1,13 +1,12 @@
 //! The record loop that every command reading rotations shares: where records come from (the
 //! command line or a stream), where results go, and what a bad record does (`--on-error`).
 
-use crate::cli::{OnError, RotationArgs, StreamArgs};
+use crate::cli::{OnError, StreamArgs};
 use crate::diag::{Diagnostics, Error, Location};
-use crate::form::Form;
 use crate::io::csv::{Columns, CsvReader};
 use crate::io::json::JsonReader;
 use crate::io::text::TextReader;
-use crate::io::{Fields, Format, Layout, Reader, Writer};
+use crate::io::{Fields, Format, Item, Layout, Reader, Writer};
 use crate::value::{parse_value, tokens, Value};
 use std::fs::File;
 use std::io::{self, Read, Write};
@@ -15,18 +14,27 @@ use std::path::Path;
 
 /// Where the records of a run come from.
 enum Source {
-    /// One record of values given on the command line.
+    /// One record: values given on the command line, or none.
     Arguments(Vec<Value>),
     /// A stream.
     Stream(Box<Reader>),
+}
+
+/// What a command reads.
+pub enum Input<'a> {
+    /// Values on the command line: one record.
+    Values(&'a [String]),
+    /// One record without values (the command's operands say everything).
+    Nothing,
+    /// Records from `--file` or standard input.
+    Stream,
 }
 
 /// The records of a run and the writer of its results.
 pub struct Records {
     source: Source,
     writer: Writer,
-    from: Form,
-    scalar_last: bool,
+    item: Item,
     width: usize,
 }
 
@@ -40,79 +48,72 @@ fn named(path: &Option<std::path::PathBuf>) -> Option<&Path> {
 }
 
 impl Records {
-    /// Opens the input (`values`, or the stream of `stream`) of rotations in form `from`, and the
-    /// writer of the values of the forms `to`.
+    /// Opens the input of records that hold `item`, and the writer of the results: the values of
+    /// `outputs`, one after the other.
     pub fn open(
         stream: &StreamArgs,
-        values: &[String],
-        from: Form,
-        to: &[Form],
-        rotation: &RotationArgs,
+        input: Input,
+        item: Item,
+        outputs: Vec<Item>,
+        precision: Option<u8>,
     ) -> Result<Records, Error> {
         let file = named(&stream.file);
         let out = named(&stream.out);
-        let input = if values.is_empty() {
-            stream
-                .input
-                .or_else(|| file.and_then(Format::of_path))
-                .unwrap_or(Format::Text)
-        } else {
-            if stream.file.is_some() {
-                return Err(usage("give VALUES or --file, not both"));
-            }
-            if stream.input.is_some_and(|f| f != Format::Text) {
-                return Err(usage("VALUES on the command line are text; -i/--input is for --file or standard input"));
-            }
-            Format::Text
-        };
-        let output = stream
-            .output
-            .or_else(|| out.and_then(Format::of_path))
-            .unwrap_or(input);
-        let tsv = [file, out]
-            .iter()
-            .flatten()
-            .any(|p| p.extension().is_some_and(|e| e.eq_ignore_ascii_case("tsv")));
-        let delimiter = stream.delimiter.unwrap_or(if tsv { b'\t' } else { b',' });
-        check_options(stream, from, to, input, output, rotation.scalar_last)?;
-
-        let source = if values.is_empty() {
-            let (reader, what) = open_input(file)?;
-            Source::Stream(Box::new(match input {
-                Format::Text => Reader::Text(TextReader::new(reader, &what)),
-                Format::Json => Reader::Json(JsonReader::new(reader, &what, from)),
-                Format::Csv => {
-                    let names: Vec<String>;
-                    let columns = if stream.no_header {
-                        Columns::Positional(from.value_count())
-                    } else if stream.columns.is_empty() {
-                        names = from
-                            .columns(rotation.scalar_last)
-                            .iter()
-                            .map(|s| s.to_string())
-                            .collect();
-                        Columns::Named(&names)
-                    } else {
-                        Columns::Named(&stream.columns)
-                    };
-                    Reader::Csv(CsvReader::new(reader, &what, delimiter, columns)?)
+        let format = match input {
+            Input::Stream => stream.input.or_else(|| file.and_then(Format::of_path)).unwrap_or(Format::Text),
+            _ => {
+                if stream.file.is_some() {
+                    return Err(usage(match input {
+                        Input::Values(_) => "give VALUES or --file, not both",
+                        _ => "--file reads a stream, which needs - among the operands",
+                    }));
                 }
-            }))
-        } else {
-            let at = Location::Arguments;
-            let values = values
-                .iter()
-                .flat_map(|arg| tokens(arg))
-                .enumerate()
-                .map(|(i, t)| {
-                    parse_value(t).map_err(|e| Error::input(at, format!("value {}: {e}", i + 1)))
-                })
-                .collect::<Result<Vec<Value>, Error>>()?;
-            Source::Arguments(values)
+                if stream.input.is_some_and(|f| f != Format::Text) {
+                    return Err(usage("-i/--input is for --file or standard input, not for values given as arguments"));
+                }
+                Format::Text
+            }
+        };
+        let output = stream.output.or_else(|| out.and_then(Format::of_path)).unwrap_or(format);
+        let tsv = [file, out].iter().flatten().any(|p| p.extension().is_some_and(|e| e.eq_ignore_ascii_case("tsv")));
+        let delimiter = stream.delimiter.unwrap_or(if tsv { b'\t' } else { b',' });
+        check_options(stream, &item, &outputs, format, output)?;
+
+        let source = match input {
+            Input::Stream => {
+                let (reader, what) = open_input(file)?;
+                Source::Stream(Box::new(match format {
+                    Format::Text => Reader::Text(TextReader::new(reader, &what)),
+                    Format::Json => Reader::Json(JsonReader::new(reader, &what, &item)),
+                    Format::Csv => {
+                        let names: Vec<String>;
+                        let columns = if stream.no_header {
+                            Columns::Positional(item.len())
+                        } else if stream.columns.is_empty() {
+                            names = item.columns.iter().map(|s| s.to_string()).collect();
+                            Columns::Named(&names)
+                        } else {
+                            Columns::Named(&stream.columns)
+                        };
+                        Reader::Csv(CsvReader::new(reader, &what, delimiter, columns)?)
+                    }
+                }))
+            }
+            Input::Nothing => Source::Arguments(Vec::new()),
+            Input::Values(values) => {
+                let at = Location::Arguments;
+                let values = values
+                    .iter()
+                    .flat_map(|arg| tokens(arg))
+                    .enumerate()
+                    .map(|(i, t)| parse_value(t).map_err(|e| Error::input(at, format!("value {}: {e}", i + 1))))
+                    .collect::<Result<Vec<Value>, Error>>()?;
+                Source::Arguments(values)
+            }
         };
         if let Source::Stream(reader) = &source {
             if let Reader::Csv(r) = reader.as_ref() {
-                check_kept_columns(stream, r.names(), r.rotation(), to, rotation.scalar_last)?;
+                check_kept_columns(stream, r.names(), r.rotation(), &outputs)?;
             }
         }
         let sink: Box<dyn Write> = match out {
@@ -122,19 +123,18 @@ impl Records {
             })?),
             None => Box::new(io::stdout().lock()),
         };
+        let width = outputs.iter().map(Item::len).sum();
         let layout = Layout {
-            forms: to.to_vec(),
-            scalar_last: rotation.scalar_last,
+            items: outputs,
             keep_input: stream.keep_input,
             delimiter,
             header: !stream.no_header,
         };
         Ok(Records {
             source,
-            writer: Writer::new(sink, output, layout, rotation.precision.map(usize::from)),
-            from,
-            scalar_last: rotation.scalar_last,
-            width: to.iter().map(Form::value_count).sum(),
+            writer: Writer::new(sink, output, layout, precision.map(usize::from)),
+            item,
+            width,
         })
     }
 }
@@ -154,82 +154,52 @@ fn open_input(file: Option<&Path>) -> Result<(Box<dyn Read>, String), Error> {
 }
 
 /// The usage errors that can be told before anything is read.
-fn check_options(
-    stream: &StreamArgs,
-    from: Form,
-    to: &[Form],
-    input: Format,
-    output: Format,
-    scalar_last: bool,
-) -> Result<(), Error> {
+fn check_options(stream: &StreamArgs, item: &Item, outputs: &[Item], input: Format, output: Format) -> Result<(), Error> {
     if input != Format::Csv && (!stream.columns.is_empty() || stream.no_header) {
-        return Err(usage(
-            "--columns and --no-header are for CSV input (-i csv)",
-        ));
+        return Err(usage("--columns and --no-header are for CSV input (-i csv)"));
     }
     if !stream.columns.is_empty() {
         if stream.no_header {
-            return Err(usage(
-                "--columns names header columns, which --no-header says there are none of",
-            ));
+            return Err(usage("--columns names header columns, which --no-header says there are none of"));
         }
-        if stream.columns.len() != from.value_count() {
+        if stream.columns.len() != item.len() {
             return Err(usage(format!(
-                "--columns names {} columns, but {from} has {} values ({})",
+                "--columns names {} columns, but {} has {} values ({})",
                 stream.columns.len(),
-                from.value_count(),
-                from.value_names(scalar_last).join(" ")
+                item.label,
+                item.len(),
+                item.names.join(" ")
             )));
         }
     }
     if stream.no_header && output == Format::Json {
-        return Err(usage(
-            "JSON output needs names for the other columns; a CSV with --no-header has none",
-        ));
+        return Err(usage("JSON output needs names for the other columns; a CSV with --no-header has none"));
     }
     let names: Vec<&str> = match output {
-        Format::Json => to.iter().map(Form::json_key).collect(),
-        _ => to
-            .iter()
-            .flat_map(|f| f.columns(scalar_last).iter().copied())
-            .collect(),
+        Format::Json => outputs.iter().map(|i| i.key).collect(),
+        _ => outputs.iter().flat_map(|i| i.columns.iter().copied()).collect(),
     };
     if let Some(dup) = duplicate(&names) {
-        return Err(usage(format!(
-            "two outputs would both be written as '{dup}'; convert to them in separate runs"
-        )));
+        return Err(usage(format!("two outputs would both be written as '{dup}'; write them in separate runs")));
     }
-    if stream.keep_input
-        && input == Format::Json
-        && output == Format::Json
-        && names.contains(&from.json_key())
-    {
+    if stream.keep_input && input == Format::Json && output == Format::Json && names.contains(&item.key) {
         return Err(usage(format!(
-            "--keep-input: the input's \"{}\" would stand twice; convert to another form, or drop --keep-input",
-            from.json_key()
+            "--keep-input: the input's \"{}\" would stand twice; write another form, or drop --keep-input",
+            item.key
         )));
     }
     Ok(())
 }
 
 /// Under `--keep-input`, the kept rotation columns must not share names with the new ones.
-fn check_kept_columns(
-    stream: &StreamArgs,
-    header: &[String],
-    rotation: &[usize],
-    to: &[Form],
-    scalar_last: bool,
-) -> Result<(), Error> {
+fn check_kept_columns(stream: &StreamArgs, header: &[String], rotation: &[usize], outputs: &[Item]) -> Result<(), Error> {
     if !stream.keep_input {
         return Ok(());
     }
-    let outputs: Vec<&str> = to
-        .iter()
-        .flat_map(|f| f.columns(scalar_last).iter().copied())
-        .collect();
-    match rotation.iter().filter_map(|&i| header.get(i)).find(|n| outputs.contains(&n.as_str())) {
+    let names: Vec<&str> = outputs.iter().flat_map(|i| i.columns.iter().copied()).collect();
+    match rotation.iter().filter_map(|&i| header.get(i)).find(|n| names.contains(&n.as_str())) {
         Some(name) => Err(usage(format!(
-            "--keep-input: the column '{name}' would stand twice; convert to another form, or drop --keep-input"
+            "--keep-input: the column '{name}' would stand twice; write another form, or drop --keep-input"
         ))),
         None => Ok(()),
     }
@@ -281,11 +251,7 @@ fn each(
     compute: &mut impl FnMut(&[Value], Location, &mut Diagnostics, &mut [f64]) -> Result<(), Error>,
 ) -> Result<(), Error> {
     let Records {
-        source,
-        writer,
-        from,
-        scalar_last,
-        ..
+        source, writer, item, ..
     } = records;
     let reader = match source {
         Source::Arguments(values) => {
@@ -309,7 +275,7 @@ fn each(
             .accept(reader.fields(), at)
             .and_then(|()| {
                 reader
-                    .values(*from, *scalar_last, &mut values)
+                    .values(item, &mut values)
                     .map_err(|e| e.at(at))
             })
             .and_then(|()| compute(&values, at, diag, results));

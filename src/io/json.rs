@@ -1,9 +1,8 @@
 //! JSON Lines streams: one object per line, or the elements of one top-level array. The rotation sits
 //! under its form's key; every other member passes through as it was written.
 
-use super::RecordError;
+use super::{Item, RecordError, Shape};
 use crate::diag::{Error, Location};
-use crate::form::Form;
 use crate::value::Value;
 use serde::de::IgnoredAny;
 use std::io::{BufRead, BufReader, Read};
@@ -44,12 +43,12 @@ enum Mode {
 }
 
 impl<R: Read> JsonReader<R> {
-    /// Reads `input`, whose rotation is under the key of `form`.
-    pub fn new(input: R, what: &str, form: Form) -> JsonReader<R> {
+    /// Reads `input`, whose values are under the key of `item`.
+    pub fn new(input: R, what: &str, item: &Item) -> JsonReader<R> {
         JsonReader {
             input: BufReader::with_capacity(1 << 16, input),
             what: what.to_string(),
-            key: form.json_key(),
+            key: item.key,
             buf: Vec::with_capacity(1024),
             object: (0, 0),
             members: Vec::new(),
@@ -242,13 +241,8 @@ impl<R: Read> JsonReader<R> {
         &self.rotation
     }
 
-    /// The rotation's values of the current object, in the order of `form`.
-    pub fn values(
-        &self,
-        form: Form,
-        scalar_last: bool,
-        values: &mut Vec<Value>,
-    ) -> Result<(), RecordError> {
+    /// The values of `item` in the current object.
+    pub fn values(&self, item: &Item, values: &mut Vec<Value>) -> Result<(), RecordError> {
         values.clear();
         if let Some(problem) = &self.problem {
             return Err(RecordError::new("malformed JSON", problem.clone()));
@@ -258,28 +252,22 @@ impl<R: Read> JsonReader<R> {
         let bad = |e: serde_json::Error| {
             RecordError::new(
                 "bad value",
-                format!(
-                    "\"{}\": {}; expected {}",
-                    form.json_key(),
-                    describe(&e),
-                    shape(form, scalar_last)
-                ),
+                format!("\"{}\": {}; expected {}", item.key, describe(&e), item.json_shape()),
             )
         };
         let mut push = |xs: &[f64]| values.extend(xs.iter().map(|&x| Value::plain(x)));
-        match form {
-            Form::Matrix => match serde_json::from_slice::<[[f64; 3]; 3]>(text) {
+        match (item.shape, item.len()) {
+            (Shape::Rows(3), 9) => match serde_json::from_slice::<[[f64; 3]; 3]>(text) {
                 Ok(m) => push(m.as_flattened()),
                 Err(e) => push(&serde_json::from_slice::<[f64; 9]>(text).map_err(|_| bad(e))?),
             },
-            Form::Quat => push(&serde_json::from_slice::<[f64; 4]>(text).map_err(bad)?),
-            Form::AxisAngle => {
+            (Shape::AxisAngle, _) => {
                 let a: AxisAngle = serde_json::from_slice(text).map_err(bad)?;
                 push(&[a.axis[0], a.axis[1], a.axis[2], a.angle]);
             }
-            Form::Rotvec | Form::Euler(_) => {
-                push(&serde_json::from_slice::<[f64; 3]>(text).map_err(bad)?)
-            }
+            (_, 4) => push(&serde_json::from_slice::<[f64; 4]>(text).map_err(bad)?),
+            (_, 3) => push(&serde_json::from_slice::<[f64; 3]>(text).map_err(bad)?),
+            _ => unreachable!("only rotations and vectors are read"),
         }
         Ok(())
     }
@@ -298,17 +286,6 @@ fn describe(e: &serde_json::Error) -> String {
     match text.rfind(" at line ") {
         Some(i) => text[..i].to_string(),
         None => text,
-    }
-}
-
-/// What the value of a form's key looks like, for messages.
-fn shape(form: Form, scalar_last: bool) -> String {
-    match form {
-        Form::Matrix => {
-            "[[r11, r12, r13], [r21, r22, r23], [r31, r32, r33]] or 9 numbers".to_string()
-        }
-        Form::AxisAngle => "{\"axis\": [x, y, z], \"angle\": θ}".to_string(),
-        f => format!("[{}]", f.value_names(scalar_last).join(", ")),
     }
 }
 
@@ -408,9 +385,14 @@ pub fn push_string(out: &mut Vec<u8>, text: &str) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::form::Form;
+
+    fn quat() -> Item {
+        Item::of(Form::Quat, false)
+    }
 
     fn keys(input: &str) -> Vec<(String, Vec<String>, Option<usize>)> {
-        let mut r = JsonReader::new(input.as_bytes(), "t", Form::Quat);
+        let mut r = JsonReader::new(input.as_bytes(), "t", &quat());
         let mut out = Vec::new();
         while let Some(at) = r.next_record().unwrap() {
             let text = r.text();
@@ -466,18 +448,18 @@ mod tests {
         let mut r = JsonReader::new(
             "{\"matrix\": [1,0,0,0,1,0,0,0,1]}".as_bytes(),
             "t",
-            Form::Matrix,
+            &Item::of(Form::Matrix, false),
         );
         r.next_record().unwrap();
-        r.values(Form::Matrix, false, &mut v).unwrap();
+        r.values(&Item::of(Form::Matrix, false), &mut v).unwrap();
         assert_eq!(v.len(), 9);
         let mut r = JsonReader::new(
             "{\"axis_angle\": {\"axis\": [0,0,1], \"angle\": 1}}".as_bytes(),
             "t",
-            Form::AxisAngle,
+            &Item::of(Form::AxisAngle, false),
         );
         r.next_record().unwrap();
-        r.values(Form::AxisAngle, false, &mut v).unwrap();
+        r.values(&Item::of(Form::AxisAngle, false), &mut v).unwrap();
         assert_eq!(
             v.iter().map(|x| x.number).collect::<Vec<_>>(),
             [0.0, 0.0, 1.0, 1.0]
@@ -485,12 +467,12 @@ mod tests {
         let mut r = JsonReader::new(
             "{\"quat\": [1, 0, 0]}\n{\"q\": 1}\n{\"quat\": [1,0,0,0]\n".as_bytes(),
             "t",
-            Form::Quat,
+            &Item::of(Form::Quat, false),
         );
         for expected in ["bad value", "malformed JSON", "malformed JSON"] {
             r.next_record().unwrap();
             assert_eq!(
-                r.values(Form::Quat, false, &mut v).unwrap_err().kind,
+                r.values(&Item::of(Form::Quat, false), &mut v).unwrap_err().kind,
                 expected
             );
         }

@@ -68,6 +68,92 @@ impl RecordError {
     }
 }
 
+/// How a group of values is written in JSON.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Shape {
+    /// An array of the values.
+    Array,
+    /// Rows of this many values (a matrix); a flat array is accepted on input.
+    Rows(usize),
+    /// `{"axis": [x, y, z], "angle": θ}`.
+    AxisAngle,
+    /// One number.
+    Number,
+    /// `true` or `false` (1 or 0 among the results).
+    Flag,
+}
+
+/// A group of values of a record: a rotation in one form, a vector, or a field of a report. It says
+/// how the group is named and laid out in each stream format.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Item {
+    /// What it is, in messages: "quat", "vector".
+    pub label: &'static str,
+    /// Its key in a JSON object.
+    pub key: &'static str,
+    /// Its CSV columns, one per value.
+    pub columns: &'static [&'static str],
+    /// The names of its values, in messages.
+    pub names: &'static [&'static str],
+    /// Its JSON shape.
+    pub shape: Shape,
+}
+
+impl Item {
+    /// The item of a rotation in `form`.
+    pub fn of(form: Form, scalar_last: bool) -> Item {
+        Item {
+            label: match form {
+                Form::Matrix => "matrix",
+                Form::Quat => "quat",
+                Form::AxisAngle => "axis-angle",
+                Form::Rotvec => "rotvec",
+                Form::Euler(_) => "euler",
+            },
+            key: form.json_key(),
+            columns: form.columns(scalar_last),
+            names: form.value_names(scalar_last),
+            shape: match form {
+                Form::Matrix => Shape::Rows(3),
+                Form::AxisAngle => Shape::AxisAngle,
+                _ => Shape::Array,
+            },
+        }
+    }
+
+    /// A vector x y z.
+    pub const VECTOR: Item = Item {
+        label: "vector",
+        key: "vector",
+        columns: &["x", "y", "z"],
+        names: &["x", "y", "z"],
+        shape: Shape::Array,
+    };
+
+    /// How many values the item has.
+    pub fn len(&self) -> usize {
+        self.columns.len()
+    }
+
+    /// Whether the item has no values.
+    pub fn is_empty(&self) -> bool {
+        self.columns.is_empty()
+    }
+
+    /// What its JSON value looks like, for messages.
+    pub fn json_shape(&self) -> String {
+        match self.shape {
+            Shape::Rows(n) => {
+                let rows: Vec<String> = self.names.chunks(n).map(|r| format!("[{}]", r.join(", "))).collect();
+                format!("[{}] or {} numbers", rows.join(", "), self.len())
+            }
+            Shape::AxisAngle => "{\"axis\": [x, y, z], \"angle\": θ}".to_string(),
+            Shape::Number | Shape::Flag => "a number".to_string(),
+            Shape::Array => format!("[{}]", self.names.join(", ")),
+        }
+    }
+}
+
 /// Where records come from.
 pub enum Reader {
     /// Text lines.
@@ -111,17 +197,12 @@ impl Reader {
         }
     }
 
-    /// The rotation's values of the current record, in the order of `form`.
-    pub fn values(
-        &mut self,
-        form: Form,
-        scalar_last: bool,
-        values: &mut Vec<Value>,
-    ) -> Result<(), RecordError> {
+    /// The values of `item` in the current record.
+    pub fn values(&mut self, item: &Item, values: &mut Vec<Value>) -> Result<(), RecordError> {
         match self {
-            Reader::Text(r) => r.values(form, scalar_last, values),
+            Reader::Text(r) => r.values(item, values),
             Reader::Csv(r) => r.values(values),
-            Reader::Json(r) => r.values(form, scalar_last, values),
+            Reader::Json(r) => r.values(item, values),
         }
     }
 
@@ -154,10 +235,8 @@ impl Reader {
 
 /// What a writer writes around the results, and how.
 pub struct Layout {
-    /// The output forms, whose values follow each other in the results.
-    pub forms: Vec<Form>,
-    /// Quaternions are x y z w.
-    pub scalar_last: bool,
+    /// The output items, whose values follow each other in the results.
+    pub items: Vec<Item>,
     /// Keep the input's rotation fields, and add the outputs after them.
     pub keep_input: bool,
     /// The CSV delimiter.
@@ -361,7 +440,7 @@ impl Writer {
         match format {
             Format::Text => {
                 if let Some(values) = results {
-                    push_values(line, numbers, values, b' ');
+                    push_results(line, numbers, &layout.items, values, b' ');
                 }
             }
             Format::Csv => csv_record(
@@ -425,9 +504,9 @@ fn csv_record(
         }
         match slot {
             Slot::Outputs => match results {
-                Some(values) => push_values(line, numbers, values, delimiter),
+                Some(values) => push_results(line, numbers, &layout.items, values, delimiter),
                 None => {
-                    let width: usize = layout.forms.iter().map(Form::value_count).sum();
+                    let width: usize = layout.items.iter().map(Item::len).sum();
                     line.extend(std::iter::repeat_n(delimiter, width - 1));
                 }
             },
@@ -498,48 +577,45 @@ fn json_record(
     line.push(b'}');
 }
 
-fn push_json_outputs(
-    line: &mut Vec<u8>,
-    numbers: &mut NumberFormat,
-    layout: &Layout,
-    results: Option<&[f64]>,
-) {
+fn push_json_outputs(line: &mut Vec<u8>, numbers: &mut NumberFormat, layout: &Layout, results: Option<&[f64]>) {
     let mut offset = 0;
-    for (k, form) in layout.forms.iter().enumerate() {
+    for (k, item) in layout.items.iter().enumerate() {
         if k > 0 {
             line.push(b',');
         }
         line.push(b'"');
-        line.extend_from_slice(form.json_key().as_bytes());
+        line.extend_from_slice(item.key.as_bytes());
         line.extend_from_slice(b"\":");
-        let n = form.value_count();
+        let n = item.len();
         let values = results.map(|r| &r[offset..offset + n]);
         offset += n;
         let Some(values) = values else {
             line.extend_from_slice(b"null");
             continue;
         };
-        match form {
-            Form::Matrix => {
+        match item.shape {
+            Shape::Rows(width) => {
                 line.push(b'[');
-                for row in 0..3 {
-                    if row > 0 {
+                for (r, row) in values.chunks(width).enumerate() {
+                    if r > 0 {
                         line.push(b',');
                     }
                     line.push(b'[');
-                    push_values(line, numbers, &values[3 * row..3 * row + 3], b',');
+                    push_values(line, numbers, row, b',');
                     line.push(b']');
                 }
                 line.push(b']');
             }
-            Form::AxisAngle => {
+            Shape::AxisAngle => {
                 line.extend_from_slice(b"{\"axis\":[");
                 push_values(line, numbers, &values[..3], b',');
                 line.extend_from_slice(b"],\"angle\":");
                 push_values(line, numbers, &values[3..], b',');
                 line.push(b'}');
             }
-            _ => {
+            Shape::Number => push_values(line, numbers, values, b','),
+            Shape::Flag => line.extend_from_slice(flag(values[0])),
+            Shape::Array => {
                 line.push(b'[');
                 push_values(line, numbers, values, b',');
                 line.push(b']');
@@ -548,16 +624,40 @@ fn push_json_outputs(
     }
 }
 
+/// A flag's text: a result of 1 is true.
+fn flag(x: f64) -> &'static [u8] {
+    if x == 1.0 {
+        b"true"
+    } else {
+        b"false"
+    }
+}
+
 /// Appends the output column names, separated by the delimiter.
 fn push_names(line: &mut Vec<u8>, layout: &Layout) {
     let mut first = true;
-    for form in &layout.forms {
-        for name in form.columns(layout.scalar_last) {
-            if !first {
-                line.push(layout.delimiter);
-            }
-            first = false;
-            line.extend_from_slice(name.as_bytes());
+    for name in layout.items.iter().flat_map(|item| item.columns) {
+        if !first {
+            line.push(layout.delimiter);
+        }
+        first = false;
+        line.extend_from_slice(name.as_bytes());
+    }
+}
+
+/// Appends the results: numbers, or true/false for flags, separated by `separator`.
+fn push_results(line: &mut Vec<u8>, numbers: &mut NumberFormat, items: &[Item], results: &[f64], separator: u8) {
+    let mut offset = 0;
+    for (k, item) in items.iter().enumerate() {
+        if k > 0 {
+            line.push(separator);
+        }
+        let values = &results[offset..offset + item.len()];
+        offset += item.len();
+        if item.shape == Shape::Flag {
+            line.extend_from_slice(flag(values[0]));
+        } else {
+            push_values(line, numbers, values, separator);
         }
     }
 }

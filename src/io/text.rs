@@ -1,9 +1,8 @@
 //! Text streams: one rotation per line, values split by white space and/or commas; blank lines and
 //! lines starting with `#` are skipped.
 
-use super::RecordError;
+use super::{Item, RecordError};
 use crate::diag::{Error, Location};
-use crate::form::{Form, FormError};
 use crate::value::{parse_value, tokens, Value};
 use std::io::{BufRead, BufReader, Read};
 
@@ -57,21 +56,13 @@ impl<R: Read> TextReader<R> {
         }
     }
 
-    /// The values of the current line, which must be those of `form`.
-    pub fn values(
-        &self,
-        form: Form,
-        scalar_last: bool,
-        values: &mut Vec<Value>,
-    ) -> Result<(), RecordError> {
+    /// The values of the current line, which must be those of `item`.
+    pub fn values(&self, item: &Item, values: &mut Vec<Value>) -> Result<(), RecordError> {
         values.clear();
         let text = std::str::from_utf8(self.line.trim_ascii()).map_err(|e| {
-            RecordError::new(
-                "bad value",
-                format!("not valid UTF-8 (at byte {})", e.valid_up_to() + 1),
-            )
+            RecordError::new("bad value", format!("not valid UTF-8 (at byte {})", e.valid_up_to() + 1))
         })?;
-        let wanted = form.value_count();
+        let wanted = item.len();
         let mut count = 0;
         for (i, token) in tokens(text).enumerate() {
             count += 1;
@@ -82,12 +73,10 @@ impl<R: Read> TextReader<R> {
             }
         }
         if count != wanted {
-            let e = FormError::Count {
-                form,
-                names: form.value_names(scalar_last),
-                got: count,
-            };
-            return Err(RecordError::new("wrong number of values", e.to_string()));
+            return Err(RecordError::new(
+                "wrong number of values",
+                format!("{} takes {wanted} values ({}), got {count}", item.label, item.names.join(" ")),
+            ));
         }
         Ok(())
     }
