@@ -1,6 +1,6 @@
 //! The command line, defined once: it parses the arguments and writes `--help`.
 
-use crate::form::{FormName, FORMS_HELP};
+use crate::form::{FormName, OutputName, FORMS_HELP};
 use crate::io::Format;
 use crate::rotation::EulerSequence;
 use crate::value::parse_plain;
@@ -59,6 +59,232 @@ pub enum Command {
     /// through.
     #[command(after_help = format!("{FORMS_HELP}\n\n{CONVERT_EXAMPLES}"))]
     Convert(ConvertArgs),
+
+    /// Compose rotations: the product L1·L2·…·Ln, Ln acting first on a vector
+    ///
+    /// Each operand is a rotation literal, FORM:values (see below), or - for each rotation read from
+    /// the input stream (in the form of --from): then the product is taken for every record, as to
+    /// chain a calibration onto a trajectory.
+    #[command(after_help = format!("{LITERALS_HELP}\n\n{COMPOSE_EXAMPLES}"))]
+    Compose(ComposeArgs),
+
+    /// Invert rotations: Rᵀ, the conjugate quaternion
+    #[command(after_help = format!("{FORMS_HELP}\n\n{INVERT_EXAMPLES}"))]
+    Invert(InvertArgs),
+
+    /// Turn vectors by a rotation: R v
+    ///
+    /// The vectors are given as VALUES (x y z), or read from the input stream: text lines of three
+    /// values, CSV columns x,y,z (or --columns), or JSON "vector"; other fields pass through.
+    #[command(after_help = format!("{LITERALS_HELP}\n\n{APPLY_EXAMPLES}"))]
+    Apply(ApplyArgs),
+
+    /// Report what the input is: orthogonality and det, norm, axis, angle, Euler angles, and a verdict
+    ///
+    /// For a matrix: ‖RᵀR − I‖ and det; for a quaternion: its norm; for every form: the axis and
+    /// angle, the Euler angles in --seq and their distance to gimbal lock, and whether it is a rotation
+    /// within --tolerance. Exit status 0 when every record is, 1 when not. Text output is one line of
+    /// key=values per record; -o json and -o csv for scripts.
+    #[command(after_help = format!("{FORMS_HELP}\n\n{CHECK_EXAMPLES}"))]
+    Check(CheckArgs),
+
+    /// The angle between two rotations, and the axis of A⁻¹B
+    ///
+    /// The angle is the geodesic distance 2·atan2(‖v‖, |w|) of A⁻¹B, in [0, π]. A and B are rotation
+    /// literals; one of them may be - for each rotation of the input stream. --max makes it a check:
+    /// exit status 1 when an angle exceeds it.
+    #[command(after_help = format!("{LITERALS_HELP}\n\n{DIFF_EXAMPLES}"))]
+    Diff(DiffArgs),
+
+    /// The skew matrix v^ of a vector (v^ u = v × u), row-major
+    #[command(after_help = HAT_EXAMPLES)]
+    Hat(HatArgs),
+}
+
+impl Command {
+    /// The rotation options of the command.
+    pub fn rotation(&self) -> &RotationArgs {
+        match self {
+            Command::Convert(a) => &a.rotation,
+            Command::Compose(a) => &a.rotation,
+            Command::Invert(a) => &a.rotation,
+            Command::Apply(a) => &a.rotation,
+            Command::Check(a) => &a.rotation,
+            Command::Diff(a) => &a.rotation,
+            Command::Hat(a) => &a.rotation,
+        }
+    }
+}
+
+const LITERALS_HELP: &str = "\
+Rotation literals (angles in radians unless --degrees or a suffix):
+  quat:w,x,y,z  matrix:r11,...,r33  axis-angle:x,y,z,θ  rotvec:x,y,z  euler:a1,a2,a3 (in --seq)
+  ZYX:yaw,pitch,roll (any Euler sequence)  rx:θ  ry:θ  rz:θ  inv:LITERAL (the inverse)
+  -  each rotation of the input stream";
+
+const COMPOSE_EXAMPLES: &str = "\
+Examples:
+  rot compose rz:90deg rx:90deg --to matrix
+  rot compose quat:0.7071067811865476,0,0,0.7071067811865476 inv:rz:45deg --to axis-angle -d
+  printf 'qw,qx,qy,qz\\n1,0,0,0\\n' | rot compose rz:90deg - -i csv --from quat --to quat";
+
+const INVERT_EXAMPLES: &str = "\
+Examples:
+  rot invert --from ypr --to ypr -d 90 0 0
+  rot invert --from matrix --to matrix 0,-1,0 1,0,0 0,0,1";
+
+const APPLY_EXAMPLES: &str = "\
+Examples:
+  rot apply rz:90deg 1 0 0
+  printf 'x,y,z,id\\n1,0,0,a\\n0,1,0,b\\n' | rot apply ZYX:90deg,0,0 -i csv";
+
+const CHECK_EXAMPLES: &str = "\
+Examples:
+  rot check --from matrix 0,-1,0 1,0,0 0,0,1
+  rot check --from quat -d 0.7071 0 0 0.7071
+  rot check --from matrix -o json 1 0.001 0 0 1 0 0 0 1";
+
+const DIFF_EXAMPLES: &str = "\
+Examples:
+  rot diff rz:10deg rz:-30deg -d
+  rot diff quat:1,0,0,0 rotvec:0,0,1e-9 --max 1e-6";
+
+const HAT_EXAMPLES: &str = "\
+Examples:
+  rot hat 1 2 3";
+
+/// `rot compose`.
+#[derive(Args, Debug)]
+pub struct ComposeArgs {
+    /// Rotation literals, left to right, or - for each rotation of the stream
+    #[arg(value_name = "LITERAL", required = true)]
+    pub operands: Vec<String>,
+
+    /// The form of the rotations read for - [default: quat]
+    #[arg(long, short = 'f', value_name = "FORM")]
+    pub from: Option<FormName>,
+
+    /// The forms of the output, comma-separated or repeated
+    #[arg(
+        long,
+        short = 't',
+        value_name = "FORM",
+        value_delimiter = ',',
+        default_value = "quat"
+    )]
+    pub to: Vec<OutputName>,
+
+    /// How rotations are read and written.
+    #[command(flatten)]
+    pub rotation: RotationArgs,
+
+    /// Where records come from and go.
+    #[command(flatten)]
+    pub stream: StreamArgs,
+}
+
+/// `rot invert`.
+#[derive(Args, Debug)]
+pub struct InvertArgs {
+    /// The form of the input
+    #[arg(long, short = 'f', value_name = "FORM")]
+    pub from: FormName,
+
+    /// The forms of the output, comma-separated or repeated [default: the input's]
+    #[arg(long, short = 't', value_name = "FORM", value_delimiter = ',')]
+    pub to: Vec<OutputName>,
+
+    /// The input values, separate or comma-separated; none: read the stream
+    #[arg(value_name = "VALUES")]
+    pub values: Vec<String>,
+
+    /// How rotations are read and written.
+    #[command(flatten)]
+    pub rotation: RotationArgs,
+
+    /// Where records come from and go.
+    #[command(flatten)]
+    pub stream: StreamArgs,
+}
+
+/// `rot apply`.
+#[derive(Args, Debug)]
+pub struct ApplyArgs {
+    /// The rotation, a literal such as rz:90deg
+    #[arg(value_name = "LITERAL")]
+    pub rotation_literal: String,
+
+    /// The vector x y z; none: read vectors from the stream
+    #[arg(value_name = "VALUES")]
+    pub values: Vec<String>,
+
+    /// How rotations are read and written.
+    #[command(flatten)]
+    pub rotation: RotationArgs,
+
+    /// Where records come from and go.
+    #[command(flatten)]
+    pub stream: StreamArgs,
+}
+
+/// `rot check`.
+#[derive(Args, Debug)]
+pub struct CheckArgs {
+    /// The form of the input
+    #[arg(long, short = 'f', value_name = "FORM")]
+    pub from: FormName,
+
+    /// The input values; none: read the stream
+    #[arg(value_name = "VALUES")]
+    pub values: Vec<String>,
+
+    /// How rotations are read and written.
+    #[command(flatten)]
+    pub rotation: RotationArgs,
+
+    /// Where records come from and go.
+    #[command(flatten)]
+    pub stream: StreamArgs,
+}
+
+/// `rot diff`.
+#[derive(Args, Debug)]
+pub struct DiffArgs {
+    /// The two rotations A and B, as literals; one may be - for each rotation of the stream
+    #[arg(value_name = "LITERAL", num_args = 2, required = true)]
+    pub operands: Vec<String>,
+
+    /// Exit with status 1 when an angle exceeds this (radians unless --degrees or a suffix)
+    #[arg(long, value_name = "ANGLE")]
+    pub max: Option<String>,
+
+    /// The form of the rotations read for - [default: quat]
+    #[arg(long, short = 'f', value_name = "FORM")]
+    pub from: Option<FormName>,
+
+    /// How rotations are read and written.
+    #[command(flatten)]
+    pub rotation: RotationArgs,
+
+    /// Where records come from and go.
+    #[command(flatten)]
+    pub stream: StreamArgs,
+}
+
+/// `rot hat`.
+#[derive(Args, Debug)]
+pub struct HatArgs {
+    /// The vector x y z; none: read vectors from the stream
+    #[arg(value_name = "VALUES")]
+    pub values: Vec<String>,
+
+    /// Output options.
+    #[command(flatten)]
+    pub rotation: RotationArgs,
+
+    /// Where records come from and go.
+    #[command(flatten)]
+    pub stream: StreamArgs,
 }
 
 /// `rot convert`.
@@ -76,7 +302,7 @@ pub struct ConvertArgs {
         required = true,
         value_delimiter = ','
     )]
-    pub to: Vec<FormName>,
+    pub to: Vec<OutputName>,
 
     /// The input values, separate or comma-separated; none: read standard input
     #[arg(value_name = "VALUES")]

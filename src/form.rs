@@ -33,7 +33,10 @@ Forms (values in this order):
   euler                  three angles in the order of --seq (default ZYX: yaw pitch roll)
   ypr                    yaw pitch roll: Euler ZYX, whatever --seq says
   rpy                    roll pitch yaw about the fixed axes: Euler xyz, the same rotation as ypr
-  ZYX, xyz, ZXZ, ...     Euler angles in that sequence (uppercase intrinsic, lowercase extrinsic)";
+  ZYX, xyz, ZXZ, ...     Euler angles in that sequence (uppercase intrinsic, lowercase extrinsic)
+Output only (--to):
+  quat-left, quat-right  the 4×4 multiplication matrices q⁺ and q⊕ (q_a q_b = q_a⁺ q_b = q_b⊕ q_a)
+  all                    everything about one rotation, labelled, for a person";
 
 /// Why a form name is not one.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
@@ -84,6 +87,33 @@ impl std::str::FromStr for FormName {
                 _ => return Err(FormNameError::Unknown(name.to_string())),
             },
         ))
+    }
+}
+
+/// What `--to` names: a form, the quaternion multiplication matrices of §3.3.4, or everything about
+/// the rotation for a person.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum OutputName {
+    /// A form.
+    Form(FormName),
+    /// q⁺, the left multiplication matrix: q_a q_b = q_a⁺ q_b (4×4, row-major).
+    QuatLeft,
+    /// q⊕, the right multiplication matrix: q_a q_b = q_b⊕ q_a (4×4, row-major).
+    QuatRight,
+    /// Every form, labelled, for a person.
+    All,
+}
+
+impl std::str::FromStr for OutputName {
+    type Err = FormNameError;
+
+    fn from_str(name: &str) -> Result<OutputName, FormNameError> {
+        match name.to_ascii_lowercase().replace('_', "-").as_str() {
+            "quat-left" => Ok(OutputName::QuatLeft),
+            "quat-right" => Ok(OutputName::QuatRight),
+            "all" => Ok(OutputName::All),
+            _ => name.parse().map(OutputName::Form),
+        }
     }
 }
 
@@ -335,6 +365,7 @@ mod tests {
         let names: Vec<&str> = FORMS_HELP
             .lines()
             .skip(1)
+            .take_while(|l| l.starts_with("  "))
             .flat_map(|l| l[2..23].split(", ").map(str::trim))
             .filter(|n| *n != "...")
             .collect();

@@ -38,5 +38,6 @@ pub mod diag;
 pub mod form;
 pub mod format;
 pub mod io;
+pub mod literal;
 pub mod rotation;
 pub mod value;

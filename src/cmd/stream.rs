@@ -48,6 +48,12 @@ fn named(path: &Option<std::path::PathBuf>) -> Option<&Path> {
 }
 
 impl Records {
+    /// Labels the items of text output (`key=values`), as a report for people and scripts.
+    pub fn labelled(mut self) -> Records {
+        self.writer.label();
+        self
+    }
+
     /// Opens the input of records that hold `item`, and the writer of the results: the values of
     /// `outputs`, one after the other.
     pub fn open(
@@ -60,7 +66,10 @@ impl Records {
         let file = named(&stream.file);
         let out = named(&stream.out);
         let format = match input {
-            Input::Stream => stream.input.or_else(|| file.and_then(Format::of_path)).unwrap_or(Format::Text),
+            Input::Stream => stream
+                .input
+                .or_else(|| file.and_then(Format::of_path))
+                .unwrap_or(Format::Text),
             _ => {
                 if stream.file.is_some() {
                     return Err(usage(match input {
@@ -74,8 +83,14 @@ impl Records {
                 Format::Text
             }
         };
-        let output = stream.output.or_else(|| out.and_then(Format::of_path)).unwrap_or(format);
-        let tsv = [file, out].iter().flatten().any(|p| p.extension().is_some_and(|e| e.eq_ignore_ascii_case("tsv")));
+        let output = stream
+            .output
+            .or_else(|| out.and_then(Format::of_path))
+            .unwrap_or(format);
+        let tsv = [file, out]
+            .iter()
+            .flatten()
+            .any(|p| p.extension().is_some_and(|e| e.eq_ignore_ascii_case("tsv")));
         let delimiter = stream.delimiter.unwrap_or(if tsv { b'\t' } else { b',' });
         check_options(stream, &item, &outputs, format, output)?;
 
@@ -100,16 +115,7 @@ impl Records {
                 }))
             }
             Input::Nothing => Source::Arguments(Vec::new()),
-            Input::Values(values) => {
-                let at = Location::Arguments;
-                let values = values
-                    .iter()
-                    .flat_map(|arg| tokens(arg))
-                    .enumerate()
-                    .map(|(i, t)| parse_value(t).map_err(|e| Error::input(at, format!("value {}: {e}", i + 1))))
-                    .collect::<Result<Vec<Value>, Error>>()?;
-                Source::Arguments(values)
-            }
+            Input::Values(values) => Source::Arguments(parse_arguments(values)?),
         };
         if let Source::Stream(reader) = &source {
             if let Reader::Csv(r) = reader.as_ref() {
@@ -129,6 +135,7 @@ impl Records {
             keep_input: stream.keep_input,
             delimiter,
             header: !stream.no_header,
+            labelled: false,
         };
         Ok(Records {
             source,
@@ -137,6 +144,18 @@ impl Records {
             width,
         })
     }
+}
+
+/// The values given as arguments, separate or comma-separated.
+pub fn parse_arguments(args: &[String]) -> Result<Vec<Value>, Error> {
+    args.iter()
+        .flat_map(|arg| tokens(arg))
+        .enumerate()
+        .map(|(i, t)| {
+            parse_value(t)
+                .map_err(|e| Error::input(Location::Arguments, format!("value {}: {e}", i + 1)))
+        })
+        .collect()
 }
 
 fn open_input(file: Option<&Path>) -> Result<(Box<dyn Read>, String), Error> {
@@ -154,13 +173,23 @@ fn open_input(file: Option<&Path>) -> Result<(Box<dyn Read>, String), Error> {
 }
 
 /// The usage errors that can be told before anything is read.
-fn check_options(stream: &StreamArgs, item: &Item, outputs: &[Item], input: Format, output: Format) -> Result<(), Error> {
+fn check_options(
+    stream: &StreamArgs,
+    item: &Item,
+    outputs: &[Item],
+    input: Format,
+    output: Format,
+) -> Result<(), Error> {
     if input != Format::Csv && (!stream.columns.is_empty() || stream.no_header) {
-        return Err(usage("--columns and --no-header are for CSV input (-i csv)"));
+        return Err(usage(
+            "--columns and --no-header are for CSV input (-i csv)",
+        ));
     }
     if !stream.columns.is_empty() {
         if stream.no_header {
-            return Err(usage("--columns names header columns, which --no-header says there are none of"));
+            return Err(usage(
+                "--columns names header columns, which --no-header says there are none of",
+            ));
         }
         if stream.columns.len() != item.len() {
             return Err(usage(format!(
@@ -173,16 +202,27 @@ fn check_options(stream: &StreamArgs, item: &Item, outputs: &[Item], input: Form
         }
     }
     if stream.no_header && output == Format::Json {
-        return Err(usage("JSON output needs names for the other columns; a CSV with --no-header has none"));
+        return Err(usage(
+            "JSON output needs names for the other columns; a CSV with --no-header has none",
+        ));
     }
     let names: Vec<&str> = match output {
         Format::Json => outputs.iter().map(|i| i.key).collect(),
-        _ => outputs.iter().flat_map(|i| i.columns.iter().copied()).collect(),
+        _ => outputs
+            .iter()
+            .flat_map(|i| i.columns.iter().copied())
+            .collect(),
     };
     if let Some(dup) = duplicate(&names) {
-        return Err(usage(format!("two outputs would both be written as '{dup}'; write them in separate runs")));
+        return Err(usage(format!(
+            "two outputs would both be written as '{dup}'; write them in separate runs"
+        )));
     }
-    if stream.keep_input && input == Format::Json && output == Format::Json && names.contains(&item.key) {
+    if stream.keep_input
+        && input == Format::Json
+        && output == Format::Json
+        && names.contains(&item.key)
+    {
         return Err(usage(format!(
             "--keep-input: the input's \"{}\" would stand twice; write another form, or drop --keep-input",
             item.key
@@ -192,11 +232,19 @@ fn check_options(stream: &StreamArgs, item: &Item, outputs: &[Item], input: Form
 }
 
 /// Under `--keep-input`, the kept rotation columns must not share names with the new ones.
-fn check_kept_columns(stream: &StreamArgs, header: &[String], rotation: &[usize], outputs: &[Item]) -> Result<(), Error> {
+fn check_kept_columns(
+    stream: &StreamArgs,
+    header: &[String],
+    rotation: &[usize],
+    outputs: &[Item],
+) -> Result<(), Error> {
     if !stream.keep_input {
         return Ok(());
     }
-    let names: Vec<&str> = outputs.iter().flat_map(|i| i.columns.iter().copied()).collect();
+    let names: Vec<&str> = outputs
+        .iter()
+        .flat_map(|i| i.columns.iter().copied())
+        .collect();
     match rotation.iter().filter_map(|&i| header.get(i)).find(|n| names.contains(&n.as_str())) {
         Some(name) => Err(usage(format!(
             "--keep-input: the column '{name}' would stand twice; write another form, or drop --keep-input"
@@ -251,7 +299,10 @@ fn each(
     compute: &mut impl FnMut(&[Value], Location, &mut Diagnostics, &mut [f64]) -> Result<(), Error>,
 ) -> Result<(), Error> {
     let Records {
-        source, writer, item, ..
+        source,
+        writer,
+        item,
+        ..
     } = records;
     let reader = match source {
         Source::Arguments(values) => {
@@ -273,11 +324,7 @@ fn each(
         };
         let outcome = writer
             .accept(reader.fields(), at)
-            .and_then(|()| {
-                reader
-                    .values(item, &mut values)
-                    .map_err(|e| e.at(at))
-            })
+            .and_then(|()| reader.values(item, &mut values).map_err(|e| e.at(at)))
             .and_then(|()| compute(&values, at, diag, results));
         match outcome {
             Ok(()) => writer.record(reader.fields(), Some(results))?,

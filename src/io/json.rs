@@ -252,7 +252,12 @@ impl<R: Read> JsonReader<R> {
         let bad = |e: serde_json::Error| {
             RecordError::new(
                 "bad value",
-                format!("\"{}\": {}; expected {}", item.key, describe(&e), item.json_shape()),
+                format!(
+                    "\"{}\": {}; expected {}",
+                    item.key,
+                    describe(&e),
+                    item.json_shape()
+                ),
             )
         };
         let mut push = |xs: &[f64]| values.extend(xs.iter().map(|&x| Value::plain(x)));
@@ -472,7 +477,9 @@ mod tests {
         for expected in ["bad value", "malformed JSON", "malformed JSON"] {
             r.next_record().unwrap();
             assert_eq!(
-                r.values(&Item::of(Form::Quat, false), &mut v).unwrap_err().kind,
+                r.values(&Item::of(Form::Quat, false), &mut v)
+                    .unwrap_err()
+                    .kind,
                 expected
             );
         }

@@ -144,7 +144,11 @@ impl Item {
     pub fn json_shape(&self) -> String {
         match self.shape {
             Shape::Rows(n) => {
-                let rows: Vec<String> = self.names.chunks(n).map(|r| format!("[{}]", r.join(", "))).collect();
+                let rows: Vec<String> = self
+                    .names
+                    .chunks(n)
+                    .map(|r| format!("[{}]", r.join(", ")))
+                    .collect();
                 format!("[{}] or {} numbers", rows.join(", "), self.len())
             }
             Shape::AxisAngle => "{\"axis\": [x, y, z], \"angle\": θ}".to_string(),
@@ -243,6 +247,8 @@ pub struct Layout {
     pub delimiter: u8,
     /// Write a CSV header.
     pub header: bool,
+    /// Text output labels each item: `key=v1,v2 key2=v3` (for reports such as `rot check`).
+    pub labelled: bool,
 }
 
 /// Where a writer puts what, for one record: an input field, or all the outputs.
@@ -438,11 +444,13 @@ impl Writer {
             first_object,
         } = self;
         match format {
-            Format::Text => {
-                if let Some(values) = results {
-                    push_results(line, numbers, &layout.items, values, b' ');
+            Format::Text => match results {
+                Some(values) if layout.labelled => {
+                    push_labelled(line, numbers, &layout.items, values)
                 }
-            }
+                Some(values) => push_results(line, numbers, &layout.items, values, b' '),
+                None => {}
+            },
             Format::Csv => csv_record(
                 line,
                 numbers,
@@ -460,6 +468,11 @@ impl Writer {
             line.clear();
         }
         Ok(())
+    }
+
+    /// Labels the items of text output.
+    pub fn label(&mut self) {
+        self.layout.labelled = true;
     }
 
     /// Hands everything written so far to the operating system.
@@ -577,7 +590,12 @@ fn json_record(
     line.push(b'}');
 }
 
-fn push_json_outputs(line: &mut Vec<u8>, numbers: &mut NumberFormat, layout: &Layout, results: Option<&[f64]>) {
+fn push_json_outputs(
+    line: &mut Vec<u8>,
+    numbers: &mut NumberFormat,
+    layout: &Layout,
+    results: Option<&[f64]>,
+) {
     let mut offset = 0;
     for (k, item) in layout.items.iter().enumerate() {
         if k > 0 {
@@ -645,8 +663,34 @@ fn push_names(line: &mut Vec<u8>, layout: &Layout) {
     }
 }
 
+/// Appends the results as `key=v1,v2` per item, separated by spaces.
+fn push_labelled(line: &mut Vec<u8>, numbers: &mut NumberFormat, items: &[Item], results: &[f64]) {
+    let mut offset = 0;
+    for (k, item) in items.iter().enumerate() {
+        if k > 0 {
+            line.push(b' ');
+        }
+        line.extend_from_slice(item.key.as_bytes());
+        line.push(b'=');
+        push_results(
+            line,
+            numbers,
+            std::slice::from_ref(item),
+            &results[offset..],
+            b',',
+        );
+        offset += item.len();
+    }
+}
+
 /// Appends the results: numbers, or true/false for flags, separated by `separator`.
-fn push_results(line: &mut Vec<u8>, numbers: &mut NumberFormat, items: &[Item], results: &[f64], separator: u8) {
+fn push_results(
+    line: &mut Vec<u8>,
+    numbers: &mut NumberFormat,
+    items: &[Item],
+    results: &[f64],
+    separator: u8,
+) {
     let mut offset = 0;
     for (k, item) in items.iter().enumerate() {
         if k > 0 {

@@ -60,7 +60,10 @@ impl<R: Read> TextReader<R> {
     pub fn values(&self, item: &Item, values: &mut Vec<Value>) -> Result<(), RecordError> {
         values.clear();
         let text = std::str::from_utf8(self.line.trim_ascii()).map_err(|e| {
-            RecordError::new("bad value", format!("not valid UTF-8 (at byte {})", e.valid_up_to() + 1))
+            RecordError::new(
+                "bad value",
+                format!("not valid UTF-8 (at byte {})", e.valid_up_to() + 1),
+            )
         })?;
         let wanted = item.len();
         let mut count = 0;
@@ -75,7 +78,11 @@ impl<R: Read> TextReader<R> {
         if count != wanted {
             return Err(RecordError::new(
                 "wrong number of values",
-                format!("{} takes {wanted} values ({}), got {count}", item.label, item.names.join(" ")),
+                format!(
+                    "{} takes {wanted} values ({}), got {count}",
+                    item.label,
+                    item.names.join(" ")
+                ),
             ));
         }
         Ok(())

@@ -64,6 +64,11 @@ impl Rotation {
     }
 }
 
+/// How far a matrix is from a rotation: ‖MᵀM − I‖_F and det M.
+pub fn matrix_defects(m: Matrix) -> (f64, f64) {
+    (orthogonality_error(&m), det(&m))
+}
+
 /// det M.
 fn det(m: &Matrix) -> f64 {
     m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])

@@ -19,6 +19,7 @@ mod rotvec;
 
 pub use angle::{from_radians, Angle, AngleUnit};
 pub use euler::{Axis, EulerAngles, EulerSequence, ParseSequenceError};
+pub use matrix::matrix_defects;
 pub use ops::hat;
 pub use quat::QuatSign;
 

@@ -1,0 +1,52 @@
+//! `rot apply LITERAL [x y z]`: turns vectors, R v (equal to p v p* of §3.3.3), given as values or read
+//! from a stream.
+
+use super::convert::{form_options, warn};
+use super::stream::{self, Input, Records};
+use crate::cli::ApplyArgs;
+use crate::diag::{Diagnostics, Error, Location};
+use crate::io::Item;
+use crate::literal::{parse_operand, Operand};
+
+/// Runs `rot apply`.
+pub fn run(args: &ApplyArgs, diag: &mut Diagnostics) -> Result<(), Error> {
+    let r = &args.rotation;
+    let Operand::Rotation(rotation, warning) =
+        parse_operand(&args.rotation_literal, r.seq, &form_options(r))?
+    else {
+        return Err(Error::Usage(
+            "the rotation of rot apply is a literal; the stream holds the vectors".to_string(),
+        ));
+    };
+    warn(diag, Location::Arguments, warning)?;
+    let input = if args.values.is_empty() {
+        Input::Stream
+    } else {
+        Input::Values(&args.values)
+    };
+    let records = Records::open(
+        &args.stream,
+        input,
+        Item::VECTOR,
+        vec![Item::VECTOR],
+        r.precision,
+    )?;
+    stream::run(records, &args.stream, diag, |values, at, _, results| {
+        let [x, y, z] = values[..] else {
+            return Err(Error::Input {
+                at,
+                kind: "wrong number of values",
+                message: format!("a vector takes 3 values (x y z), got {}", values.len()),
+            });
+        };
+        if x.unit.is_some() || y.unit.is_some() || z.unit.is_some() {
+            return Err(Error::Input {
+                at,
+                kind: "bad value",
+                message: "a vector's values are not angles and take no unit".to_string(),
+            });
+        }
+        results.copy_from_slice(&rotation.apply([x.number, y.number, z.number]));
+        Ok(())
+    })
+}
