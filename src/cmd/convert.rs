@@ -112,6 +112,7 @@ impl Converter {
     }
 
     /// The rotation of one record's values, its warning reported.
+    #[inline(always)]
     pub(super) fn read(
         &self,
         values: &[Value],
@@ -127,6 +128,7 @@ impl Converter {
     }
 
     /// Writes the outputs of `rotation` into `results`.
+    #[inline(always)]
     pub(super) fn write(
         &mut self,
         rotation: &Rotation,

@@ -265,8 +265,8 @@ pub(crate) fn normalized<const N: usize>(q: [f64; N]) -> [f64; N] {
 /// `q / n`, by one division and N multiplications where 1/n is finite (n is not subnormal).
 #[inline]
 pub(crate) fn divided<const N: usize>(q: [f64; N], n: f64) -> [f64; N] {
-    let k = 1.0 / n;
-    if k.is_finite() {
+    if n > 1e-300 {
+        let k = 1.0 / n;
         q.map(|c| c * k)
     } else {
         q.map(|c| c / n)
