@@ -39,12 +39,19 @@ Examples:
     about = ABOUT,
     long_about = LONG_ABOUT,
     max_term_width = 100,
-    args_override_self = true
+    args_override_self = true,
+    arg_required_else_help = true
 )]
 pub struct Cli {
+    /// Write a man page or a shell completion script to standard output, for packagers: man,
+    /// man-SUBCOMMAND (man-convert, ...), complete-bash, complete-zsh, complete-fish,
+    /// complete-powershell, complete-elvish
+    #[arg(long, value_name = "WHAT", hide = true)]
+    pub generate: Option<String>,
+
     /// What to do.
     #[command(subcommand)]
-    pub command: Command,
+    pub command: Option<Command>,
 }
 
 /// The subcommands.
@@ -161,7 +168,7 @@ pub struct ComposeArgs {
     pub operands: Vec<String>,
 
     /// The form of the rotations read for - [default: quat]
-    #[arg(long, short = 'f', value_name = "FORM")]
+    #[arg(long, short = 'f', value_name = "FORM", value_parser = form_names(), hide_possible_values = true)]
     pub from: Option<FormName>,
 
     /// The forms of the output, comma-separated or repeated
@@ -169,6 +176,8 @@ pub struct ComposeArgs {
         long,
         short = 't',
         value_name = "FORM",
+        value_parser = output_names(),
+        hide_possible_values = true,
         value_delimiter = ',',
         default_value = "quat"
     )]
@@ -187,11 +196,11 @@ pub struct ComposeArgs {
 #[derive(Args, Debug)]
 pub struct InvertArgs {
     /// The form of the input
-    #[arg(long, short = 'f', value_name = "FORM")]
+    #[arg(long, short = 'f', value_name = "FORM", value_parser = form_names(), hide_possible_values = true)]
     pub from: FormName,
 
     /// The forms of the output, comma-separated or repeated [default: the input's]
-    #[arg(long, short = 't', value_name = "FORM", value_delimiter = ',')]
+    #[arg(long, short = 't', value_name = "FORM", value_delimiter = ',', value_parser = output_names(), hide_possible_values = true)]
     pub to: Vec<OutputName>,
 
     /// The input values, separate or comma-separated; none: read the stream
@@ -231,7 +240,7 @@ pub struct ApplyArgs {
 #[derive(Args, Debug)]
 pub struct CheckArgs {
     /// The form of the input
-    #[arg(long, short = 'f', value_name = "FORM")]
+    #[arg(long, short = 'f', value_name = "FORM", value_parser = form_names(), hide_possible_values = true)]
     pub from: FormName,
 
     /// The input values; none: read the stream
@@ -259,7 +268,7 @@ pub struct DiffArgs {
     pub max: Option<String>,
 
     /// The form of the rotations read for - [default: quat]
-    #[arg(long, short = 'f', value_name = "FORM")]
+    #[arg(long, short = 'f', value_name = "FORM", value_parser = form_names(), hide_possible_values = true)]
     pub from: Option<FormName>,
 
     /// How rotations are read and written.
@@ -291,7 +300,7 @@ pub struct HatArgs {
 #[derive(Args, Debug)]
 pub struct ConvertArgs {
     /// The form of the input (forms below)
-    #[arg(long, short = 'f', value_name = "FORM")]
+    #[arg(long, short = 'f', value_name = "FORM", value_parser = form_names(), hide_possible_values = true)]
     pub from: FormName,
 
     /// The forms of the output, comma-separated or repeated; their values share each output line
@@ -299,6 +308,8 @@ pub struct ConvertArgs {
         long,
         short = 't',
         value_name = "FORM",
+        value_parser = output_names(),
+        hide_possible_values = true,
         required = true,
         value_delimiter = ','
     )]
@@ -399,7 +410,7 @@ fn parse_delimiter(s: &str) -> Result<u8, String> {
 #[derive(Args, Debug)]
 pub struct RotationArgs {
     /// Euler sequence of the form `euler`: uppercase intrinsic, lowercase extrinsic
-    #[arg(long, value_name = "SEQ", default_value = "ZYX", value_parser = parse_sequence,
+    #[arg(long, value_name = "SEQ", default_value = "ZYX", value_parser = sequence_names(), hide_possible_values = true,
           long_help = "Euler sequence of the form `euler`: three of X, Y, Z with no two neighbours \
 equal; uppercase intrinsic (each turn about the axes already turned), lowercase extrinsic (about the \
 fixed axes). ZYX (the default) is yaw, pitch, roll: R = Rz(yaw)·Ry(pitch)·Rx(roll). Sequence names are \
@@ -435,9 +446,82 @@ also forms of their own (--from ZYX --to xyz).")]
     pub quiet: bool,
 }
 
-fn parse_sequence(s: &str) -> Result<EulerSequence, String> {
-    s.parse()
-        .map_err(|e: crate::rotation::ParseSequenceError| e.to_string())
+/// Every Euler sequence, for completions.
+const SEQUENCES: &[&str] = &[
+    "XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ", "xyz",
+    "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx", "yxy", "yzy", "zxz", "zyz",
+];
+
+/// The names of forms (aliases included), for completions.
+const FORMS: &[&str] = &[
+    "matrix",
+    "mat",
+    "dcm",
+    "quat",
+    "quaternion",
+    "q",
+    "axis-angle",
+    "axisangle",
+    "aa",
+    "rotvec",
+    "rotation-vector",
+    "rv",
+    "euler",
+    "ypr",
+    "rpy",
+];
+
+/// A value parser that parses with `parse` and offers `names` (and the Euler sequences) to shell
+/// completions; it accepts more than it offers (any case, `_` for `-`).
+#[derive(Clone)]
+struct Names<T> {
+    names: &'static [&'static [&'static str]],
+    parse: fn(&str) -> Result<T, crate::form::FormNameError>,
+}
+
+impl<T: Clone + Send + Sync + 'static> clap::builder::TypedValueParser for Names<T> {
+    type Value = T;
+
+    fn parse_ref(
+        &self,
+        cmd: &clap::Command,
+        arg: Option<&clap::Arg>,
+        value: &std::ffi::OsStr,
+    ) -> Result<T, clap::Error> {
+        self.parse.parse_ref(cmd, arg, value)
+    }
+
+    fn possible_values(
+        &self,
+    ) -> Option<Box<dyn Iterator<Item = clap::builder::PossibleValue> + '_>> {
+        Some(Box::new(
+            self.names
+                .iter()
+                .flat_map(|n| n.iter())
+                .map(clap::builder::PossibleValue::new),
+        ))
+    }
+}
+
+fn form_names() -> Names<FormName> {
+    Names {
+        names: &[FORMS, SEQUENCES],
+        parse: |s| s.parse(),
+    }
+}
+
+fn output_names() -> Names<OutputName> {
+    Names {
+        names: &[FORMS, SEQUENCES, &["quat-left", "quat-right", "all"]],
+        parse: |s| s.parse(),
+    }
+}
+
+fn sequence_names() -> Names<EulerSequence> {
+    Names {
+        names: &[SEQUENCES],
+        parse: |s| s.parse().map_err(crate::form::FormNameError::from),
+    }
 }
 
 fn parse_tolerance(s: &str) -> Result<f64, String> {

@@ -5,6 +5,7 @@ mod check;
 mod compose;
 mod convert;
 mod diff;
+pub mod generate;
 mod hat;
 mod invert;
 mod stream;
@@ -23,9 +24,21 @@ fn write_stdout(text: &[u8]) -> Result<(), Error> {
 
 /// Runs a parsed command line and returns its exit status.
 pub fn run(cli: &Cli) -> u8 {
-    let r = cli.command.rotation();
+    let result = match (&cli.generate, &cli.command) {
+        (Some(what), None) => generate::generate(what).and_then(|text| write_stdout(&text)),
+        (Some(_), Some(_)) => Err(Error::Usage(
+            "--generate goes without a command".to_string(),
+        )),
+        (None, Some(command)) => return run_command(command),
+        (None, None) => Err(Error::Usage("no command given; see rot --help".to_string())),
+    };
+    finish(result, &Diagnostics::default())
+}
+
+fn run_command(command: &Command) -> u8 {
+    let r = command.rotation();
     let mut diag = Diagnostics::new(r.quiet, r.strict);
-    let result = match &cli.command {
+    let result = match command {
         Command::Convert(args) => convert::run(args, &mut diag),
         Command::Compose(args) => compose::run(args, &mut diag),
         Command::Invert(args) => invert::run(args, &mut diag),
@@ -34,6 +47,11 @@ pub fn run(cli: &Cli) -> u8 {
         Command::Diff(args) => diff::run(args, &mut diag),
         Command::Hat(args) => hat::run(args, &mut diag),
     };
+    finish(result, &diag)
+}
+
+/// Prints the summaries of `diag` and the error, if any, and returns the exit status.
+fn finish(result: Result<(), Error>, diag: &Diagnostics) -> u8 {
     diag.finish();
     match result {
         Ok(()) => 0,

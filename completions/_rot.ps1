@@ -1,0 +1,284 @@
+
+using namespace System.Management.Automation
+using namespace System.Management.Automation.Language
+
+Register-ArgumentCompleter -Native -CommandName 'rot' -ScriptBlock {
+    param($wordToComplete, $commandAst, $cursorPosition)
+
+    $commandElements = $commandAst.CommandElements
+    $command = @(
+        'rot'
+        for ($i = 1; $i -lt $commandElements.Count; $i++) {
+            $element = $commandElements[$i]
+            if ($element -isnot [StringConstantExpressionAst] -or
+                $element.StringConstantType -ne [StringConstantType]::BareWord -or
+                $element.Value.StartsWith('-') -or
+                $element.Value -eq $wordToComplete) {
+                break
+        }
+        $element.Value
+    }) -join ';'
+
+    $completions = @(switch ($command) {
+        'rot' {
+            [CompletionResult]::new('--generate', '--generate', [CompletionResultType]::ParameterName, 'Write a man page or a shell completion script to standard output, for packagers: man, man-SUBCOMMAND (man-convert, ...), complete-bash, complete-zsh, complete-fish, complete-powershell, complete-elvish')
+            [CompletionResult]::new('-h', '-h', [CompletionResultType]::ParameterName, 'Print help (see more with ''--help'')')
+            [CompletionResult]::new('--help', '--help', [CompletionResultType]::ParameterName, 'Print help (see more with ''--help'')')
+            [CompletionResult]::new('-V', '-V ', [CompletionResultType]::ParameterName, 'Print version')
+            [CompletionResult]::new('--version', '--version', [CompletionResultType]::ParameterName, 'Print version')
+            [CompletionResult]::new('convert', 'convert', [CompletionResultType]::ParameterValue, 'Convert rotations from one form to others')
+            [CompletionResult]::new('compose', 'compose', [CompletionResultType]::ParameterValue, 'Compose rotations: the product L1·L2·…·Ln, Ln acting first on a vector')
+            [CompletionResult]::new('invert', 'invert', [CompletionResultType]::ParameterValue, 'Invert rotations: Rᵀ, the conjugate quaternion')
+            [CompletionResult]::new('apply', 'apply', [CompletionResultType]::ParameterValue, 'Turn vectors by a rotation: R v')
+            [CompletionResult]::new('check', 'check', [CompletionResultType]::ParameterValue, 'Report what the input is: orthogonality and det, norm, axis, angle, Euler angles, and a verdict')
+            [CompletionResult]::new('diff', 'diff', [CompletionResultType]::ParameterValue, 'The angle between two rotations, and the axis of A⁻¹B')
+            [CompletionResult]::new('hat', 'hat', [CompletionResultType]::ParameterValue, 'The skew matrix v^ of a vector (v^ u = v × u), row-major')
+            [CompletionResult]::new('help', 'help', [CompletionResultType]::ParameterValue, 'Print this message or the help of the given subcommand(s)')
+            break
+        }
+        'rot;convert' {
+            [CompletionResult]::new('-f', '-f', [CompletionResultType]::ParameterName, 'The form of the input (forms below)')
+            [CompletionResult]::new('--from', '--from', [CompletionResultType]::ParameterName, 'The form of the input (forms below)')
+            [CompletionResult]::new('-t', '-t', [CompletionResultType]::ParameterName, 'The forms of the output, comma-separated or repeated; their values share each output line')
+            [CompletionResult]::new('--to', '--to', [CompletionResultType]::ParameterName, 'The forms of the output, comma-separated or repeated; their values share each output line')
+            [CompletionResult]::new('--seq', '--seq', [CompletionResultType]::ParameterName, 'Euler sequence of the form `euler`: uppercase intrinsic, lowercase extrinsic')
+            [CompletionResult]::new('--precision', '--precision', [CompletionResultType]::ParameterName, 'Round output to N decimals, for people (default: shortest exact round-trip)')
+            [CompletionResult]::new('--tolerance', '--tolerance', [CompletionResultType]::ParameterName, 'Largest ‖RᵀR − I‖ of a matrix, and |‖q‖ − 1| of a quaternion, accepted without a warning')
+            [CompletionResult]::new('--gimbal-tolerance', '--gimbal-tolerance', [CompletionResultType]::ParameterName, 'Distance to gimbal lock (radians) within which Euler output gets a warning')
+            [CompletionResult]::new('-i', '-i', [CompletionResultType]::ParameterName, 'Input format [default: from the --file extension, else text]')
+            [CompletionResult]::new('--input', '--input', [CompletionResultType]::ParameterName, 'Input format [default: from the --file extension, else text]')
+            [CompletionResult]::new('-o', '-o', [CompletionResultType]::ParameterName, 'Output format [default: from the --out extension, else the input''s]')
+            [CompletionResult]::new('--output', '--output', [CompletionResultType]::ParameterName, 'Output format [default: from the --out extension, else the input''s]')
+            [CompletionResult]::new('--file', '--file', [CompletionResultType]::ParameterName, 'Read from this file rather than standard input (- is standard input)')
+            [CompletionResult]::new('--out', '--out', [CompletionResultType]::ParameterName, 'Write to this file rather than standard output (- is standard output)')
+            [CompletionResult]::new('--columns', '--columns', [CompletionResultType]::ParameterName, 'CSV columns of the rotation''s values, in the form''s order [default: qw,qx,qy,qz; r11,...,r33; ax,ay,az,angle; rx,ry,rz; yaw,pitch,roll (ZYX) or e1,e2,e3]')
+            [CompletionResult]::new('--delimiter', '--delimiter', [CompletionResultType]::ParameterName, 'CSV delimiter: one character, or tab [default: tab for .tsv files, else ,]')
+            [CompletionResult]::new('--on-error', '--on-error', [CompletionResultType]::ParameterName, 'What to do with a bad record')
+            [CompletionResult]::new('--quat-sign', '--quat-sign', [CompletionResultType]::ParameterName, 'Sign of output quaternions')
+            [CompletionResult]::new('--scalar-last', '--scalar-last', [CompletionResultType]::ParameterName, 'Quaternions are x y z w (ROS, TUM, scipy) rather than w x y z')
+            [CompletionResult]::new('-d', '-d', [CompletionResultType]::ParameterName, 'Angles in degrees, for input and output (a value''s own suffix still wins)')
+            [CompletionResult]::new('--degrees', '--degrees', [CompletionResultType]::ParameterName, 'Angles in degrees, for input and output (a value''s own suffix still wins)')
+            [CompletionResult]::new('--strict', '--strict', [CompletionResultType]::ParameterName, 'Turn every warning into an error (exit 1)')
+            [CompletionResult]::new('-q', '-q', [CompletionResultType]::ParameterName, 'Do not print warnings')
+            [CompletionResult]::new('--quiet', '--quiet', [CompletionResultType]::ParameterName, 'Do not print warnings')
+            [CompletionResult]::new('--no-header', '--no-header', [CompletionResultType]::ParameterName, 'CSV without a header: the rotation is the first fields, and no header is written')
+            [CompletionResult]::new('--keep-input', '--keep-input', [CompletionResultType]::ParameterName, 'Keep the input''s rotation columns, and add the output''s after them')
+            [CompletionResult]::new('-h', '-h', [CompletionResultType]::ParameterName, 'Print help (see more with ''--help'')')
+            [CompletionResult]::new('--help', '--help', [CompletionResultType]::ParameterName, 'Print help (see more with ''--help'')')
+            break
+        }
+        'rot;compose' {
+            [CompletionResult]::new('-f', '-f', [CompletionResultType]::ParameterName, 'The form of the rotations read for - [default: quat]')
+            [CompletionResult]::new('--from', '--from', [CompletionResultType]::ParameterName, 'The form of the rotations read for - [default: quat]')
+            [CompletionResult]::new('-t', '-t', [CompletionResultType]::ParameterName, 'The forms of the output, comma-separated or repeated')
+            [CompletionResult]::new('--to', '--to', [CompletionResultType]::ParameterName, 'The forms of the output, comma-separated or repeated')
+            [CompletionResult]::new('--seq', '--seq', [CompletionResultType]::ParameterName, 'Euler sequence of the form `euler`: uppercase intrinsic, lowercase extrinsic')
+            [CompletionResult]::new('--precision', '--precision', [CompletionResultType]::ParameterName, 'Round output to N decimals, for people (default: shortest exact round-trip)')
+            [CompletionResult]::new('--tolerance', '--tolerance', [CompletionResultType]::ParameterName, 'Largest ‖RᵀR − I‖ of a matrix, and |‖q‖ − 1| of a quaternion, accepted without a warning')
+            [CompletionResult]::new('--gimbal-tolerance', '--gimbal-tolerance', [CompletionResultType]::ParameterName, 'Distance to gimbal lock (radians) within which Euler output gets a warning')
+            [CompletionResult]::new('-i', '-i', [CompletionResultType]::ParameterName, 'Input format [default: from the --file extension, else text]')
+            [CompletionResult]::new('--input', '--input', [CompletionResultType]::ParameterName, 'Input format [default: from the --file extension, else text]')
+            [CompletionResult]::new('-o', '-o', [CompletionResultType]::ParameterName, 'Output format [default: from the --out extension, else the input''s]')
+            [CompletionResult]::new('--output', '--output', [CompletionResultType]::ParameterName, 'Output format [default: from the --out extension, else the input''s]')
+            [CompletionResult]::new('--file', '--file', [CompletionResultType]::ParameterName, 'Read from this file rather than standard input (- is standard input)')
+            [CompletionResult]::new('--out', '--out', [CompletionResultType]::ParameterName, 'Write to this file rather than standard output (- is standard output)')
+            [CompletionResult]::new('--columns', '--columns', [CompletionResultType]::ParameterName, 'CSV columns of the rotation''s values, in the form''s order [default: qw,qx,qy,qz; r11,...,r33; ax,ay,az,angle; rx,ry,rz; yaw,pitch,roll (ZYX) or e1,e2,e3]')
+            [CompletionResult]::new('--delimiter', '--delimiter', [CompletionResultType]::ParameterName, 'CSV delimiter: one character, or tab [default: tab for .tsv files, else ,]')
+            [CompletionResult]::new('--on-error', '--on-error', [CompletionResultType]::ParameterName, 'What to do with a bad record')
+            [CompletionResult]::new('--quat-sign', '--quat-sign', [CompletionResultType]::ParameterName, 'Sign of output quaternions')
+            [CompletionResult]::new('--scalar-last', '--scalar-last', [CompletionResultType]::ParameterName, 'Quaternions are x y z w (ROS, TUM, scipy) rather than w x y z')
+            [CompletionResult]::new('-d', '-d', [CompletionResultType]::ParameterName, 'Angles in degrees, for input and output (a value''s own suffix still wins)')
+            [CompletionResult]::new('--degrees', '--degrees', [CompletionResultType]::ParameterName, 'Angles in degrees, for input and output (a value''s own suffix still wins)')
+            [CompletionResult]::new('--strict', '--strict', [CompletionResultType]::ParameterName, 'Turn every warning into an error (exit 1)')
+            [CompletionResult]::new('-q', '-q', [CompletionResultType]::ParameterName, 'Do not print warnings')
+            [CompletionResult]::new('--quiet', '--quiet', [CompletionResultType]::ParameterName, 'Do not print warnings')
+            [CompletionResult]::new('--no-header', '--no-header', [CompletionResultType]::ParameterName, 'CSV without a header: the rotation is the first fields, and no header is written')
+            [CompletionResult]::new('--keep-input', '--keep-input', [CompletionResultType]::ParameterName, 'Keep the input''s rotation columns, and add the output''s after them')
+            [CompletionResult]::new('-h', '-h', [CompletionResultType]::ParameterName, 'Print help (see more with ''--help'')')
+            [CompletionResult]::new('--help', '--help', [CompletionResultType]::ParameterName, 'Print help (see more with ''--help'')')
+            break
+        }
+        'rot;invert' {
+            [CompletionResult]::new('-f', '-f', [CompletionResultType]::ParameterName, 'The form of the input')
+            [CompletionResult]::new('--from', '--from', [CompletionResultType]::ParameterName, 'The form of the input')
+            [CompletionResult]::new('-t', '-t', [CompletionResultType]::ParameterName, 'The forms of the output, comma-separated or repeated [default: the input''s]')
+            [CompletionResult]::new('--to', '--to', [CompletionResultType]::ParameterName, 'The forms of the output, comma-separated or repeated [default: the input''s]')
+            [CompletionResult]::new('--seq', '--seq', [CompletionResultType]::ParameterName, 'Euler sequence of the form `euler`: uppercase intrinsic, lowercase extrinsic')
+            [CompletionResult]::new('--precision', '--precision', [CompletionResultType]::ParameterName, 'Round output to N decimals, for people (default: shortest exact round-trip)')
+            [CompletionResult]::new('--tolerance', '--tolerance', [CompletionResultType]::ParameterName, 'Largest ‖RᵀR − I‖ of a matrix, and |‖q‖ − 1| of a quaternion, accepted without a warning')
+            [CompletionResult]::new('--gimbal-tolerance', '--gimbal-tolerance', [CompletionResultType]::ParameterName, 'Distance to gimbal lock (radians) within which Euler output gets a warning')
+            [CompletionResult]::new('-i', '-i', [CompletionResultType]::ParameterName, 'Input format [default: from the --file extension, else text]')
+            [CompletionResult]::new('--input', '--input', [CompletionResultType]::ParameterName, 'Input format [default: from the --file extension, else text]')
+            [CompletionResult]::new('-o', '-o', [CompletionResultType]::ParameterName, 'Output format [default: from the --out extension, else the input''s]')
+            [CompletionResult]::new('--output', '--output', [CompletionResultType]::ParameterName, 'Output format [default: from the --out extension, else the input''s]')
+            [CompletionResult]::new('--file', '--file', [CompletionResultType]::ParameterName, 'Read from this file rather than standard input (- is standard input)')
+            [CompletionResult]::new('--out', '--out', [CompletionResultType]::ParameterName, 'Write to this file rather than standard output (- is standard output)')
+            [CompletionResult]::new('--columns', '--columns', [CompletionResultType]::ParameterName, 'CSV columns of the rotation''s values, in the form''s order [default: qw,qx,qy,qz; r11,...,r33; ax,ay,az,angle; rx,ry,rz; yaw,pitch,roll (ZYX) or e1,e2,e3]')
+            [CompletionResult]::new('--delimiter', '--delimiter', [CompletionResultType]::ParameterName, 'CSV delimiter: one character, or tab [default: tab for .tsv files, else ,]')
+            [CompletionResult]::new('--on-error', '--on-error', [CompletionResultType]::ParameterName, 'What to do with a bad record')
+            [CompletionResult]::new('--quat-sign', '--quat-sign', [CompletionResultType]::ParameterName, 'Sign of output quaternions')
+            [CompletionResult]::new('--scalar-last', '--scalar-last', [CompletionResultType]::ParameterName, 'Quaternions are x y z w (ROS, TUM, scipy) rather than w x y z')
+            [CompletionResult]::new('-d', '-d', [CompletionResultType]::ParameterName, 'Angles in degrees, for input and output (a value''s own suffix still wins)')
+            [CompletionResult]::new('--degrees', '--degrees', [CompletionResultType]::ParameterName, 'Angles in degrees, for input and output (a value''s own suffix still wins)')
+            [CompletionResult]::new('--strict', '--strict', [CompletionResultType]::ParameterName, 'Turn every warning into an error (exit 1)')
+            [CompletionResult]::new('-q', '-q', [CompletionResultType]::ParameterName, 'Do not print warnings')
+            [CompletionResult]::new('--quiet', '--quiet', [CompletionResultType]::ParameterName, 'Do not print warnings')
+            [CompletionResult]::new('--no-header', '--no-header', [CompletionResultType]::ParameterName, 'CSV without a header: the rotation is the first fields, and no header is written')
+            [CompletionResult]::new('--keep-input', '--keep-input', [CompletionResultType]::ParameterName, 'Keep the input''s rotation columns, and add the output''s after them')
+            [CompletionResult]::new('-h', '-h', [CompletionResultType]::ParameterName, 'Print help (see more with ''--help'')')
+            [CompletionResult]::new('--help', '--help', [CompletionResultType]::ParameterName, 'Print help (see more with ''--help'')')
+            break
+        }
+        'rot;apply' {
+            [CompletionResult]::new('--seq', '--seq', [CompletionResultType]::ParameterName, 'Euler sequence of the form `euler`: uppercase intrinsic, lowercase extrinsic')
+            [CompletionResult]::new('--precision', '--precision', [CompletionResultType]::ParameterName, 'Round output to N decimals, for people (default: shortest exact round-trip)')
+            [CompletionResult]::new('--tolerance', '--tolerance', [CompletionResultType]::ParameterName, 'Largest ‖RᵀR − I‖ of a matrix, and |‖q‖ − 1| of a quaternion, accepted without a warning')
+            [CompletionResult]::new('--gimbal-tolerance', '--gimbal-tolerance', [CompletionResultType]::ParameterName, 'Distance to gimbal lock (radians) within which Euler output gets a warning')
+            [CompletionResult]::new('-i', '-i', [CompletionResultType]::ParameterName, 'Input format [default: from the --file extension, else text]')
+            [CompletionResult]::new('--input', '--input', [CompletionResultType]::ParameterName, 'Input format [default: from the --file extension, else text]')
+            [CompletionResult]::new('-o', '-o', [CompletionResultType]::ParameterName, 'Output format [default: from the --out extension, else the input''s]')
+            [CompletionResult]::new('--output', '--output', [CompletionResultType]::ParameterName, 'Output format [default: from the --out extension, else the input''s]')
+            [CompletionResult]::new('--file', '--file', [CompletionResultType]::ParameterName, 'Read from this file rather than standard input (- is standard input)')
+            [CompletionResult]::new('--out', '--out', [CompletionResultType]::ParameterName, 'Write to this file rather than standard output (- is standard output)')
+            [CompletionResult]::new('--columns', '--columns', [CompletionResultType]::ParameterName, 'CSV columns of the rotation''s values, in the form''s order [default: qw,qx,qy,qz; r11,...,r33; ax,ay,az,angle; rx,ry,rz; yaw,pitch,roll (ZYX) or e1,e2,e3]')
+            [CompletionResult]::new('--delimiter', '--delimiter', [CompletionResultType]::ParameterName, 'CSV delimiter: one character, or tab [default: tab for .tsv files, else ,]')
+            [CompletionResult]::new('--on-error', '--on-error', [CompletionResultType]::ParameterName, 'What to do with a bad record')
+            [CompletionResult]::new('--quat-sign', '--quat-sign', [CompletionResultType]::ParameterName, 'Sign of output quaternions')
+            [CompletionResult]::new('--scalar-last', '--scalar-last', [CompletionResultType]::ParameterName, 'Quaternions are x y z w (ROS, TUM, scipy) rather than w x y z')
+            [CompletionResult]::new('-d', '-d', [CompletionResultType]::ParameterName, 'Angles in degrees, for input and output (a value''s own suffix still wins)')
+            [CompletionResult]::new('--degrees', '--degrees', [CompletionResultType]::ParameterName, 'Angles in degrees, for input and output (a value''s own suffix still wins)')
+            [CompletionResult]::new('--strict', '--strict', [CompletionResultType]::ParameterName, 'Turn every warning into an error (exit 1)')
+            [CompletionResult]::new('-q', '-q', [CompletionResultType]::ParameterName, 'Do not print warnings')
+            [CompletionResult]::new('--quiet', '--quiet', [CompletionResultType]::ParameterName, 'Do not print warnings')
+            [CompletionResult]::new('--no-header', '--no-header', [CompletionResultType]::ParameterName, 'CSV without a header: the rotation is the first fields, and no header is written')
+            [CompletionResult]::new('--keep-input', '--keep-input', [CompletionResultType]::ParameterName, 'Keep the input''s rotation columns, and add the output''s after them')
+            [CompletionResult]::new('-h', '-h', [CompletionResultType]::ParameterName, 'Print help (see more with ''--help'')')
+            [CompletionResult]::new('--help', '--help', [CompletionResultType]::ParameterName, 'Print help (see more with ''--help'')')
+            break
+        }
+        'rot;check' {
+            [CompletionResult]::new('-f', '-f', [CompletionResultType]::ParameterName, 'The form of the input')
+            [CompletionResult]::new('--from', '--from', [CompletionResultType]::ParameterName, 'The form of the input')
+            [CompletionResult]::new('--seq', '--seq', [CompletionResultType]::ParameterName, 'Euler sequence of the form `euler`: uppercase intrinsic, lowercase extrinsic')
+            [CompletionResult]::new('--precision', '--precision', [CompletionResultType]::ParameterName, 'Round output to N decimals, for people (default: shortest exact round-trip)')
+            [CompletionResult]::new('--tolerance', '--tolerance', [CompletionResultType]::ParameterName, 'Largest ‖RᵀR − I‖ of a matrix, and |‖q‖ − 1| of a quaternion, accepted without a warning')
+            [CompletionResult]::new('--gimbal-tolerance', '--gimbal-tolerance', [CompletionResultType]::ParameterName, 'Distance to gimbal lock (radians) within which Euler output gets a warning')
+            [CompletionResult]::new('-i', '-i', [CompletionResultType]::ParameterName, 'Input format [default: from the --file extension, else text]')
+            [CompletionResult]::new('--input', '--input', [CompletionResultType]::ParameterName, 'Input format [default: from the --file extension, else text]')
+            [CompletionResult]::new('-o', '-o', [CompletionResultType]::ParameterName, 'Output format [default: from the --out extension, else the input''s]')
+            [CompletionResult]::new('--output', '--output', [CompletionResultType]::ParameterName, 'Output format [default: from the --out extension, else the input''s]')
+            [CompletionResult]::new('--file', '--file', [CompletionResultType]::ParameterName, 'Read from this file rather than standard input (- is standard input)')
+            [CompletionResult]::new('--out', '--out', [CompletionResultType]::ParameterName, 'Write to this file rather than standard output (- is standard output)')
+            [CompletionResult]::new('--columns', '--columns', [CompletionResultType]::ParameterName, 'CSV columns of the rotation''s values, in the form''s order [default: qw,qx,qy,qz; r11,...,r33; ax,ay,az,angle; rx,ry,rz; yaw,pitch,roll (ZYX) or e1,e2,e3]')
+            [CompletionResult]::new('--delimiter', '--delimiter', [CompletionResultType]::ParameterName, 'CSV delimiter: one character, or tab [default: tab for .tsv files, else ,]')
+            [CompletionResult]::new('--on-error', '--on-error', [CompletionResultType]::ParameterName, 'What to do with a bad record')
+            [CompletionResult]::new('--quat-sign', '--quat-sign', [CompletionResultType]::ParameterName, 'Sign of output quaternions')
+            [CompletionResult]::new('--scalar-last', '--scalar-last', [CompletionResultType]::ParameterName, 'Quaternions are x y z w (ROS, TUM, scipy) rather than w x y z')
+            [CompletionResult]::new('-d', '-d', [CompletionResultType]::ParameterName, 'Angles in degrees, for input and output (a value''s own suffix still wins)')
+            [CompletionResult]::new('--degrees', '--degrees', [CompletionResultType]::ParameterName, 'Angles in degrees, for input and output (a value''s own suffix still wins)')
+            [CompletionResult]::new('--strict', '--strict', [CompletionResultType]::ParameterName, 'Turn every warning into an error (exit 1)')
+            [CompletionResult]::new('-q', '-q', [CompletionResultType]::ParameterName, 'Do not print warnings')
+            [CompletionResult]::new('--quiet', '--quiet', [CompletionResultType]::ParameterName, 'Do not print warnings')
+            [CompletionResult]::new('--no-header', '--no-header', [CompletionResultType]::ParameterName, 'CSV without a header: the rotation is the first fields, and no header is written')
+            [CompletionResult]::new('--keep-input', '--keep-input', [CompletionResultType]::ParameterName, 'Keep the input''s rotation columns, and add the output''s after them')
+            [CompletionResult]::new('-h', '-h', [CompletionResultType]::ParameterName, 'Print help (see more with ''--help'')')
+            [CompletionResult]::new('--help', '--help', [CompletionResultType]::ParameterName, 'Print help (see more with ''--help'')')
+            break
+        }
+        'rot;diff' {
+            [CompletionResult]::new('--max', '--max', [CompletionResultType]::ParameterName, 'Exit with status 1 when an angle exceeds this (radians unless --degrees or a suffix)')
+            [CompletionResult]::new('-f', '-f', [CompletionResultType]::ParameterName, 'The form of the rotations read for - [default: quat]')
+            [CompletionResult]::new('--from', '--from', [CompletionResultType]::ParameterName, 'The form of the rotations read for - [default: quat]')
+            [CompletionResult]::new('--seq', '--seq', [CompletionResultType]::ParameterName, 'Euler sequence of the form `euler`: uppercase intrinsic, lowercase extrinsic')
+            [CompletionResult]::new('--precision', '--precision', [CompletionResultType]::ParameterName, 'Round output to N decimals, for people (default: shortest exact round-trip)')
+            [CompletionResult]::new('--tolerance', '--tolerance', [CompletionResultType]::ParameterName, 'Largest ‖RᵀR − I‖ of a matrix, and |‖q‖ − 1| of a quaternion, accepted without a warning')
+            [CompletionResult]::new('--gimbal-tolerance', '--gimbal-tolerance', [CompletionResultType]::ParameterName, 'Distance to gimbal lock (radians) within which Euler output gets a warning')
+            [CompletionResult]::new('-i', '-i', [CompletionResultType]::ParameterName, 'Input format [default: from the --file extension, else text]')
+            [CompletionResult]::new('--input', '--input', [CompletionResultType]::ParameterName, 'Input format [default: from the --file extension, else text]')
+            [CompletionResult]::new('-o', '-o', [CompletionResultType]::ParameterName, 'Output format [default: from the --out extension, else the input''s]')
+            [CompletionResult]::new('--output', '--output', [CompletionResultType]::ParameterName, 'Output format [default: from the --out extension, else the input''s]')
+            [CompletionResult]::new('--file', '--file', [CompletionResultType]::ParameterName, 'Read from this file rather than standard input (- is standard input)')
+            [CompletionResult]::new('--out', '--out', [CompletionResultType]::ParameterName, 'Write to this file rather than standard output (- is standard output)')
+            [CompletionResult]::new('--columns', '--columns', [CompletionResultType]::ParameterName, 'CSV columns of the rotation''s values, in the form''s order [default: qw,qx,qy,qz; r11,...,r33; ax,ay,az,angle; rx,ry,rz; yaw,pitch,roll (ZYX) or e1,e2,e3]')
+            [CompletionResult]::new('--delimiter', '--delimiter', [CompletionResultType]::ParameterName, 'CSV delimiter: one character, or tab [default: tab for .tsv files, else ,]')
+            [CompletionResult]::new('--on-error', '--on-error', [CompletionResultType]::ParameterName, 'What to do with a bad record')
+            [CompletionResult]::new('--quat-sign', '--quat-sign', [CompletionResultType]::ParameterName, 'Sign of output quaternions')
+            [CompletionResult]::new('--scalar-last', '--scalar-last', [CompletionResultType]::ParameterName, 'Quaternions are x y z w (ROS, TUM, scipy) rather than w x y z')
+            [CompletionResult]::new('-d', '-d', [CompletionResultType]::ParameterName, 'Angles in degrees, for input and output (a value''s own suffix still wins)')
+            [CompletionResult]::new('--degrees', '--degrees', [CompletionResultType]::ParameterName, 'Angles in degrees, for input and output (a value''s own suffix still wins)')
+            [CompletionResult]::new('--strict', '--strict', [CompletionResultType]::ParameterName, 'Turn every warning into an error (exit 1)')
+            [CompletionResult]::new('-q', '-q', [CompletionResultType]::ParameterName, 'Do not print warnings')
+            [CompletionResult]::new('--quiet', '--quiet', [CompletionResultType]::ParameterName, 'Do not print warnings')
+            [CompletionResult]::new('--no-header', '--no-header', [CompletionResultType]::ParameterName, 'CSV without a header: the rotation is the first fields, and no header is written')
+            [CompletionResult]::new('--keep-input', '--keep-input', [CompletionResultType]::ParameterName, 'Keep the input''s rotation columns, and add the output''s after them')
+            [CompletionResult]::new('-h', '-h', [CompletionResultType]::ParameterName, 'Print help (see more with ''--help'')')
+            [CompletionResult]::new('--help', '--help', [CompletionResultType]::ParameterName, 'Print help (see more with ''--help'')')
+            break
+        }
+        'rot;hat' {
+            [CompletionResult]::new('--seq', '--seq', [CompletionResultType]::ParameterName, 'Euler sequence of the form `euler`: uppercase intrinsic, lowercase extrinsic')
+            [CompletionResult]::new('--precision', '--precision', [CompletionResultType]::ParameterName, 'Round output to N decimals, for people (default: shortest exact round-trip)')
+            [CompletionResult]::new('--tolerance', '--tolerance', [CompletionResultType]::ParameterName, 'Largest ‖RᵀR − I‖ of a matrix, and |‖q‖ − 1| of a quaternion, accepted without a warning')
+            [CompletionResult]::new('--gimbal-tolerance', '--gimbal-tolerance', [CompletionResultType]::ParameterName, 'Distance to gimbal lock (radians) within which Euler output gets a warning')
+            [CompletionResult]::new('-i', '-i', [CompletionResultType]::ParameterName, 'Input format [default: from the --file extension, else text]')
+            [CompletionResult]::new('--input', '--input', [CompletionResultType]::ParameterName, 'Input format [default: from the --file extension, else text]')
+            [CompletionResult]::new('-o', '-o', [CompletionResultType]::ParameterName, 'Output format [default: from the --out extension, else the input''s]')
+            [CompletionResult]::new('--output', '--output', [CompletionResultType]::ParameterName, 'Output format [default: from the --out extension, else the input''s]')
+            [CompletionResult]::new('--file', '--file', [CompletionResultType]::ParameterName, 'Read from this file rather than standard input (- is standard input)')
+            [CompletionResult]::new('--out', '--out', [CompletionResultType]::ParameterName, 'Write to this file rather than standard output (- is standard output)')
+            [CompletionResult]::new('--columns', '--columns', [CompletionResultType]::ParameterName, 'CSV columns of the rotation''s values, in the form''s order [default: qw,qx,qy,qz; r11,...,r33; ax,ay,az,angle; rx,ry,rz; yaw,pitch,roll (ZYX) or e1,e2,e3]')
+            [CompletionResult]::new('--delimiter', '--delimiter', [CompletionResultType]::ParameterName, 'CSV delimiter: one character, or tab [default: tab for .tsv files, else ,]')
+            [CompletionResult]::new('--on-error', '--on-error', [CompletionResultType]::ParameterName, 'What to do with a bad record')
+            [CompletionResult]::new('--quat-sign', '--quat-sign', [CompletionResultType]::ParameterName, 'Sign of output quaternions')
+            [CompletionResult]::new('--scalar-last', '--scalar-last', [CompletionResultType]::ParameterName, 'Quaternions are x y z w (ROS, TUM, scipy) rather than w x y z')
+            [CompletionResult]::new('-d', '-d', [CompletionResultType]::ParameterName, 'Angles in degrees, for input and output (a value''s own suffix still wins)')
+            [CompletionResult]::new('--degrees', '--degrees', [CompletionResultType]::ParameterName, 'Angles in degrees, for input and output (a value''s own suffix still wins)')
+            [CompletionResult]::new('--strict', '--strict', [CompletionResultType]::ParameterName, 'Turn every warning into an error (exit 1)')
+            [CompletionResult]::new('-q', '-q', [CompletionResultType]::ParameterName, 'Do not print warnings')
+            [CompletionResult]::new('--quiet', '--quiet', [CompletionResultType]::ParameterName, 'Do not print warnings')
+            [CompletionResult]::new('--no-header', '--no-header', [CompletionResultType]::ParameterName, 'CSV without a header: the rotation is the first fields, and no header is written')
+            [CompletionResult]::new('--keep-input', '--keep-input', [CompletionResultType]::ParameterName, 'Keep the input''s rotation columns, and add the output''s after them')
+            [CompletionResult]::new('-h', '-h', [CompletionResultType]::ParameterName, 'Print help (see more with ''--help'')')
+            [CompletionResult]::new('--help', '--help', [CompletionResultType]::ParameterName, 'Print help (see more with ''--help'')')
+            break
+        }
+        'rot;help' {
+            [CompletionResult]::new('convert', 'convert', [CompletionResultType]::ParameterValue, 'Convert rotations from one form to others')
+            [CompletionResult]::new('compose', 'compose', [CompletionResultType]::ParameterValue, 'Compose rotations: the product L1·L2·…·Ln, Ln acting first on a vector')
+            [CompletionResult]::new('invert', 'invert', [CompletionResultType]::ParameterValue, 'Invert rotations: Rᵀ, the conjugate quaternion')
+            [CompletionResult]::new('apply', 'apply', [CompletionResultType]::ParameterValue, 'Turn vectors by a rotation: R v')
+            [CompletionResult]::new('check', 'check', [CompletionResultType]::ParameterValue, 'Report what the input is: orthogonality and det, norm, axis, angle, Euler angles, and a verdict')
+            [CompletionResult]::new('diff', 'diff', [CompletionResultType]::ParameterValue, 'The angle between two rotations, and the axis of A⁻¹B')
+            [CompletionResult]::new('hat', 'hat', [CompletionResultType]::ParameterValue, 'The skew matrix v^ of a vector (v^ u = v × u), row-major')
+            [CompletionResult]::new('help', 'help', [CompletionResultType]::ParameterValue, 'Print this message or the help of the given subcommand(s)')
+            break
+        }
+        'rot;help;convert' {
+            break
+        }
+        'rot;help;compose' {
+            break
+        }
+        'rot;help;invert' {
+            break
+        }
+        'rot;help;apply' {
+            break
+        }
+        'rot;help;check' {
+            break
+        }
+        'rot;help;diff' {
+            break
+        }
+        'rot;help;hat' {
+            break
+        }
+        'rot;help;help' {
+            break
+        }
+    })
+
+    $completions.Where{ $_.CompletionText -like "$wordToComplete*" } |
+        Sort-Object -Property ListItemText
+}
