@@ -56,3 +56,48 @@ fn readme_examples_print_what_they_say() {
     }
     assert!(examples >= 8, "only {examples} examples found");
 }
+
+#[test]
+fn readme_makefile_rule_passes_and_fails_as_it_says() {
+    if Command::new("make").arg("--version").output().is_err() {
+        eprintln!("make is not installed here: not checked");
+        return;
+    }
+    let readme = include_str!("../README.md");
+    let rule: String = readme
+        .split("```make\n")
+        .nth(1)
+        .and_then(|rest| rest.split("```").next())
+        .expect("a make block in the README")
+        .to_string();
+    let dir = std::env::temp_dir().join(format!("rot-make-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("Makefile"), &rule).unwrap();
+    std::fs::write(dir.join("reference.txt"), "1 0 0 0\n").unwrap();
+    let bin_dir = Path::new(env!("CARGO_BIN_EXE_rot")).parent().unwrap();
+    let path = format!(
+        "{}:{}",
+        bin_dir.display(),
+        std::env::var("PATH").unwrap_or_default()
+    );
+    let make = |estimate: &str| {
+        std::fs::write(dir.join("estimate.txt"), estimate).unwrap();
+        Command::new("make")
+            .args(["-s", "-B", "check-calibration"])
+            .current_dir(&dir)
+            .env("PATH", &path)
+            .output()
+            .unwrap()
+    };
+    // 0.01° off: within the tenth of a degree.
+    let out = make("0.9999999999961922 0.0000872664625997 0 0\n");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    // 1° off: the build fails.
+    let out = make("0.9999619230641713 0.008726535498373935 0 0\n");
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("exceeds --max 0.1"));
+}
