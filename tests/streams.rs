@@ -656,6 +656,32 @@ fn on_error_pass_keeps_every_record() {
 }
 
 #[test]
+fn malformed_rows_passed_to_json_keep_their_fields() {
+    // Found by fuzzing: a row longer than the header, passed on to JSON, panicked.
+    let a = piped(
+        &[
+            "convert",
+            "-i",
+            "csv",
+            "-o",
+            "json",
+            "--on-error",
+            "pass",
+            "--from",
+            "quat",
+            "--to",
+            "quat",
+        ],
+        "qw,qx,qy,qz\n1,0,0,0,5\n1,0,0,0\n",
+    )
+    .success();
+    assert_eq!(
+        stdout(&a),
+        "{\"quat\":null,\"field 5\":5}\n{\"quat\":[1,0,0,0]}\n"
+    );
+}
+
+#[test]
 fn on_error_summarises_after_twenty_of_a_kind() {
     let input = format!("qw,qx,qy,qz\n{}1,0,0,0\n", "1,x,0,0\n".repeat(1254));
     let a = piped(

@@ -31,22 +31,27 @@ pub fn run(args: &ApplyArgs, diag: &mut Diagnostics) -> Result<(), Error> {
         vec![Item::VECTOR],
         r.precision,
     )?;
-    stream::run(records, &args.stream, diag, |values, at, _, results| {
-        let [x, y, z] = values[..] else {
-            return Err(Error::Input {
-                at,
-                kind: "wrong number of values",
-                message: format!("a vector takes 3 values (x y z), got {}", values.len()),
-            });
-        };
-        if x.unit.is_some() || y.unit.is_some() || z.unit.is_some() {
-            return Err(Error::Input {
-                at,
-                kind: "bad value",
-                message: "a vector's values are not angles and take no unit".to_string(),
-            });
-        }
-        results.copy_from_slice(&rotation.apply([x.number, y.number, z.number]));
-        Ok(())
-    })
+    stream::run(
+        records,
+        args.stream.on_error,
+        diag,
+        |values, at, _, results| {
+            let [x, y, z] = values[..] else {
+                return Err(Error::Input {
+                    at,
+                    kind: "wrong number of values",
+                    message: format!("a vector takes 3 values (x y z), got {}", values.len()),
+                });
+            };
+            if x.unit.is_some() || y.unit.is_some() || z.unit.is_some() {
+                return Err(Error::Input {
+                    at,
+                    kind: "bad value",
+                    message: "a vector's values are not angles and take no unit".to_string(),
+                });
+            }
+            results.copy_from_slice(&rotation.apply([x.number, y.number, z.number]));
+            Ok(())
+        },
+    )
 }

@@ -91,42 +91,50 @@ pub fn run(args: &CheckArgs, diag: &mut Diagnostics) -> Result<(), Error> {
         tolerance: f64::INFINITY,
         ..options
     };
-    stream::run(records, &args.stream, diag, |values, at, _, results| {
-        count += 1;
-        let x: Vec<f64> = values.iter().map(|v| v.number).collect();
-        let mut k = 1;
-        let mut valid = true;
-        match from {
-            Form::Matrix if x.len() == 9 => {
-                let (error, det) =
-                    matrix_defects([[x[0], x[1], x[2]], [x[3], x[4], x[5]], [x[6], x[7], x[8]]]);
-                if !error.is_finite() || !det.is_finite() {
-                    return Err(too_large(at));
+    stream::run(
+        records,
+        args.stream.on_error,
+        diag,
+        |values, at, _, results| {
+            count += 1;
+            let x: Vec<f64> = values.iter().map(|v| v.number).collect();
+            let mut k = 1;
+            let mut valid = true;
+            match from {
+                Form::Matrix if x.len() == 9 => {
+                    let (error, det) = matrix_defects([
+                        [x[0], x[1], x[2]],
+                        [x[3], x[4], x[5]],
+                        [x[6], x[7], x[8]],
+                    ]);
+                    if !error.is_finite() || !det.is_finite() {
+                        return Err(too_large(at));
+                    }
+                    valid = det > 0.0 && error <= options.tolerance;
+                    results[1] = error;
+                    results[2] = det;
+                    k = 3;
                 }
-                valid = det > 0.0 && error <= options.tolerance;
-                results[1] = error;
-                results[2] = det;
-                k = 3;
-            }
-            Form::Quat if x.len() == 4 => {
-                let norm = x.iter().map(|c| c * c).sum::<f64>().sqrt();
-                if !norm.is_finite() {
-                    return Err(too_large(at));
+                Form::Quat if x.len() == 4 => {
+                    let norm = x.iter().map(|c| c * c).sum::<f64>().sqrt();
+                    if !norm.is_finite() {
+                        return Err(too_large(at));
+                    }
+                    valid = (norm - 1.0).abs() <= options.tolerance;
+                    results[1] = norm;
+                    k = 2;
                 }
-                valid = (norm - 1.0).abs() <= options.tolerance;
-                results[1] = norm;
-                k = 2;
+                _ => {}
             }
-            _ => {}
-        }
-        let (rotation, _) = from.read(values, &quiet).map_err(|e| record_error(e, at))?;
-        report(&rotation, r.seq, options.unit, &mut results[k..]);
-        results[0] = if valid { 1.0 } else { 0.0 };
-        if !valid {
-            invalid += 1;
-        }
-        Ok(())
-    })?;
+            let (rotation, _) = from.read(values, &quiet).map_err(|e| record_error(e, at))?;
+            report(&rotation, r.seq, options.unit, &mut results[k..]);
+            results[0] = if valid { 1.0 } else { 0.0 };
+            if !valid {
+                invalid += 1;
+            }
+            Ok(())
+        },
+    )?;
     if invalid > 0 {
         return Err(Error::input(
             Location::Arguments,

@@ -80,13 +80,18 @@ pub fn run(args: &ComposeArgs, diag: &mut Diagnostics) -> Result<(), Error> {
         converter.items(),
         r.precision,
     )?;
-    stream::run(records, &args.stream, diag, |values, at, diag, results| {
-        let product = if ops.stream {
-            let rotation = converter.read(values, at, diag)?;
-            ops.left.compose(&rotation).compose(&ops.right)
-        } else {
-            ops.left
-        };
-        converter.write(&product, at, diag, results)
-    })
+    stream::run(
+        records,
+        args.stream.on_error,
+        diag,
+        |values, at, diag, results| {
+            let product = if ops.stream {
+                let rotation = converter.read(values, at, diag)?;
+                ops.left.compose(&rotation).compose(&ops.right)
+            } else {
+                ops.left
+            };
+            converter.write(&product, at, diag, results)
+        },
+    )
 }

@@ -228,10 +228,15 @@ pub fn run(args: &ConvertArgs, diag: &mut Diagnostics) -> Result<(), Error> {
         converter.items(),
         r.precision,
     )?;
-    stream::run(records, &args.stream, diag, |values, at, diag, results| {
-        let rotation = converter.read(values, at, diag)?;
-        converter.write(&rotation, at, diag, results)
-    })
+    stream::run(
+        records,
+        args.stream.on_error,
+        diag,
+        |values, at, diag, results| {
+            let rotation = converter.read(values, at, diag)?;
+            converter.write(&rotation, at, diag, results)
+        },
+    )
 }
 
 /// `--to all`: every form of one rotation, labelled, for a person.

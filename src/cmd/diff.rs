@@ -79,30 +79,35 @@ pub fn run(args: &DiffArgs, diag: &mut Diagnostics) -> Result<(), Error> {
         r.precision,
     )?;
     let (mut count, mut over, mut last) = (0usize, 0usize, 0.0);
-    stream::run(records, &args.stream, diag, |values, at, diag, results| {
-        let read = |diag: &mut Diagnostics| -> Result<Rotation, Error> {
-            let (rotation, warning) = from
-                .read(values, &options)
-                .map_err(|e| super::convert::record_error(e, at))?;
-            warn(diag, at, warning)?;
-            Ok(rotation)
-        };
-        let (ra, rb) = match (a, b) {
-            (Operand::Rotation(ra, _), Operand::Rotation(rb, _)) => (ra, rb),
-            (Operand::Stream, Operand::Rotation(rb, _)) => (read(diag)?, rb),
-            (Operand::Rotation(ra, _), Operand::Stream) => (ra, read(diag)?),
-            (Operand::Stream, Operand::Stream) => unreachable!("refused above"),
-        };
-        let (angle, axis) = ra.angle_to(&rb);
-        count += 1;
-        last = angle;
-        if max.as_ref().is_some_and(|(m, _)| angle > *m) {
-            over += 1;
-        }
-        results[0] = from_radians(angle, options.unit);
-        results[1..].copy_from_slice(&axis);
-        Ok(())
-    })?;
+    stream::run(
+        records,
+        args.stream.on_error,
+        diag,
+        |values, at, diag, results| {
+            let read = |diag: &mut Diagnostics| -> Result<Rotation, Error> {
+                let (rotation, warning) = from
+                    .read(values, &options)
+                    .map_err(|e| super::convert::record_error(e, at))?;
+                warn(diag, at, warning)?;
+                Ok(rotation)
+            };
+            let (ra, rb) = match (a, b) {
+                (Operand::Rotation(ra, _), Operand::Rotation(rb, _)) => (ra, rb),
+                (Operand::Stream, Operand::Rotation(rb, _)) => (read(diag)?, rb),
+                (Operand::Rotation(ra, _), Operand::Stream) => (ra, read(diag)?),
+                (Operand::Stream, Operand::Stream) => unreachable!("refused above"),
+            };
+            let (angle, axis) = ra.angle_to(&rb);
+            count += 1;
+            last = angle;
+            if max.as_ref().is_some_and(|(m, _)| angle > *m) {
+                over += 1;
+            }
+            results[0] = from_radians(angle, options.unit);
+            results[1..].copy_from_slice(&axis);
+            Ok(())
+        },
+    )?;
     match max {
         Some((_, text)) if over > 0 => Err(Error::input(
             Location::Arguments,

@@ -32,15 +32,20 @@ pub fn run(args: &HatArgs, diag: &mut Diagnostics) -> Result<(), Error> {
         vec![HAT],
         args.rotation.precision,
     )?;
-    stream::run(records, &args.stream, diag, |values, at, _, results| {
-        let [x, y, z] = values[..] else {
-            return Err(Error::Input {
-                at,
-                kind: "wrong number of values",
-                message: format!("a vector takes 3 values (x y z), got {}", values.len()),
-            });
-        };
-        results.copy_from_slice(hat([x.number, y.number, z.number]).as_flattened());
-        Ok(())
-    })
+    stream::run(
+        records,
+        args.stream.on_error,
+        diag,
+        |values, at, _, results| {
+            let [x, y, z] = values[..] else {
+                return Err(Error::Input {
+                    at,
+                    kind: "wrong number of values",
+                    message: format!("a vector takes 3 values (x y z), got {}", values.len()),
+                });
+            };
+            results.copy_from_slice(hat([x.number, y.number, z.number]).as_flattened());
+            Ok(())
+        },
+    )
 }

@@ -32,8 +32,13 @@ pub fn run(args: &InvertArgs, diag: &mut Diagnostics) -> Result<(), Error> {
         converter.items(),
         r.precision,
     )?;
-    stream::run(records, &args.stream, diag, |values, at, diag, results| {
-        let rotation = converter.read(values, at, diag)?;
-        converter.write(&rotation.inverse(), at, diag, results)
-    })
+    stream::run(
+        records,
+        args.stream.on_error,
+        diag,
+        |values, at, diag, results| {
+            let rotation = converter.read(values, at, diag)?;
+            converter.write(&rotation.inverse(), at, diag, results)
+        },
+    )
 }

@@ -8,7 +8,7 @@ mod diff;
 pub mod generate;
 mod hat;
 mod invert;
-mod stream;
+pub mod stream;
 
 use crate::cli::{Cli, Command};
 use crate::diag::{message, Diagnostics, Error};

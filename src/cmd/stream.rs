@@ -48,6 +48,17 @@ fn named(path: &Option<std::path::PathBuf>) -> Option<&Path> {
 }
 
 impl Records {
+    /// The records of `reader`, holding `item`, with results written by `writer`: how a library user
+    /// (or a fuzz target) streams without the command line.
+    pub fn new(reader: Reader, writer: Writer, item: Item, width: usize) -> Records {
+        Records {
+            source: Source::Stream(Box::new(reader)),
+            writer,
+            item,
+            width,
+        }
+    }
+
     /// Labels the items of text output (`key=values`), as a report for people and scripts.
     pub fn labelled(mut self) -> Records {
         self.writer.label();
@@ -265,18 +276,12 @@ fn duplicate<'a>(names: &[&'a str]) -> Option<&'a str> {
 /// is given. A bad record stops the run, or is skipped or passed, as `--on-error` says.
 pub fn run(
     mut records: Records,
-    stream: &StreamArgs,
+    on_error: OnError,
     diag: &mut Diagnostics,
     mut compute: impl FnMut(&[Value], Location, &mut Diagnostics, &mut [f64]) -> Result<(), Error>,
 ) -> Result<(), Error> {
     let mut results = vec![0.0; records.width];
-    let result = each(
-        &mut records,
-        stream.on_error,
-        diag,
-        &mut results,
-        &mut compute,
-    );
+    let result = each(&mut records, on_error, diag, &mut results, &mut compute);
     // Every result before a failure is written out before the failure is reported.
     let flushed = records.writer.flush().map_err(Error::Write);
     result.and(flushed)?;

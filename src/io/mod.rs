@@ -567,8 +567,12 @@ fn json_record(
         match (slot, fields) {
             (Slot::Outputs, _) => push_json_outputs(line, numbers, layout, results),
             (Slot::Field(i), Fields::Csv { record, .. }) => {
-                // A number stays a number; any other field becomes a string.
-                line.extend_from_slice(&csv_keys[i]);
+                // A number stays a number; any other field becomes a string. A field past the
+                // header (a malformed record passed on) is keyed by its place.
+                match csv_keys.get(i) {
+                    Some(key) => line.extend_from_slice(key),
+                    None => json::push_string(line, &format!("field {}", i + 1)),
+                }
                 line.push(b':');
                 let mut scratch = Vec::new();
                 let content = record.content(i, &mut scratch);
