@@ -36,6 +36,14 @@ pub enum ValueError {
     NotFinite(String),
 }
 
+/// A token as messages quote it: at most 40 characters, a longer one cut with "…".
+fn quote(token: &str) -> String {
+    match token.char_indices().nth(40) {
+        Some((i, _)) => format!("{}…", &token[..i]),
+        None => token.to_string(),
+    }
+}
+
 /// Parses one value: a decimal number (the sign may also be U+2212 −), optionally followed by `deg`,
 /// `°` or `rad`.
 pub fn parse_value(token: &str) -> Result<Value, ValueError> {
@@ -44,16 +52,16 @@ pub fn parse_value(token: &str) -> Result<Value, ValueError> {
         return Err(if token.is_empty() {
             ValueError::Empty
         } else {
-            ValueError::NotANumber(token.to_string())
+            ValueError::NotANumber(quote(token))
         });
     }
-    let x = parse_number(number).ok_or_else(|| ValueError::NotANumber(token.to_string()))?;
+    let x = parse_number(number).ok_or_else(|| ValueError::NotANumber(quote(token)))?;
     if !x.is_finite() {
         // Rust accepts "inf", "nan" and "infinity"; a number that overflows has digits instead.
         return Err(if number.bytes().any(|b| b.is_ascii_digit()) {
-            ValueError::OutOfRange(token.to_string())
+            ValueError::OutOfRange(quote(token))
         } else {
-            ValueError::NotFinite(token.to_string())
+            ValueError::NotFinite(quote(token))
         });
     }
     Ok(Value { number: x, unit })
@@ -83,7 +91,7 @@ pub fn parse_field(field: &[u8]) -> Result<Value, ValueError> {
 pub fn parse_plain(token: &str) -> Result<f64, ValueError> {
     match parse_value(token)? {
         Value { number, unit: None } => Ok(number),
-        _ => Err(ValueError::NotANumber(token.to_string())),
+        _ => Err(ValueError::NotANumber(quote(token))),
     }
 }
 
@@ -196,6 +204,13 @@ mod tests {
             Err(ValueError::NotANumber(_))
         ));
         assert_eq!(parse_field(b""), Err(ValueError::Empty));
+    }
+
+    #[test]
+    fn long_tokens_are_cut_in_messages() {
+        let long = "x".repeat(1000);
+        let e = parse_value(&long).unwrap_err().to_string();
+        assert_eq!(e, format!("'{}…' is not a number", "x".repeat(40)));
     }
 
     #[test]

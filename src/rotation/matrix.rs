@@ -34,9 +34,9 @@ impl Rotation {
         } else {
             -(big.log2().floor() as i32)
         };
-        let scaled = m.map(|row| row.map(|x| x * 2f64.powi(exponent)));
+        let scaled = m.map(|row| row.map(|x| scale(x, exponent)));
         let det_scaled = det(&scaled);
-        let det = det_scaled * 2f64.powi(-3 * exponent);
+        let det = scale(det_scaled, -3 * exponent);
         if det_scaled <= 0.0 {
             return Err(RotationError::NotARotation { det });
         }
@@ -62,6 +62,16 @@ impl Rotation {
     pub fn to_matrix(&self) -> Matrix {
         quaternion_matrix(self.wxyz())
     }
+}
+
+/// x·2^e, exact where the result is normal, in steps that neither overflow nor underflow on the way.
+fn scale(mut x: f64, mut e: i32) -> f64 {
+    while e != 0 {
+        let step = e.clamp(-1000, 1000);
+        x *= 2f64.powi(step);
+        e -= step;
+    }
+    x
 }
 
 /// How far a matrix is from a rotation: ‖MᵀM − I‖_F and det M.
@@ -273,6 +283,17 @@ mod tests {
         let singular = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 0.0]];
         assert!(Rotation::from_matrix(singular, 1e-5).is_err());
         assert!(Rotation::from_matrix([[f64::NAN; 3]; 3], 1e-5).is_err());
+    }
+
+    #[test]
+    fn subnormal_matrices_scale_without_overflow() {
+        let tiny = I.map(|row| row.map(|x| 1e-320 * x));
+        let (r, w) = Rotation::from_matrix(tiny, 1e-5).unwrap();
+        assert_eq!(r.to_matrix(), I);
+        let Some(Warning::NonOrthogonal { det, .. }) = w else {
+            panic!("{w:?}")
+        };
+        assert_eq!(det, 0.0);
     }
 
     #[test]
