@@ -109,6 +109,7 @@ pub const SHOWN_PER_KIND: usize = 20;
 pub struct Diagnostics {
     quiet: bool,
     strict: bool,
+    silent: bool,
     warnings: Vec<(&'static str, usize)>,
     errors: Vec<(&'static str, usize)>,
 }
@@ -136,6 +137,15 @@ impl Diagnostics {
         }
     }
 
+    /// Diagnostics that count everything and print nothing, for library use.
+    pub fn silent() -> Diagnostics {
+        Diagnostics {
+            quiet: true,
+            silent: true,
+            ..Diagnostics::default()
+        }
+    }
+
     /// Reports `warning` for the record at `at`; under `--strict` it is returned as an error.
     pub fn warn(&mut self, at: Location, warning: Warning) -> Result<(), Error> {
         if self.strict {
@@ -149,7 +159,7 @@ impl Diagnostics {
 
     /// Reports a bad record that the run goes on past (`--on-error skip|pass`).
     pub fn record_error(&mut self, error: &Error) {
-        if count(&mut self.errors, error.kind()) {
+        if count(&mut self.errors, error.kind()) && !self.silent {
             message(&format!("error: {error}"));
         }
     }
@@ -166,6 +176,9 @@ impl Diagnostics {
 
     /// Prints the summary of what was counted but not shown.
     pub fn finish(&self) {
+        if self.silent {
+            return;
+        }
         for (label, counts) in [("warning", &self.warnings), ("error", &self.errors)] {
             for (kind, n) in counts {
                 if *n > SHOWN_PER_KIND {

@@ -5,7 +5,6 @@
 mod common;
 
 use common::cli::{piped, rot, run, stderr, stdout};
-use predicates::prelude::*;
 use predicates::str::contains;
 use proptest::prelude::*;
 use std::process::{Command, Stdio};
@@ -192,79 +191,19 @@ fn output_errors_end_with_a_message() {
 
 // ---------------------------------------------------------------- the fuzz properties, in cargo test
 
+#[path = "../fuzz/fuzz_targets/common.rs"]
+mod fuzz_common;
+
 mod fuzz_like {
     use super::*;
-    use rot::cli::OnError;
-    use rot::cmd::stream::{run, Records};
-    use rot::diag::Diagnostics;
-    use rot::form::{Form, FormOptions};
+    use fuzz_common::{check_records, convert, form, options};
     use rot::io::csv::{Columns, CsvReader};
     use rot::io::json::JsonReader;
     use rot::io::text::TextReader;
-    use rot::io::{Format, Item, Layout, Reader, Writer};
-    use std::cell::RefCell;
-    use std::io::Write;
-    use std::rc::Rc;
+    use rot::io::{Format, Item, Reader};
 
-    #[derive(Clone, Default)]
-    struct Shared(Rc<RefCell<Vec<u8>>>);
-
-    impl Write for Shared {
-        fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
-            self.0.borrow_mut().extend_from_slice(buf);
-            Ok(buf.len())
-        }
-        fn flush(&mut self) -> std::io::Result<()> {
-            Ok(())
-        }
-    }
-
-    /// A whole conversion with --on-error pass; the output and the number of records read.
-    fn convert(
-        reader: Reader,
-        records_of: Reader,
-        from: Form,
-        to: Form,
-        format: Format,
-    ) -> Option<(Vec<u8>, usize)> {
-        let out = Shared::default();
-        let layout = Layout {
-            items: vec![Item::of(to, false)],
-            keep_input: false,
-            delimiter: b',',
-            header: true,
-            labelled: false,
-        };
-        let writer = Writer::new(Box::new(out.clone()), format, layout, None);
-        let records = Records::new(reader, writer, Item::of(from, false), to.value_count());
-        let options = FormOptions::default();
-        let mut diag = Diagnostics::new(true, false);
-        let result = run(
-            records,
-            OnError::Pass,
-            &mut diag,
-            |values, at, _, results| {
-                let (rotation, _) = from
-                    .read(values, &options)
-                    .map_err(|e| rot::diag::Error::input(at, e))?;
-                to.write(&rotation, &options, results);
-                Ok(())
-            },
-        );
-        let mut count = 0;
-        let mut reader = records_of;
-        while let Ok(Some(_)) = reader.next_record() {
-            count += 1;
-        }
-        let text = out.0.borrow().clone();
-        result.ok().map(|()| (text, count))
-    }
-
-    fn text(data: &[u8]) -> Reader {
-        Reader::Text(TextReader::new(
-            Box::new(std::io::Cursor::new(data.to_vec())),
-            "t",
-        ))
+    fn cursor(data: &[u8]) -> Box<dyn std::io::Read> {
+        Box::new(std::io::Cursor::new(data.to_vec()))
     }
 
     fn lines(out: &[u8]) -> usize {
@@ -276,8 +215,9 @@ mod fuzz_like {
         prop::collection::vec(
             prop_oneof![
                 Just(b"1 0 0 0\n".to_vec()),
-                Just(b"0.5,0.5,0.5,0.5\n".to_vec()),
+                Just(b"0.5,0.5,0.5,0.5,0.5,0.5,0.5,0.5,0.5\n".to_vec()),
                 Just(b"1 0 0\n".to_vec()),
+                Just(b"90deg 0 0\n".to_vec()),
                 Just(b"# c\n\n".to_vec()),
                 Just(b"qw,qx,qy,qz\n".to_vec()),
                 Just(b"{\"quat\":[1,0,0,0]}\n".to_vec()),
@@ -289,36 +229,43 @@ mod fuzz_like {
         .prop_map(|parts| parts.concat())
     }
 
+    // The properties of the fuzz targets text, csv and json (fuzz/fuzz_targets/), on fewer inputs.
     proptest! {
-        #![proptest_config(ProptestConfig::with_cases(2000))]
+        #![proptest_config(ProptestConfig::with_cases(1000))]
 
         #[test]
-        fn any_bytes_as_text_keep_every_record(data in records()) {
-            let (out, count) = convert(text(&data), text(&data), Form::Quat, Form::Matrix, Format::Text).unwrap();
-            prop_assert_eq!(lines(&out), count);
-            prop_assert!(!String::from_utf8_lossy(&out).contains("NaN"));
+        fn text_records(a: u8, b: u8, c: u8, data in records()) {
+            let (from, to, options) = (form(a), form(b), options(c));
+            let make = || Reader::Text(TextReader::new(cursor(&data), "t"));
+            let records = check_records(make(), from, &options);
+            let out = convert(make(), from, to, &options, Format::Text).unwrap();
+            prop_assert_eq!(lines(&out), records);
         }
 
         #[test]
-        fn any_bytes_as_csv_keep_every_record(data in records(), positional: bool) {
-            let item = Item::of(Form::Quat, false);
+        fn csv_records(a: u8, b: u8, c: u8, positional: bool, data in records()) {
+            let (from, to, options) = (form(a), form(b), options(c));
+            let item = Item::of(from, options.scalar_last);
             let names: Vec<String> = item.columns.iter().map(|s| s.to_string()).collect();
             let make = || {
-                let columns = if positional { Columns::Positional(4) } else { Columns::Named(&names) };
-                CsvReader::new(Box::new(std::io::Cursor::new(data.clone())) as Box<dyn std::io::Read>, "c", b',', columns).map(Reader::Csv)
+                let columns = if positional { Columns::Positional(item.len()) } else { Columns::Named(&names) };
+                CsvReader::new(cursor(&data), "c", b',', columns).map(Reader::Csv)
             };
-            if let (Ok(a), Ok(b)) = (make(), make()) {
-                let (out, count) = convert(a, b, Form::Quat, Form::Rotvec, Format::Text).unwrap();
-                prop_assert_eq!(lines(&out), count);
+            if let Ok(reader) = make() {
+                let records = check_records(reader, from, &options);
+                let out = convert(make().unwrap(), from, to, &options, Format::Text).unwrap();
+                prop_assert_eq!(lines(&out), records);
             }
         }
 
         #[test]
-        fn any_bytes_as_json_keep_every_record(data in records()) {
-            let item = Item::of(Form::Quat, false);
-            let make = || Reader::Json(JsonReader::new(Box::new(std::io::Cursor::new(data.clone())), "j", &item));
-            if let Some((out, count)) = convert(make(), make(), Form::Quat, Form::Quat, Format::Json) {
-                prop_assert_eq!(lines(&out), count);
+        fn json_records(a: u8, b: u8, c: u8, data in records()) {
+            let (from, to, options) = (form(a), form(b), options(c));
+            let item = Item::of(from, options.scalar_last);
+            let make = || Reader::Json(JsonReader::new(cursor(&data), "j", &item));
+            let records = check_records(make(), from, &options);
+            if let Some(out) = convert(make(), from, to, &options, Format::Json) {
+                prop_assert_eq!(lines(&out), records);
             }
         }
     }

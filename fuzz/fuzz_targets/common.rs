@@ -27,7 +27,11 @@ pub fn form(b: u8) -> Form {
 
 pub fn options(flags: u8) -> FormOptions {
     FormOptions {
-        unit: if flags & 1 == 1 { AngleUnit::Degrees } else { AngleUnit::Radians },
+        unit: if flags & 1 == 1 {
+            AngleUnit::Degrees
+        } else {
+            AngleUnit::Radians
+        },
         scalar_last: flags & 2 == 2,
         tolerance: 1e-5,
         ..FormOptions::default()
@@ -45,16 +49,24 @@ pub fn check_records(mut reader: Reader, from: Form, options: &FormOptions) -> u
         if reader.values(&item, &mut values).is_err() {
             continue;
         }
-        let Ok((rotation, _)) = from.read(&values, options) else { continue };
+        let Ok((rotation, _)) = from.read(&values, options) else {
+            continue;
+        };
         for to in forms() {
             let mut out = vec![0.0; to.value_count()];
             to.write(&rotation, options, &mut out);
             assert!(out.iter().all(|x| x.is_finite()), "{to}: {out:?}");
             let back: Vec<_> = out.iter().map(|&x| rot::value::Value::plain(x)).collect();
-            let loose = FormOptions { tolerance: f64::INFINITY, ..*options };
+            let loose = FormOptions {
+                tolerance: f64::INFINITY,
+                ..*options
+            };
             let (again, _) = to.read(&back, &loose).expect("output reads back");
             let (angle, _) = rotation.angle_to(&again);
-            assert!(angle <= 32.0 * f64::EPSILON, "{to}: {out:?} is {angle} rad off");
+            assert!(
+                angle <= 32.0 * f64::EPSILON,
+                "{to}: {out:?} is {angle} rad off"
+            );
         }
     }
     records
@@ -77,7 +89,13 @@ impl Write for Shared {
 /// Runs a whole conversion of `reader` from `from` to `to` with `--on-error pass`, writing `format`,
 /// and returns what it wrote (None where the stream itself ended in an error, such as an unclosed
 /// JSON array).
-pub fn convert(reader: Reader, from: Form, to: Form, options: &FormOptions, format: Format) -> Option<Vec<u8>> {
+pub fn convert(
+    reader: Reader,
+    from: Form,
+    to: Form,
+    options: &FormOptions,
+    format: Format,
+) -> Option<Vec<u8>> {
     let out = Shared::default();
     let layout = Layout {
         items: vec![Item::of(to, options.scalar_last)],
@@ -87,14 +105,26 @@ pub fn convert(reader: Reader, from: Form, to: Form, options: &FormOptions, form
         labelled: false,
     };
     let writer = Writer::new(Box::new(out.clone()), format, layout, None);
-    let records = Records::new(reader, writer, Item::of(from, options.scalar_last), to.value_count());
-    let mut diag = Diagnostics::new(true, false);
+    let records = Records::new(
+        reader,
+        writer,
+        Item::of(from, options.scalar_last),
+        to.value_count(),
+    );
+    let mut diag = Diagnostics::silent();
     let opts = *options;
-    let result = run(records, OnError::Pass, &mut diag, |values, at, _, results| {
-        let (rotation, _) = from.read(values, &opts).map_err(|e| rot::diag::Error::input(at, e))?;
-        to.write(&rotation, &opts, results);
-        Ok(())
-    });
+    let result = run(
+        records,
+        OnError::Pass,
+        &mut diag,
+        |values, at, _, results| {
+            let (rotation, _) = from
+                .read(values, &opts)
+                .map_err(|e| rot::diag::Error::input(at, e))?;
+            to.write(&rotation, &opts, results);
+            Ok(())
+        },
+    );
     let text = out.0.borrow().clone();
     result.ok().map(|()| text)
 }

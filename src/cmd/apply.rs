@@ -19,11 +19,7 @@ pub fn run(args: &ApplyArgs, diag: &mut Diagnostics) -> Result<(), Error> {
         ));
     };
     warn(diag, Location::Arguments, warning)?;
-    let input = if args.values.is_empty() {
-        Input::Stream
-    } else {
-        Input::Values(&args.values)
-    };
+    let input = Input::values_or_stream(&args.values);
     let records = Records::open(
         &args.stream,
         input,

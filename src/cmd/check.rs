@@ -73,11 +73,7 @@ pub fn run(args: &CheckArgs, diag: &mut Diagnostics) -> Result<(), Error> {
         _ => {}
     }
     items.extend([AXIS, ANGLE, Item::of(Form::Euler(r.seq), false), LOCK]);
-    let input = if args.values.is_empty() {
-        Input::Stream
-    } else {
-        Input::Values(&args.values)
-    };
+    let input = Input::values_or_stream(&args.values);
     let records = Records::open(
         &args.stream,
         input,

@@ -216,11 +216,7 @@ pub fn run(args: &ConvertArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     if all {
         return everything(args, &converter, diag);
     }
-    let input = if args.values.is_empty() {
-        Input::Stream
-    } else {
-        Input::Values(&args.values)
-    };
+    let input = Input::values_or_stream(&args.values);
     let records = Records::open(
         &args.stream,
         input,

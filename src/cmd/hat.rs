@@ -20,11 +20,7 @@ const HAT: Item = Item {
 
 /// Runs `rot hat`.
 pub fn run(args: &HatArgs, diag: &mut Diagnostics) -> Result<(), Error> {
-    let input = if args.values.is_empty() {
-        Input::Stream
-    } else {
-        Input::Values(&args.values)
-    };
+    let input = Input::values_or_stream(&args.values);
     let records = Records::open(
         &args.stream,
         input,

@@ -20,11 +20,7 @@ pub fn run(args: &InvertArgs, diag: &mut Diagnostics) -> Result<(), Error> {
         return Err(Error::Usage("--to all is for rot convert".to_string()));
     }
     let mut converter = Converter::new(from, to, r, args.stream.quat_sign);
-    let input = if args.values.is_empty() {
-        Input::Stream
-    } else {
-        Input::Values(&args.values)
-    };
+    let input = Input::values_or_stream(&args.values);
     let records = Records::open(
         &args.stream,
         input,

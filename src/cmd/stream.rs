@@ -30,6 +30,17 @@ pub enum Input<'a> {
     Stream,
 }
 
+impl<'a> Input<'a> {
+    /// The values given as arguments, or the stream where there are none.
+    pub fn values_or_stream(values: &'a [String]) -> Input<'a> {
+        if values.is_empty() {
+            Input::Stream
+        } else {
+            Input::Values(values)
+        }
+    }
+}
+
 /// The records of a run and the writer of its results.
 pub struct Records {
     source: Source,
