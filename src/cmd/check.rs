@@ -93,11 +93,15 @@ pub fn run(args: &CheckArgs, diag: &mut Diagnostics) -> Result<(), Error> {
         diag,
         |values, at, _, results| {
             count += 1;
-            let x: Vec<f64> = values.iter().map(|v| v.number).collect();
+            let mut x = [0.0; 9];
+            for (x, v) in x.iter_mut().zip(values) {
+                *x = v.number;
+            }
+            let n = values.len();
             let mut k = 1;
             let mut valid = true;
             match from {
-                Form::Matrix if x.len() == 9 => {
+                Form::Matrix if n == 9 => {
                     let (error, det) = matrix_defects([
                         [x[0], x[1], x[2]],
                         [x[3], x[4], x[5]],
