@@ -115,8 +115,8 @@ pub fn run(args: &CheckArgs, diag: &mut Diagnostics) -> Result<(), Error> {
                     results[2] = det;
                     k = 3;
                 }
-                Form::Quat if x.len() == 4 => {
-                    let norm = x.iter().map(|c| c * c).sum::<f64>().sqrt();
+                Form::Quat if n == 4 => {
+                    let norm = x[..4].iter().map(|c| c * c).sum::<f64>().sqrt();
                     if !norm.is_finite() {
                         return Err(too_large(at));
                     }
