@@ -389,6 +389,29 @@ fn json_top_level_array() {
 }
 
 #[test]
+fn json_array_with_a_stray_character_ends_instead_of_looping() {
+    // Found by fuzzing: `[}` yielded empty records forever.
+    for input in ["[}", "[{\"quat\":[1,0,0,0]} : ]", "[\n:"] {
+        piped(
+            &[
+                "convert",
+                "--from",
+                "quat",
+                "--to",
+                "quat",
+                "-i",
+                "json",
+                "--on-error",
+                "skip",
+            ],
+            input,
+        )
+        .code(1)
+        .stderr(contains("in the top-level JSON array"));
+    }
+}
+
+#[test]
 fn json_from_files_by_extension() {
     let dir = tempdir();
     let path = dir.join("poses.jsonl");

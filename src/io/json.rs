@@ -154,6 +154,18 @@ impl<R: Read> JsonReader<R> {
                 };
                 return Ok(None);
             }
+            if matches!(self.buf[start], b'}' | b':') {
+                // Not the start of any value: the array is malformed past repair.
+                let line = self.buf_line
+                    + self.buf[..start].iter().filter(|&&b| b == b'\n').count() as u64;
+                return Err(Error::input(
+                    Location::Line(line),
+                    format!(
+                        "unexpected '{}' in the top-level JSON array",
+                        self.buf[start] as char
+                    ),
+                ));
+            }
             if let Some(len) = value_end(&self.buf[start..]) {
                 let end = start + len;
                 self.line = self.buf_line
