@@ -12,7 +12,8 @@ mkdir -p fuzz/logs
 run() {
   local t=$1
   mkdir -p "fuzz/corpus/$t" "fuzz/artifacts/$t"
-  cargo fuzz run -s none "$t" "fuzz/corpus/$t" -- -max_total_time="$seconds" -close_fd_mask=3 \
+  # -timeout: an input that takes over 10 s is a hang, kept like a crash.
+  cargo fuzz run -s none "$t" "fuzz/corpus/$t" -- -max_total_time="$seconds" -close_fd_mask=3 -timeout=10 \
     -artifact_prefix="fuzz/artifacts/$t/" -print_final_stats=1 > "fuzz/logs/$t.log" 2>&1 \
     && echo "$t: ok" || echo "$t: FAILED (see fuzz/logs/$t.log and fuzz/artifacts/$t/)"
   grep -E "^#[0-9]+ +DONE|stat::number_of_executed_units|cov:" "fuzz/logs/$t.log" | tail -1
