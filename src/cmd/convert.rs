@@ -2,7 +2,7 @@
 //! reading and writing of rotations that `invert` and `compose` share with it.
 
 use super::stream::{self, Input, Records};
-use crate::cli::{ConvertArgs, RotationArgs, SignPolicy};
+use crate::cli::{ConvertArgs, RotationArgs, SignPolicy, StreamArgs};
 use crate::diag::{Diagnostics, Error, Location};
 use crate::form::{Form, FormError, FormOptions, OutputName};
 use crate::io::{Item, Shape};
@@ -212,25 +212,45 @@ pub fn run(args: &ConvertArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     let r = &args.rotation;
     let from = args.from.resolve(r.seq);
     let (to, all) = outputs(&args.to, r.seq);
-    let mut converter = Converter::new(from, to, r, args.stream.quat_sign);
+    let converter = Converter::new(from, to, r, args.stream.quat_sign);
     if all {
         return everything(args, &converter, diag);
     }
-    let input = Input::values_or_stream(&args.values);
-    let records = Records::open(
+    map(
+        converter,
+        &args.values,
         &args.stream,
+        r.precision,
+        diag,
+        |r| r,
+    )
+}
+
+/// Reads the rotations of `values` (or of the stream, where there are none), and writes `op` of each:
+/// the loop of `convert` and `invert`.
+pub(super) fn map(
+    mut converter: Converter,
+    values: &[String],
+    stream: &StreamArgs,
+    precision: Option<u8>,
+    diag: &mut Diagnostics,
+    op: impl Fn(Rotation) -> Rotation,
+) -> Result<(), Error> {
+    let input = Input::values_or_stream(values);
+    let records = Records::open(
+        stream,
         input,
         converter.input(),
         converter.items(),
-        r.precision,
+        precision,
     )?;
     stream::run(
         records,
-        args.stream.on_error,
+        stream.on_error,
         diag,
         |values, at, diag, results| {
             let rotation = converter.read(values, at, diag)?;
-            converter.write(&rotation, at, diag, results)
+            converter.write(&op(rotation), at, diag, results)
         },
     )
 }

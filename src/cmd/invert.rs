@@ -1,7 +1,6 @@
 //! `rot invert`: the inverse Rᵀ (§2.2) of rotations given as values or read from a stream.
 
-use super::convert::{outputs, Converter};
-use super::stream::{self, Input, Records};
+use super::convert::{map, outputs, Converter};
 use crate::cli::InvertArgs;
 use crate::diag::{Diagnostics, Error};
 use crate::form::OutputName;
@@ -19,22 +18,13 @@ pub fn run(args: &InvertArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     if all {
         return Err(Error::Usage("--to all is for rot convert".to_string()));
     }
-    let mut converter = Converter::new(from, to, r, args.stream.quat_sign);
-    let input = Input::values_or_stream(&args.values);
-    let records = Records::open(
+    let converter = Converter::new(from, to, r, args.stream.quat_sign);
+    map(
+        converter,
+        &args.values,
         &args.stream,
-        input,
-        converter.input(),
-        converter.items(),
         r.precision,
-    )?;
-    stream::run(
-        records,
-        args.stream.on_error,
         diag,
-        |values, at, diag, results| {
-            let rotation = converter.read(values, at, diag)?;
-            converter.write(&rotation.inverse(), at, diag, results)
-        },
+        |r| r.inverse(),
     )
 }

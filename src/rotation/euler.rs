@@ -163,10 +163,11 @@ impl EulerAngles {
 
     /// A [`Warning::GimbalLock`] when the middle angle is within `tolerance` (radians) of the singularity.
     pub fn warning(&self, tolerance: f64) -> Option<Warning> {
-        // 2x/(1 + x²) ≤ 2·atan(x): most rotations are told far from the lock without an atan2.
+        // With x = m/M, 2x/(1 + x²) ≤ 2·atan(x): most rotations are told far from the lock without an
+        // atan2 (or a division: 2mM > tol·(M² + m²) is the same test).
         let (ab, cd) = self.pairs;
-        let x = ab.min(cd) / ab.max(cd);
-        if 2.0 * x / (1.0 + x * x) > tolerance {
+        let (m, big) = (ab.min(cd), ab.max(cd));
+        if 2.0 * m * big > tolerance * (big * big + m * m) {
             return None;
         }
         let distance = self.lock_distance();
