@@ -9,7 +9,7 @@ use crate::cli::CheckArgs;
 use crate::diag::{Diagnostics, Error, Location};
 use crate::form::Form;
 use crate::io::{Item, Shape};
-use crate::rotation::{from_radians, matrix_defects, EulerSequence, Rotation};
+use crate::rotation::{from_radians, matrix_defects, quat_norm, EulerSequence, Rotation};
 
 const VALID: Item = Item {
     label: "valid",
@@ -116,7 +116,7 @@ pub fn run(args: &CheckArgs, diag: &mut Diagnostics) -> Result<(), Error> {
                     k = 3;
                 }
                 Form::Quat if n == 4 => {
-                    let norm = x[..4].iter().map(|c| c * c).sum::<f64>().sqrt();
+                    let norm = quat_norm([x[0], x[1], x[2], x[3]]);
                     if !norm.is_finite() {
                         return Err(too_large(at));
                     }

@@ -21,7 +21,7 @@ pub use angle::{from_radians, Angle, AngleUnit};
 pub use euler::{Axis, EulerAngles, EulerSequence, ParseSequenceError};
 pub use matrix::matrix_defects;
 pub use ops::hat;
-pub use quat::QuatSign;
+pub use quat::{quat_norm, QuatSign};
 
 use nalgebra::{Quaternion, UnitQuaternion};
 use std::fmt;

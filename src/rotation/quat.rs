@@ -1,6 +1,6 @@
 //! Quaternions `[w, x, y, z]` (scalar first, the seed's `[s, v]`, §3.3.2; Hamilton product).
 
-use super::{divided, plain_norm, Rotation, RotationError, Warning};
+use super::{divided, norm, plain_norm, Rotation, RotationError, Warning};
 
 /// Which of q and −q (one rotation) an output quaternion takes.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
@@ -54,6 +54,11 @@ impl Rotation {
             }
         }
     }
+}
+
+/// ‖q‖ of a quaternion's values, without overflow or underflow (what `rot check` reports).
+pub fn quat_norm(q: [f64; 4]) -> f64 {
+    norm(&q)
 }
 
 /// q or −q, whichever has w > 0, or where w = 0 the first non-zero vector component positive.
