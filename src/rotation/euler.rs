@@ -3,7 +3,6 @@
 use super::angle::{from_radians, wrapped_sum, Angle, AngleUnit};
 use super::quat::positive;
 use super::{Rotation, RotationError, Warning};
-use std::f64::consts::FRAC_PI_2;
 use std::fmt;
 use std::str::FromStr;
 
@@ -148,26 +147,25 @@ pub struct EulerAngles {
     pub angles: [f64; 3],
     /// The middle angle in radians.
     pub middle: f64,
-    /// The norms of the two half-angle pairs; the smaller over the larger is the tangent of half the
-    /// distance to the singularity.
-    pairs: (f64, f64),
+    /// (2‖a, b‖‖c, d‖, |‖a, b‖² − ‖c, d‖²|) of the two half-angle pairs: the sine and cosine, up to one
+    /// common factor, of the distance to the singularity.
+    lock: (f64, f64),
 }
 
 impl EulerAngles {
-    /// The distance of the middle angle to the singularity of the sequence (gimbal lock), in radians;
-    /// 0 exactly where only a1 ± a3 is determined, and a3 was set to 0.
+    /// The distance of the middle angle to the singularity of the sequence (gimbal lock), in radians
+    /// (in [0, π/2]); 0 exactly where only a1 ± a3 is determined, and a3 was set to 0.
     pub fn lock_distance(&self) -> f64 {
-        let (ab, cd) = self.pairs;
-        2.0 * ab.min(cd).atan2(ab.max(cd))
+        let (sin, cos) = self.lock;
+        sin.atan2(cos)
     }
 
     /// A [`Warning::GimbalLock`] when the middle angle is within `tolerance` (radians) of the singularity.
     pub fn warning(&self, tolerance: f64) -> Option<Warning> {
-        // With x = m/M, 2x/(1 + x²) ≤ 2·atan(x): most rotations are told far from the lock without an
-        // atan2 (or a division: 2mM > tol·(M² + m²) is the same test).
-        let (ab, cd) = self.pairs;
-        let (m, big) = (ab.min(cd), ab.max(cd));
-        if 2.0 * m * big > tolerance * (big * big + m * m) {
+        // sin φ ≤ φ: most rotations are told far from the lock without an atan2 (or a division or a
+        // square root: sin φ > tol is sin² > tol²·(sin² + cos²)).
+        let (sin, cos) = self.lock;
+        if sin * sin > tolerance * tolerance * (sin * sin + cos * cos) {
             return None;
         }
         let distance = self.lock_distance();
@@ -257,31 +255,31 @@ impl Rotation {
             // The Tait–Bryan case is the proper one for the quaternion turned by a quarter about j.
             (w - v[j], v[i] + sign * v[k], v[j] + w, sign * v[k] - v[i])
         };
-        // a, b, c, d are at most √2, so the plain norm neither overflows nor underflows harmfully
-        // (and is four times quicker than hypot).
-        let (ab, cd) = ((a * a + b * b).sqrt(), (c * c + d * d).sqrt());
-        let middle = if proper {
-            2.0 * cd.atan2(ab)
-        } else if ab == 0.0 || cd == 0.0 {
-            FRAC_PI_2.copysign(cd - ab)
+        // a, b, c, d are at most √2, so the squares neither overflow nor underflow harmfully. With
+        // ab, cd the norms of the two pairs, the middle angle is 2·atan2(cd, ab) (proper) or
+        // 2·atan2(cd, ab) − π/2 (Tait–Bryan); by the double angle these are atan2(2·ab·cd, ab² − cd²) and
+        // atan2(cd² − ab², 2·ab·cd): one square root, no division, and no doubling of the error.
+        let (ab2, cd2) = (a * a + b * b, c * c + d * d);
+        let sin = 2.0 * (ab2 * cd2).sqrt();
+        let (middle, cos) = if proper {
+            let cos = ab2 - cd2;
+            (sin.atan2(cos), cos.abs())
         } else {
-            // 2·atan2(cd, ab) − π/2 = 2·atan2(cd − ab, cd + ab), with cd − ab from
             // cd² − ab² = 4(w·v_j − s·v_i·v_k), which keeps the relative precision of a small angle.
-            // Rounding can put diff a hair past cd + ab; the angle stays within [−π/2, π/2].
-            let diff = 4.0 * w.mul_add(v[j], -(sign * v[i]) * v[k]) / (cd + ab);
-            (2.0 * diff.atan2(cd + ab)).clamp(-FRAC_PI_2, FRAC_PI_2)
+            let cos = 4.0 * w.mul_add(v[j], -(sign * v[i]) * v[k]);
+            (cos.atan2(sin), cos.abs())
         };
         let half_sum = b.atan2(a);
         let half_diff = (-d).atan2(c);
         let extrinsic = !sequence.intrinsic;
-        let (t1, t3) = if cd == 0.0 {
+        let (t1, t3) = if cd2 == 0.0 {
             let whole = wrapped_sum(half_sum, half_sum);
             if extrinsic {
                 (whole, 0.0)
             } else {
                 (0.0, whole)
             }
-        } else if ab == 0.0 {
+        } else if ab2 == 0.0 {
             if extrinsic {
                 (wrapped_sum(half_diff, half_diff), 0.0)
             } else {
@@ -303,7 +301,7 @@ impl Rotation {
             sequence,
             angles: radians.map(|r| from_radians(r, unit)),
             middle,
-            pairs: (ab, cd),
+            lock: (sin, cos),
         }
     }
 }
@@ -366,7 +364,11 @@ mod tests {
     #[test]
     fn lock_sets_the_third_angle_to_zero() {
         for s in EulerSequence::all() {
-            let middle = if s.is_proper() { 0.0 } else { FRAC_PI_2 };
+            let middle = if s.is_proper() {
+                0.0
+            } else {
+                std::f64::consts::FRAC_PI_2
+            };
             for m in [middle, -middle, std::f64::consts::PI] {
                 if s.is_proper() == (m == -middle && m != 0.0) {
                     continue;
@@ -376,6 +378,35 @@ mod tests {
                 if e.lock_distance() == 0.0 {
                     assert_eq!(e.angles[2], 0.0, "{s} {m}");
                 }
+            }
+        }
+    }
+
+    #[test]
+    fn lock_distance_is_the_middle_angle_s_distance_to_the_singularity() {
+        for s in EulerSequence::all() {
+            for (k, m) in [1e-9f64, 0.3, 1.0, 1.5, 1.570796, 2.0, 3.0, 3.14159]
+                .iter()
+                .enumerate()
+            {
+                let m = if s.is_proper() {
+                    *m
+                } else {
+                    (*m - 1.5).clamp(-1.5707, 1.5707)
+                };
+                let a = [0.4 * k as f64 - 1.0, m, 0.9 - 0.2 * k as f64].map(Angle::radians);
+                let e = Rotation::from_euler(s, a)
+                    .unwrap()
+                    .to_euler(s, AngleUnit::Radians);
+                let want = if s.is_proper() {
+                    e.middle.min(std::f64::consts::PI - e.middle)
+                } else {
+                    std::f64::consts::FRAC_PI_2 - e.middle.abs()
+                };
+                assert!((e.lock_distance() - want).abs() < 1e-12, "{s} {m}");
+                assert!((e.middle - m).abs() < 1e-12, "{s} {m}: {}", e.middle);
+                let warned = e.warning(want * 1.001).is_some();
+                assert!(warned && e.warning(want * 0.999).is_none(), "{s} {m}");
             }
         }
     }
