@@ -384,24 +384,25 @@ mod tests {
 
     #[test]
     fn lock_distance_is_the_middle_angle_s_distance_to_the_singularity() {
+        use std::f64::consts::{FRAC_PI_2, PI};
         for s in EulerSequence::all() {
-            for (k, m) in [1e-9f64, 0.3, 1.0, 1.5, 1.570796, 2.0, 3.0, 3.14159]
+            for (k, m) in [1e-9, 0.3, 1.0, 1.5, FRAC_PI_2 - 1e-6, 2.0, 3.0, PI - 1e-5]
                 .iter()
                 .enumerate()
             {
                 let m = if s.is_proper() {
                     *m
                 } else {
-                    (*m - 1.5).clamp(-1.5707, 1.5707)
+                    (*m - 1.5).clamp(1e-4 - FRAC_PI_2, FRAC_PI_2 - 1e-4)
                 };
                 let a = [0.4 * k as f64 - 1.0, m, 0.9 - 0.2 * k as f64].map(Angle::radians);
                 let e = Rotation::from_euler(s, a)
                     .unwrap()
                     .to_euler(s, AngleUnit::Radians);
                 let want = if s.is_proper() {
-                    e.middle.min(std::f64::consts::PI - e.middle)
+                    e.middle.min(PI - e.middle)
                 } else {
-                    std::f64::consts::FRAC_PI_2 - e.middle.abs()
+                    FRAC_PI_2 - e.middle.abs()
                 };
                 assert!((e.lock_distance() - want).abs() < 1e-12, "{s} {m}");
                 assert!((e.middle - m).abs() < 1e-12, "{s} {m}: {}", e.middle);
