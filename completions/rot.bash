@@ -89,7 +89,7 @@ _rot() {
             return 0
             ;;
         rot__subcmd__apply)
-            opts="-d -q -i -o -h --seq --scalar-last --degrees --precision --tolerance --gimbal-tolerance --strict --quiet --input --output --file --out --columns --no-header --delimiter --keep-input --on-error --quat-sign --help"
+            opts="-d -q -i -o -h --vector --seq --scalar-last --degrees --precision --tolerance --gimbal-tolerance --strict --quiet --input --output --format --file --out --columns --no-header --delimiter --keep-input --on-error --quat-sign --help"
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
                 return 0
@@ -112,19 +112,23 @@ _rot() {
                     return 0
                     ;;
                 --input)
-                    COMPREPLY=($(compgen -W "text csv json" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
                     return 0
                     ;;
                 -i)
-                    COMPREPLY=($(compgen -W "text csv json" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
                     return 0
                     ;;
                 --output)
-                    COMPREPLY=($(compgen -W "text csv json" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
                     return 0
                     ;;
                 -o)
-                    COMPREPLY=($(compgen -W "text csv json" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
+                    return 0
+                    ;;
+                --format)
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
                     return 0
                     ;;
                 --file)
@@ -159,18 +163,18 @@ _rot() {
             return 0
             ;;
         rot__subcmd__check)
-            opts="-f -d -q -i -o -h --from --seq --scalar-last --degrees --precision --tolerance --gimbal-tolerance --strict --quiet --input --output --file --out --columns --no-header --delimiter --keep-input --on-error --quat-sign --help"
+            opts="-f -d -q -i -o -h --from --seq --scalar-last --degrees --precision --tolerance --gimbal-tolerance --strict --quiet --input --output --format --file --out --columns --no-header --delimiter --keep-input --on-error --quat-sign --help"
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
                 return 0
             fi
             case "${prev}" in
                 --from)
-                    COMPREPLY=($(compgen -W "matrix mat dcm quat quaternion q axis-angle axisangle aa rotvec rotation-vector rv euler ypr rpy XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "matrix mat dcm quat quaternion q axis-angle axisangle aa rotvec rotation-vector rv euler ypr rpy pose transform pose34 kitti tq t-euler XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz" -- "${cur}"))
                     return 0
                     ;;
                 -f)
-                    COMPREPLY=($(compgen -W "matrix mat dcm quat quaternion q axis-angle axisangle aa rotvec rotation-vector rv euler ypr rpy XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "matrix mat dcm quat quaternion q axis-angle axisangle aa rotvec rotation-vector rv euler ypr rpy pose transform pose34 kitti tq t-euler XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz" -- "${cur}"))
                     return 0
                     ;;
                 --seq)
@@ -190,19 +194,23 @@ _rot() {
                     return 0
                     ;;
                 --input)
-                    COMPREPLY=($(compgen -W "text csv json" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
                     return 0
                     ;;
                 -i)
-                    COMPREPLY=($(compgen -W "text csv json" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
                     return 0
                     ;;
                 --output)
-                    COMPREPLY=($(compgen -W "text csv json" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
                     return 0
                     ;;
                 -o)
-                    COMPREPLY=($(compgen -W "text csv json" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
+                    return 0
+                    ;;
+                --format)
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
                     return 0
                     ;;
                 --file)
@@ -237,26 +245,26 @@ _rot() {
             return 0
             ;;
         rot__subcmd__compose)
-            opts="-f -t -d -q -i -o -h --from --to --seq --scalar-last --degrees --precision --tolerance --gimbal-tolerance --strict --quiet --input --output --file --out --columns --no-header --delimiter --keep-input --on-error --quat-sign --help"
+            opts="-f -t -d -q -i -o -h --from --to --rotation-only --seq --scalar-last --degrees --precision --tolerance --gimbal-tolerance --strict --quiet --input --output --format --file --out --columns --no-header --delimiter --keep-input --on-error --quat-sign --help"
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
                 return 0
             fi
             case "${prev}" in
                 --from)
-                    COMPREPLY=($(compgen -W "matrix mat dcm quat quaternion q axis-angle axisangle aa rotvec rotation-vector rv euler ypr rpy XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "matrix mat dcm quat quaternion q axis-angle axisangle aa rotvec rotation-vector rv euler ypr rpy pose transform pose34 kitti tq t-euler XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz" -- "${cur}"))
                     return 0
                     ;;
                 -f)
-                    COMPREPLY=($(compgen -W "matrix mat dcm quat quaternion q axis-angle axisangle aa rotvec rotation-vector rv euler ypr rpy XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "matrix mat dcm quat quaternion q axis-angle axisangle aa rotvec rotation-vector rv euler ypr rpy pose transform pose34 kitti tq t-euler XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz" -- "${cur}"))
                     return 0
                     ;;
                 --to)
-                    COMPREPLY=($(compgen -W "matrix mat dcm quat quaternion q axis-angle axisangle aa rotvec rotation-vector rv euler ypr rpy XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz quat-left quat-right all" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "matrix mat dcm quat quaternion q axis-angle axisangle aa rotvec rotation-vector rv euler ypr rpy pose transform pose34 kitti tq t-euler XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz quat-left quat-right all" -- "${cur}"))
                     return 0
                     ;;
                 -t)
-                    COMPREPLY=($(compgen -W "matrix mat dcm quat quaternion q axis-angle axisangle aa rotvec rotation-vector rv euler ypr rpy XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz quat-left quat-right all" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "matrix mat dcm quat quaternion q axis-angle axisangle aa rotvec rotation-vector rv euler ypr rpy pose transform pose34 kitti tq t-euler XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz quat-left quat-right all" -- "${cur}"))
                     return 0
                     ;;
                 --seq)
@@ -276,19 +284,23 @@ _rot() {
                     return 0
                     ;;
                 --input)
-                    COMPREPLY=($(compgen -W "text csv json" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
                     return 0
                     ;;
                 -i)
-                    COMPREPLY=($(compgen -W "text csv json" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
                     return 0
                     ;;
                 --output)
-                    COMPREPLY=($(compgen -W "text csv json" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
                     return 0
                     ;;
                 -o)
-                    COMPREPLY=($(compgen -W "text csv json" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
+                    return 0
+                    ;;
+                --format)
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
                     return 0
                     ;;
                 --file)
@@ -323,26 +335,26 @@ _rot() {
             return 0
             ;;
         rot__subcmd__convert)
-            opts="-f -t -d -q -i -o -h --from --to --seq --scalar-last --degrees --precision --tolerance --gimbal-tolerance --strict --quiet --input --output --file --out --columns --no-header --delimiter --keep-input --on-error --quat-sign --help"
+            opts="-f -t -d -q -i -o -h --from --to --rotation-only --seq --scalar-last --degrees --precision --tolerance --gimbal-tolerance --strict --quiet --input --output --format --file --out --columns --no-header --delimiter --keep-input --on-error --quat-sign --help"
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
                 return 0
             fi
             case "${prev}" in
                 --from)
-                    COMPREPLY=($(compgen -W "matrix mat dcm quat quaternion q axis-angle axisangle aa rotvec rotation-vector rv euler ypr rpy XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "matrix mat dcm quat quaternion q axis-angle axisangle aa rotvec rotation-vector rv euler ypr rpy pose transform pose34 kitti tq t-euler XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz" -- "${cur}"))
                     return 0
                     ;;
                 -f)
-                    COMPREPLY=($(compgen -W "matrix mat dcm quat quaternion q axis-angle axisangle aa rotvec rotation-vector rv euler ypr rpy XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "matrix mat dcm quat quaternion q axis-angle axisangle aa rotvec rotation-vector rv euler ypr rpy pose transform pose34 kitti tq t-euler XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz" -- "${cur}"))
                     return 0
                     ;;
                 --to)
-                    COMPREPLY=($(compgen -W "matrix mat dcm quat quaternion q axis-angle axisangle aa rotvec rotation-vector rv euler ypr rpy XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz quat-left quat-right all" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "matrix mat dcm quat quaternion q axis-angle axisangle aa rotvec rotation-vector rv euler ypr rpy pose transform pose34 kitti tq t-euler XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz quat-left quat-right all" -- "${cur}"))
                     return 0
                     ;;
                 -t)
-                    COMPREPLY=($(compgen -W "matrix mat dcm quat quaternion q axis-angle axisangle aa rotvec rotation-vector rv euler ypr rpy XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz quat-left quat-right all" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "matrix mat dcm quat quaternion q axis-angle axisangle aa rotvec rotation-vector rv euler ypr rpy pose transform pose34 kitti tq t-euler XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz quat-left quat-right all" -- "${cur}"))
                     return 0
                     ;;
                 --seq)
@@ -362,19 +374,23 @@ _rot() {
                     return 0
                     ;;
                 --input)
-                    COMPREPLY=($(compgen -W "text csv json" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
                     return 0
                     ;;
                 -i)
-                    COMPREPLY=($(compgen -W "text csv json" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
                     return 0
                     ;;
                 --output)
-                    COMPREPLY=($(compgen -W "text csv json" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
                     return 0
                     ;;
                 -o)
-                    COMPREPLY=($(compgen -W "text csv json" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
+                    return 0
+                    ;;
+                --format)
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
                     return 0
                     ;;
                 --file)
@@ -409,22 +425,30 @@ _rot() {
             return 0
             ;;
         rot__subcmd__diff)
-            opts="-f -d -q -i -o -h --max --from --seq --scalar-last --degrees --precision --tolerance --gimbal-tolerance --strict --quiet --input --output --file --out --columns --no-header --delimiter --keep-input --on-error --quat-sign --help"
+            opts="-f -d -q -i -o -h --max-angle --max --max-distance --from --seq --scalar-last --degrees --precision --tolerance --gimbal-tolerance --strict --quiet --input --output --format --file --out --columns --no-header --delimiter --keep-input --on-error --quat-sign --help"
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
                 return 0
             fi
             case "${prev}" in
+                --max-angle)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
                 --max)
                     COMPREPLY=($(compgen -f "${cur}"))
                     return 0
                     ;;
+                --max-distance)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
                 --from)
-                    COMPREPLY=($(compgen -W "matrix mat dcm quat quaternion q axis-angle axisangle aa rotvec rotation-vector rv euler ypr rpy XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "matrix mat dcm quat quaternion q axis-angle axisangle aa rotvec rotation-vector rv euler ypr rpy pose transform pose34 kitti tq t-euler XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz" -- "${cur}"))
                     return 0
                     ;;
                 -f)
-                    COMPREPLY=($(compgen -W "matrix mat dcm quat quaternion q axis-angle axisangle aa rotvec rotation-vector rv euler ypr rpy XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "matrix mat dcm quat quaternion q axis-angle axisangle aa rotvec rotation-vector rv euler ypr rpy pose transform pose34 kitti tq t-euler XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz" -- "${cur}"))
                     return 0
                     ;;
                 --seq)
@@ -444,19 +468,23 @@ _rot() {
                     return 0
                     ;;
                 --input)
-                    COMPREPLY=($(compgen -W "text csv json" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
                     return 0
                     ;;
                 -i)
-                    COMPREPLY=($(compgen -W "text csv json" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
                     return 0
                     ;;
                 --output)
-                    COMPREPLY=($(compgen -W "text csv json" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
                     return 0
                     ;;
                 -o)
-                    COMPREPLY=($(compgen -W "text csv json" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
+                    return 0
+                    ;;
+                --format)
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
                     return 0
                     ;;
                 --file)
@@ -491,7 +519,7 @@ _rot() {
             return 0
             ;;
         rot__subcmd__hat)
-            opts="-d -q -i -o -h --seq --scalar-last --degrees --precision --tolerance --gimbal-tolerance --strict --quiet --input --output --file --out --columns --no-header --delimiter --keep-input --on-error --quat-sign --help"
+            opts="-d -q -i -o -h --seq --scalar-last --degrees --precision --tolerance --gimbal-tolerance --strict --quiet --input --output --format --file --out --columns --no-header --delimiter --keep-input --on-error --quat-sign --help"
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
                 return 0
@@ -514,19 +542,23 @@ _rot() {
                     return 0
                     ;;
                 --input)
-                    COMPREPLY=($(compgen -W "text csv json" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
                     return 0
                     ;;
                 -i)
-                    COMPREPLY=($(compgen -W "text csv json" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
                     return 0
                     ;;
                 --output)
-                    COMPREPLY=($(compgen -W "text csv json" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
                     return 0
                     ;;
                 -o)
-                    COMPREPLY=($(compgen -W "text csv json" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
+                    return 0
+                    ;;
+                --format)
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
                     return 0
                     ;;
                 --file)
@@ -687,26 +719,26 @@ _rot() {
             return 0
             ;;
         rot__subcmd__invert)
-            opts="-f -t -d -q -i -o -h --from --to --seq --scalar-last --degrees --precision --tolerance --gimbal-tolerance --strict --quiet --input --output --file --out --columns --no-header --delimiter --keep-input --on-error --quat-sign --help"
+            opts="-f -t -d -q -i -o -h --from --to --rotation-only --seq --scalar-last --degrees --precision --tolerance --gimbal-tolerance --strict --quiet --input --output --format --file --out --columns --no-header --delimiter --keep-input --on-error --quat-sign --help"
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
                 return 0
             fi
             case "${prev}" in
                 --from)
-                    COMPREPLY=($(compgen -W "matrix mat dcm quat quaternion q axis-angle axisangle aa rotvec rotation-vector rv euler ypr rpy XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "matrix mat dcm quat quaternion q axis-angle axisangle aa rotvec rotation-vector rv euler ypr rpy pose transform pose34 kitti tq t-euler XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz" -- "${cur}"))
                     return 0
                     ;;
                 -f)
-                    COMPREPLY=($(compgen -W "matrix mat dcm quat quaternion q axis-angle axisangle aa rotvec rotation-vector rv euler ypr rpy XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "matrix mat dcm quat quaternion q axis-angle axisangle aa rotvec rotation-vector rv euler ypr rpy pose transform pose34 kitti tq t-euler XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz" -- "${cur}"))
                     return 0
                     ;;
                 --to)
-                    COMPREPLY=($(compgen -W "matrix mat dcm quat quaternion q axis-angle axisangle aa rotvec rotation-vector rv euler ypr rpy XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz quat-left quat-right all" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "matrix mat dcm quat quaternion q axis-angle axisangle aa rotvec rotation-vector rv euler ypr rpy pose transform pose34 kitti tq t-euler XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz quat-left quat-right all" -- "${cur}"))
                     return 0
                     ;;
                 -t)
-                    COMPREPLY=($(compgen -W "matrix mat dcm quat quaternion q axis-angle axisangle aa rotvec rotation-vector rv euler ypr rpy XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz quat-left quat-right all" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "matrix mat dcm quat quaternion q axis-angle axisangle aa rotvec rotation-vector rv euler ypr rpy pose transform pose34 kitti tq t-euler XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz quat-left quat-right all" -- "${cur}"))
                     return 0
                     ;;
                 --seq)
@@ -726,19 +758,23 @@ _rot() {
                     return 0
                     ;;
                 --input)
-                    COMPREPLY=($(compgen -W "text csv json" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
                     return 0
                     ;;
                 -i)
-                    COMPREPLY=($(compgen -W "text csv json" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
                     return 0
                     ;;
                 --output)
-                    COMPREPLY=($(compgen -W "text csv json" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
                     return 0
                     ;;
                 -o)
-                    COMPREPLY=($(compgen -W "text csv json" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
+                    return 0
+                    ;;
+                --format)
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
                     return 0
                     ;;
                 --file)

@@ -35,7 +35,7 @@ complete -c rot -n "__fish_rot_needs_command" -f -a "check" -d 'Report what the 
 complete -c rot -n "__fish_rot_needs_command" -f -a "diff" -d 'The angle between two rotations, and the axis of A⁻¹B'
 complete -c rot -n "__fish_rot_needs_command" -f -a "hat" -d 'The skew matrix v^ of a vector (v^ u = v × u), row-major'
 complete -c rot -n "__fish_rot_needs_command" -f -a "help" -d 'Print this message or the help of the given subcommand(s)'
-complete -c rot -n "__fish_rot_using_subcommand convert" -s f -l from -d 'The form of the input (forms below)' -r -f -a "matrix\t''
+complete -c rot -n "__fish_rot_using_subcommand convert" -s f -l from -d 'The form of the input (forms below; implied by a trajectory format: -i tum, kitti, euroc)' -r -f -a "matrix\t''
 mat\t''
 dcm\t''
 quat\t''
@@ -50,6 +50,12 @@ rv\t''
 euler\t''
 ypr\t''
 rpy\t''
+pose\t''
+transform\t''
+pose34\t''
+kitti\t''
+tq\t''
+t-euler\t''
 XYZ\t''
 XZY\t''
 YXZ\t''
@@ -74,7 +80,7 @@ yxy\t''
 yzy\t''
 zxz\t''
 zyz\t''"
-complete -c rot -n "__fish_rot_using_subcommand convert" -s t -l to -d 'The forms of the output, comma-separated or repeated; their values share each output line' -r -f -a "matrix\t''
+complete -c rot -n "__fish_rot_using_subcommand convert" -s t -l to -d 'The forms of the output, comma-separated or repeated; their values share each output line (implied by a trajectory format: -o tum, kitti, euroc)' -r -f -a "matrix\t''
 mat\t''
 dcm\t''
 quat\t''
@@ -89,6 +95,12 @@ rv\t''
 euler\t''
 ypr\t''
 rpy\t''
+pose\t''
+transform\t''
+pose34\t''
+kitti\t''
+tq\t''
+t-euler\t''
 XYZ\t''
 XZY\t''
 YXZ\t''
@@ -145,10 +157,22 @@ complete -c rot -n "__fish_rot_using_subcommand convert" -l tolerance -d 'Larges
 complete -c rot -n "__fish_rot_using_subcommand convert" -l gimbal-tolerance -d 'Distance to gimbal lock (radians) within which Euler output gets a warning' -r
 complete -c rot -n "__fish_rot_using_subcommand convert" -s i -l input -d 'Input format [default: from the --file extension, else text]' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
 csv\t'CSV with a header naming the columns'
-json\t'JSON Lines: one object per line (or one top-level array of objects)'"
+json\t'JSON Lines: one object per line (or one top-level array of objects)'
+tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
+kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
+euroc\t'EuRoC (ASL) CSV: timestamp [ns], p x y z, q w x y z'"
 complete -c rot -n "__fish_rot_using_subcommand convert" -s o -l output -d 'Output format [default: from the --out extension, else the input\'s]' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
 csv\t'CSV with a header naming the columns'
-json\t'JSON Lines: one object per line (or one top-level array of objects)'"
+json\t'JSON Lines: one object per line (or one top-level array of objects)'
+tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
+kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
+euroc\t'EuRoC (ASL) CSV: timestamp [ns], p x y z, q w x y z'"
+complete -c rot -n "__fish_rot_using_subcommand convert" -l format -d 'Input and output format at once, as for a trajectory: rot compose T_a - T_b --format tum' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
+csv\t'CSV with a header naming the columns'
+json\t'JSON Lines: one object per line (or one top-level array of objects)'
+tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
+kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
+euroc\t'EuRoC (ASL) CSV: timestamp [ns], p x y z, q w x y z'"
 complete -c rot -n "__fish_rot_using_subcommand convert" -l file -d 'Read from this file rather than standard input (- is standard input)' -r -F
 complete -c rot -n "__fish_rot_using_subcommand convert" -l out -d 'Write to this file rather than standard output (- is standard output)' -r -F
 complete -c rot -n "__fish_rot_using_subcommand convert" -l columns -d 'CSV columns of the rotation\'s values, in the form\'s order [default: qw,qx,qy,qz; r11,...,r33; ax,ay,az,angle; rx,ry,rz; yaw,pitch,roll (ZYX) or e1,e2,e3]' -r
@@ -159,6 +183,7 @@ pass\t'Write the record with empty (CSV, text) or null (JSON) results, so no row
 complete -c rot -n "__fish_rot_using_subcommand convert" -l quat-sign -d 'Sign of output quaternions' -r -f -a "positive\t'w ≥ 0 (where w = 0, the first non-zero of x, y, z positive)'
 continuous\t'Each quaternion takes the sign nearer to the previous one: no jumps, as plots and interpolation need'
 keep\t'The sign the input had, where the input is a quaternion (otherwise as positive)'"
+complete -c rot -n "__fish_rot_using_subcommand convert" -l rotation-only -d 'Write a pose in a rotation form, dropping its translation'
 complete -c rot -n "__fish_rot_using_subcommand convert" -l scalar-last -d 'Quaternions are x y z w (ROS, TUM, scipy) rather than w x y z'
 complete -c rot -n "__fish_rot_using_subcommand convert" -s d -l degrees -d 'Angles in degrees, for input and output (a value\'s own suffix still wins)'
 complete -c rot -n "__fish_rot_using_subcommand convert" -l strict -d 'Turn every warning into an error (exit 1)'
@@ -181,6 +206,12 @@ rv\t''
 euler\t''
 ypr\t''
 rpy\t''
+pose\t''
+transform\t''
+pose34\t''
+kitti\t''
+tq\t''
+t-euler\t''
 XYZ\t''
 XZY\t''
 YXZ\t''
@@ -205,7 +236,7 @@ yxy\t''
 yzy\t''
 zxz\t''
 zyz\t''"
-complete -c rot -n "__fish_rot_using_subcommand compose" -s t -l to -d 'The forms of the output, comma-separated or repeated' -r -f -a "matrix\t''
+complete -c rot -n "__fish_rot_using_subcommand compose" -s t -l to -d 'The forms of the output, comma-separated or repeated [default: quat, or the poses of a trajectory format]' -r -f -a "matrix\t''
 mat\t''
 dcm\t''
 quat\t''
@@ -220,6 +251,12 @@ rv\t''
 euler\t''
 ypr\t''
 rpy\t''
+pose\t''
+transform\t''
+pose34\t''
+kitti\t''
+tq\t''
+t-euler\t''
 XYZ\t''
 XZY\t''
 YXZ\t''
@@ -276,10 +313,22 @@ complete -c rot -n "__fish_rot_using_subcommand compose" -l tolerance -d 'Larges
 complete -c rot -n "__fish_rot_using_subcommand compose" -l gimbal-tolerance -d 'Distance to gimbal lock (radians) within which Euler output gets a warning' -r
 complete -c rot -n "__fish_rot_using_subcommand compose" -s i -l input -d 'Input format [default: from the --file extension, else text]' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
 csv\t'CSV with a header naming the columns'
-json\t'JSON Lines: one object per line (or one top-level array of objects)'"
+json\t'JSON Lines: one object per line (or one top-level array of objects)'
+tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
+kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
+euroc\t'EuRoC (ASL) CSV: timestamp [ns], p x y z, q w x y z'"
 complete -c rot -n "__fish_rot_using_subcommand compose" -s o -l output -d 'Output format [default: from the --out extension, else the input\'s]' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
 csv\t'CSV with a header naming the columns'
-json\t'JSON Lines: one object per line (or one top-level array of objects)'"
+json\t'JSON Lines: one object per line (or one top-level array of objects)'
+tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
+kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
+euroc\t'EuRoC (ASL) CSV: timestamp [ns], p x y z, q w x y z'"
+complete -c rot -n "__fish_rot_using_subcommand compose" -l format -d 'Input and output format at once, as for a trajectory: rot compose T_a - T_b --format tum' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
+csv\t'CSV with a header naming the columns'
+json\t'JSON Lines: one object per line (or one top-level array of objects)'
+tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
+kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
+euroc\t'EuRoC (ASL) CSV: timestamp [ns], p x y z, q w x y z'"
 complete -c rot -n "__fish_rot_using_subcommand compose" -l file -d 'Read from this file rather than standard input (- is standard input)' -r -F
 complete -c rot -n "__fish_rot_using_subcommand compose" -l out -d 'Write to this file rather than standard output (- is standard output)' -r -F
 complete -c rot -n "__fish_rot_using_subcommand compose" -l columns -d 'CSV columns of the rotation\'s values, in the form\'s order [default: qw,qx,qy,qz; r11,...,r33; ax,ay,az,angle; rx,ry,rz; yaw,pitch,roll (ZYX) or e1,e2,e3]' -r
@@ -290,6 +339,7 @@ pass\t'Write the record with empty (CSV, text) or null (JSON) results, so no row
 complete -c rot -n "__fish_rot_using_subcommand compose" -l quat-sign -d 'Sign of output quaternions' -r -f -a "positive\t'w ≥ 0 (where w = 0, the first non-zero of x, y, z positive)'
 continuous\t'Each quaternion takes the sign nearer to the previous one: no jumps, as plots and interpolation need'
 keep\t'The sign the input had, where the input is a quaternion (otherwise as positive)'"
+complete -c rot -n "__fish_rot_using_subcommand compose" -l rotation-only -d 'Write a pose in a rotation form, dropping its translation'
 complete -c rot -n "__fish_rot_using_subcommand compose" -l scalar-last -d 'Quaternions are x y z w (ROS, TUM, scipy) rather than w x y z'
 complete -c rot -n "__fish_rot_using_subcommand compose" -s d -l degrees -d 'Angles in degrees, for input and output (a value\'s own suffix still wins)'
 complete -c rot -n "__fish_rot_using_subcommand compose" -l strict -d 'Turn every warning into an error (exit 1)'
@@ -297,7 +347,7 @@ complete -c rot -n "__fish_rot_using_subcommand compose" -s q -l quiet -d 'Do no
 complete -c rot -n "__fish_rot_using_subcommand compose" -l no-header -d 'CSV without a header: the rotation is the first fields, and no header is written'
 complete -c rot -n "__fish_rot_using_subcommand compose" -l keep-input -d 'Keep the input\'s rotation columns, and add the output\'s after them'
 complete -c rot -n "__fish_rot_using_subcommand compose" -s h -l help -d 'Print help (see more with \'--help\')'
-complete -c rot -n "__fish_rot_using_subcommand invert" -s f -l from -d 'The form of the input' -r -f -a "matrix\t''
+complete -c rot -n "__fish_rot_using_subcommand invert" -s f -l from -d 'The form of the input (implied by a trajectory format: -i tum, kitti, euroc)' -r -f -a "matrix\t''
 mat\t''
 dcm\t''
 quat\t''
@@ -312,6 +362,12 @@ rv\t''
 euler\t''
 ypr\t''
 rpy\t''
+pose\t''
+transform\t''
+pose34\t''
+kitti\t''
+tq\t''
+t-euler\t''
 XYZ\t''
 XZY\t''
 YXZ\t''
@@ -351,6 +407,12 @@ rv\t''
 euler\t''
 ypr\t''
 rpy\t''
+pose\t''
+transform\t''
+pose34\t''
+kitti\t''
+tq\t''
+t-euler\t''
 XYZ\t''
 XZY\t''
 YXZ\t''
@@ -407,10 +469,22 @@ complete -c rot -n "__fish_rot_using_subcommand invert" -l tolerance -d 'Largest
 complete -c rot -n "__fish_rot_using_subcommand invert" -l gimbal-tolerance -d 'Distance to gimbal lock (radians) within which Euler output gets a warning' -r
 complete -c rot -n "__fish_rot_using_subcommand invert" -s i -l input -d 'Input format [default: from the --file extension, else text]' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
 csv\t'CSV with a header naming the columns'
-json\t'JSON Lines: one object per line (or one top-level array of objects)'"
+json\t'JSON Lines: one object per line (or one top-level array of objects)'
+tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
+kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
+euroc\t'EuRoC (ASL) CSV: timestamp [ns], p x y z, q w x y z'"
 complete -c rot -n "__fish_rot_using_subcommand invert" -s o -l output -d 'Output format [default: from the --out extension, else the input\'s]' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
 csv\t'CSV with a header naming the columns'
-json\t'JSON Lines: one object per line (or one top-level array of objects)'"
+json\t'JSON Lines: one object per line (or one top-level array of objects)'
+tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
+kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
+euroc\t'EuRoC (ASL) CSV: timestamp [ns], p x y z, q w x y z'"
+complete -c rot -n "__fish_rot_using_subcommand invert" -l format -d 'Input and output format at once, as for a trajectory: rot compose T_a - T_b --format tum' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
+csv\t'CSV with a header naming the columns'
+json\t'JSON Lines: one object per line (or one top-level array of objects)'
+tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
+kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
+euroc\t'EuRoC (ASL) CSV: timestamp [ns], p x y z, q w x y z'"
 complete -c rot -n "__fish_rot_using_subcommand invert" -l file -d 'Read from this file rather than standard input (- is standard input)' -r -F
 complete -c rot -n "__fish_rot_using_subcommand invert" -l out -d 'Write to this file rather than standard output (- is standard output)' -r -F
 complete -c rot -n "__fish_rot_using_subcommand invert" -l columns -d 'CSV columns of the rotation\'s values, in the form\'s order [default: qw,qx,qy,qz; r11,...,r33; ax,ay,az,angle; rx,ry,rz; yaw,pitch,roll (ZYX) or e1,e2,e3]' -r
@@ -421,6 +495,7 @@ pass\t'Write the record with empty (CSV, text) or null (JSON) results, so no row
 complete -c rot -n "__fish_rot_using_subcommand invert" -l quat-sign -d 'Sign of output quaternions' -r -f -a "positive\t'w ≥ 0 (where w = 0, the first non-zero of x, y, z positive)'
 continuous\t'Each quaternion takes the sign nearer to the previous one: no jumps, as plots and interpolation need'
 keep\t'The sign the input had, where the input is a quaternion (otherwise as positive)'"
+complete -c rot -n "__fish_rot_using_subcommand invert" -l rotation-only -d 'Write a pose in a rotation form, dropping its translation'
 complete -c rot -n "__fish_rot_using_subcommand invert" -l scalar-last -d 'Quaternions are x y z w (ROS, TUM, scipy) rather than w x y z'
 complete -c rot -n "__fish_rot_using_subcommand invert" -s d -l degrees -d 'Angles in degrees, for input and output (a value\'s own suffix still wins)'
 complete -c rot -n "__fish_rot_using_subcommand invert" -l strict -d 'Turn every warning into an error (exit 1)'
@@ -457,10 +532,22 @@ complete -c rot -n "__fish_rot_using_subcommand apply" -l tolerance -d 'Largest 
 complete -c rot -n "__fish_rot_using_subcommand apply" -l gimbal-tolerance -d 'Distance to gimbal lock (radians) within which Euler output gets a warning' -r
 complete -c rot -n "__fish_rot_using_subcommand apply" -s i -l input -d 'Input format [default: from the --file extension, else text]' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
 csv\t'CSV with a header naming the columns'
-json\t'JSON Lines: one object per line (or one top-level array of objects)'"
+json\t'JSON Lines: one object per line (or one top-level array of objects)'
+tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
+kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
+euroc\t'EuRoC (ASL) CSV: timestamp [ns], p x y z, q w x y z'"
 complete -c rot -n "__fish_rot_using_subcommand apply" -s o -l output -d 'Output format [default: from the --out extension, else the input\'s]' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
 csv\t'CSV with a header naming the columns'
-json\t'JSON Lines: one object per line (or one top-level array of objects)'"
+json\t'JSON Lines: one object per line (or one top-level array of objects)'
+tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
+kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
+euroc\t'EuRoC (ASL) CSV: timestamp [ns], p x y z, q w x y z'"
+complete -c rot -n "__fish_rot_using_subcommand apply" -l format -d 'Input and output format at once, as for a trajectory: rot compose T_a - T_b --format tum' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
+csv\t'CSV with a header naming the columns'
+json\t'JSON Lines: one object per line (or one top-level array of objects)'
+tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
+kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
+euroc\t'EuRoC (ASL) CSV: timestamp [ns], p x y z, q w x y z'"
 complete -c rot -n "__fish_rot_using_subcommand apply" -l file -d 'Read from this file rather than standard input (- is standard input)' -r -F
 complete -c rot -n "__fish_rot_using_subcommand apply" -l out -d 'Write to this file rather than standard output (- is standard output)' -r -F
 complete -c rot -n "__fish_rot_using_subcommand apply" -l columns -d 'CSV columns of the rotation\'s values, in the form\'s order [default: qw,qx,qy,qz; r11,...,r33; ax,ay,az,angle; rx,ry,rz; yaw,pitch,roll (ZYX) or e1,e2,e3]' -r
@@ -471,6 +558,7 @@ pass\t'Write the record with empty (CSV, text) or null (JSON) results, so no row
 complete -c rot -n "__fish_rot_using_subcommand apply" -l quat-sign -d 'Sign of output quaternions' -r -f -a "positive\t'w ≥ 0 (where w = 0, the first non-zero of x, y, z positive)'
 continuous\t'Each quaternion takes the sign nearer to the previous one: no jumps, as plots and interpolation need'
 keep\t'The sign the input had, where the input is a quaternion (otherwise as positive)'"
+complete -c rot -n "__fish_rot_using_subcommand apply" -l vector -d 'The vectors are directions, which a pose turns but does not move: R v rather than R p + t'
 complete -c rot -n "__fish_rot_using_subcommand apply" -l scalar-last -d 'Quaternions are x y z w (ROS, TUM, scipy) rather than w x y z'
 complete -c rot -n "__fish_rot_using_subcommand apply" -s d -l degrees -d 'Angles in degrees, for input and output (a value\'s own suffix still wins)'
 complete -c rot -n "__fish_rot_using_subcommand apply" -l strict -d 'Turn every warning into an error (exit 1)'
@@ -493,6 +581,12 @@ rv\t''
 euler\t''
 ypr\t''
 rpy\t''
+pose\t''
+transform\t''
+pose34\t''
+kitti\t''
+tq\t''
+t-euler\t''
 XYZ\t''
 XZY\t''
 YXZ\t''
@@ -546,10 +640,22 @@ complete -c rot -n "__fish_rot_using_subcommand check" -l tolerance -d 'Largest 
 complete -c rot -n "__fish_rot_using_subcommand check" -l gimbal-tolerance -d 'Distance to gimbal lock (radians) within which Euler output gets a warning' -r
 complete -c rot -n "__fish_rot_using_subcommand check" -s i -l input -d 'Input format [default: from the --file extension, else text]' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
 csv\t'CSV with a header naming the columns'
-json\t'JSON Lines: one object per line (or one top-level array of objects)'"
+json\t'JSON Lines: one object per line (or one top-level array of objects)'
+tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
+kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
+euroc\t'EuRoC (ASL) CSV: timestamp [ns], p x y z, q w x y z'"
 complete -c rot -n "__fish_rot_using_subcommand check" -s o -l output -d 'Output format [default: from the --out extension, else the input\'s]' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
 csv\t'CSV with a header naming the columns'
-json\t'JSON Lines: one object per line (or one top-level array of objects)'"
+json\t'JSON Lines: one object per line (or one top-level array of objects)'
+tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
+kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
+euroc\t'EuRoC (ASL) CSV: timestamp [ns], p x y z, q w x y z'"
+complete -c rot -n "__fish_rot_using_subcommand check" -l format -d 'Input and output format at once, as for a trajectory: rot compose T_a - T_b --format tum' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
+csv\t'CSV with a header naming the columns'
+json\t'JSON Lines: one object per line (or one top-level array of objects)'
+tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
+kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
+euroc\t'EuRoC (ASL) CSV: timestamp [ns], p x y z, q w x y z'"
 complete -c rot -n "__fish_rot_using_subcommand check" -l file -d 'Read from this file rather than standard input (- is standard input)' -r -F
 complete -c rot -n "__fish_rot_using_subcommand check" -l out -d 'Write to this file rather than standard output (- is standard output)' -r -F
 complete -c rot -n "__fish_rot_using_subcommand check" -l columns -d 'CSV columns of the rotation\'s values, in the form\'s order [default: qw,qx,qy,qz; r11,...,r33; ax,ay,az,angle; rx,ry,rz; yaw,pitch,roll (ZYX) or e1,e2,e3]' -r
@@ -567,7 +673,9 @@ complete -c rot -n "__fish_rot_using_subcommand check" -s q -l quiet -d 'Do not 
 complete -c rot -n "__fish_rot_using_subcommand check" -l no-header -d 'CSV without a header: the rotation is the first fields, and no header is written'
 complete -c rot -n "__fish_rot_using_subcommand check" -l keep-input -d 'Keep the input\'s rotation columns, and add the output\'s after them'
 complete -c rot -n "__fish_rot_using_subcommand check" -s h -l help -d 'Print help (see more with \'--help\')'
-complete -c rot -n "__fish_rot_using_subcommand diff" -l max -d 'Exit with status 1 when an angle exceeds this (radians unless --degrees or a suffix)' -r
+complete -c rot -n "__fish_rot_using_subcommand diff" -l max-angle -d 'Exit with status 1 when an angle exceeds this (radians unless --degrees or a suffix)' -r
+complete -c rot -n "__fish_rot_using_subcommand diff" -l max -d 'The same as --max-angle' -r
+complete -c rot -n "__fish_rot_using_subcommand diff" -l max-distance -d 'Exit with status 1 when the distance between two poses\' translations exceeds this' -r
 complete -c rot -n "__fish_rot_using_subcommand diff" -s f -l from -d 'The form of the rotations read for - [default: quat]' -r -f -a "matrix\t''
 mat\t''
 dcm\t''
@@ -583,6 +691,12 @@ rv\t''
 euler\t''
 ypr\t''
 rpy\t''
+pose\t''
+transform\t''
+pose34\t''
+kitti\t''
+tq\t''
+t-euler\t''
 XYZ\t''
 XZY\t''
 YXZ\t''
@@ -636,10 +750,22 @@ complete -c rot -n "__fish_rot_using_subcommand diff" -l tolerance -d 'Largest �
 complete -c rot -n "__fish_rot_using_subcommand diff" -l gimbal-tolerance -d 'Distance to gimbal lock (radians) within which Euler output gets a warning' -r
 complete -c rot -n "__fish_rot_using_subcommand diff" -s i -l input -d 'Input format [default: from the --file extension, else text]' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
 csv\t'CSV with a header naming the columns'
-json\t'JSON Lines: one object per line (or one top-level array of objects)'"
+json\t'JSON Lines: one object per line (or one top-level array of objects)'
+tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
+kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
+euroc\t'EuRoC (ASL) CSV: timestamp [ns], p x y z, q w x y z'"
 complete -c rot -n "__fish_rot_using_subcommand diff" -s o -l output -d 'Output format [default: from the --out extension, else the input\'s]' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
 csv\t'CSV with a header naming the columns'
-json\t'JSON Lines: one object per line (or one top-level array of objects)'"
+json\t'JSON Lines: one object per line (or one top-level array of objects)'
+tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
+kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
+euroc\t'EuRoC (ASL) CSV: timestamp [ns], p x y z, q w x y z'"
+complete -c rot -n "__fish_rot_using_subcommand diff" -l format -d 'Input and output format at once, as for a trajectory: rot compose T_a - T_b --format tum' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
+csv\t'CSV with a header naming the columns'
+json\t'JSON Lines: one object per line (or one top-level array of objects)'
+tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
+kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
+euroc\t'EuRoC (ASL) CSV: timestamp [ns], p x y z, q w x y z'"
 complete -c rot -n "__fish_rot_using_subcommand diff" -l file -d 'Read from this file rather than standard input (- is standard input)' -r -F
 complete -c rot -n "__fish_rot_using_subcommand diff" -l out -d 'Write to this file rather than standard output (- is standard output)' -r -F
 complete -c rot -n "__fish_rot_using_subcommand diff" -l columns -d 'CSV columns of the rotation\'s values, in the form\'s order [default: qw,qx,qy,qz; r11,...,r33; ax,ay,az,angle; rx,ry,rz; yaw,pitch,roll (ZYX) or e1,e2,e3]' -r
@@ -686,10 +812,22 @@ complete -c rot -n "__fish_rot_using_subcommand hat" -l tolerance -d 'Largest �
 complete -c rot -n "__fish_rot_using_subcommand hat" -l gimbal-tolerance -d 'Distance to gimbal lock (radians) within which Euler output gets a warning' -r
 complete -c rot -n "__fish_rot_using_subcommand hat" -s i -l input -d 'Input format [default: from the --file extension, else text]' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
 csv\t'CSV with a header naming the columns'
-json\t'JSON Lines: one object per line (or one top-level array of objects)'"
+json\t'JSON Lines: one object per line (or one top-level array of objects)'
+tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
+kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
+euroc\t'EuRoC (ASL) CSV: timestamp [ns], p x y z, q w x y z'"
 complete -c rot -n "__fish_rot_using_subcommand hat" -s o -l output -d 'Output format [default: from the --out extension, else the input\'s]' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
 csv\t'CSV with a header naming the columns'
-json\t'JSON Lines: one object per line (or one top-level array of objects)'"
+json\t'JSON Lines: one object per line (or one top-level array of objects)'
+tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
+kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
+euroc\t'EuRoC (ASL) CSV: timestamp [ns], p x y z, q w x y z'"
+complete -c rot -n "__fish_rot_using_subcommand hat" -l format -d 'Input and output format at once, as for a trajectory: rot compose T_a - T_b --format tum' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
+csv\t'CSV with a header naming the columns'
+json\t'JSON Lines: one object per line (or one top-level array of objects)'
+tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
+kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
+euroc\t'EuRoC (ASL) CSV: timestamp [ns], p x y z, q w x y z'"
 complete -c rot -n "__fish_rot_using_subcommand hat" -l file -d 'Read from this file rather than standard input (- is standard input)' -r -F
 complete -c rot -n "__fish_rot_using_subcommand hat" -l out -d 'Write to this file rather than standard output (- is standard output)' -r -F
 complete -c rot -n "__fish_rot_using_subcommand hat" -l columns -d 'CSV columns of the rotation\'s values, in the form\'s order [default: qw,qx,qy,qz; r11,...,r33; ax,ay,az,angle; rx,ry,rz; yaw,pitch,roll (ZYX) or e1,e2,e3]' -r

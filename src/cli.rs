@@ -171,17 +171,21 @@ pub struct ComposeArgs {
     #[arg(long, short = 'f', value_name = "FORM", value_parser = form_names(), hide_possible_values = true)]
     pub from: Option<FormName>,
 
-    /// The forms of the output, comma-separated or repeated
+    /// The forms of the output, comma-separated or repeated [default: quat, or the poses of a
+    /// trajectory format]
     #[arg(
         long,
         short = 't',
         value_name = "FORM",
         value_parser = output_names(),
         hide_possible_values = true,
-        value_delimiter = ',',
-        default_value = "quat"
+        value_delimiter = ','
     )]
     pub to: Vec<OutputName>,
+
+    /// Write a pose in a rotation form, dropping its translation
+    #[arg(long)]
+    pub rotation_only: bool,
 
     /// How rotations are read and written.
     #[command(flatten)]
@@ -195,9 +199,9 @@ pub struct ComposeArgs {
 /// `rot invert`.
 #[derive(Args, Debug)]
 pub struct InvertArgs {
-    /// The form of the input
+    /// The form of the input (implied by a trajectory format: -i tum, kitti, euroc)
     #[arg(long, short = 'f', value_name = "FORM", value_parser = form_names(), hide_possible_values = true)]
-    pub from: FormName,
+    pub from: Option<FormName>,
 
     /// The forms of the output, comma-separated or repeated [default: the input's]
     #[arg(long, short = 't', value_name = "FORM", value_delimiter = ',', value_parser = output_names(), hide_possible_values = true)]
@@ -206,6 +210,10 @@ pub struct InvertArgs {
     /// The input values, separate or comma-separated; none: read the stream
     #[arg(value_name = "VALUES")]
     pub values: Vec<String>,
+
+    /// Write a pose in a rotation form, dropping its translation
+    #[arg(long)]
+    pub rotation_only: bool,
 
     /// How rotations are read and written.
     #[command(flatten)]
@@ -219,13 +227,17 @@ pub struct InvertArgs {
 /// `rot apply`.
 #[derive(Args, Debug)]
 pub struct ApplyArgs {
-    /// The rotation, a literal such as rz:90deg
+    /// The rotation or pose, a literal such as rz:90deg or tq:1,2,3,1,0,0,0
     #[arg(value_name = "LITERAL")]
     pub rotation_literal: String,
 
     /// The vector x y z; none: read vectors from the stream
     #[arg(value_name = "VALUES")]
     pub values: Vec<String>,
+
+    /// The vectors are directions, which a pose turns but does not move: R v rather than R p + t
+    #[arg(long)]
+    pub vector: bool,
 
     /// How rotations are read and written.
     #[command(flatten)]
@@ -264,8 +276,16 @@ pub struct DiffArgs {
     pub operands: Vec<String>,
 
     /// Exit with status 1 when an angle exceeds this (radians unless --degrees or a suffix)
+    #[arg(long, value_name = "ANGLE", conflicts_with = "max")]
+    pub max_angle: Option<String>,
+
+    /// The same as --max-angle
     #[arg(long, value_name = "ANGLE")]
     pub max: Option<String>,
+
+    /// Exit with status 1 when the distance between two poses' translations exceeds this
+    #[arg(long, value_name = "DISTANCE")]
+    pub max_distance: Option<String>,
 
     /// The form of the rotations read for - [default: quat]
     #[arg(long, short = 'f', value_name = "FORM", value_parser = form_names(), hide_possible_values = true)]
@@ -299,18 +319,18 @@ pub struct HatArgs {
 /// `rot convert`.
 #[derive(Args, Debug)]
 pub struct ConvertArgs {
-    /// The form of the input (forms below)
+    /// The form of the input (forms below; implied by a trajectory format: -i tum, kitti, euroc)
     #[arg(long, short = 'f', value_name = "FORM", value_parser = form_names(), hide_possible_values = true)]
-    pub from: FormName,
+    pub from: Option<FormName>,
 
     /// The forms of the output, comma-separated or repeated; their values share each output line
+    /// (implied by a trajectory format: -o tum, kitti, euroc)
     #[arg(
         long,
         short = 't',
         value_name = "FORM",
         value_parser = output_names(),
         hide_possible_values = true,
-        required = true,
         value_delimiter = ','
     )]
     pub to: Vec<OutputName>,
@@ -318,6 +338,10 @@ pub struct ConvertArgs {
     /// The input values, separate or comma-separated; none: read standard input
     #[arg(value_name = "VALUES")]
     pub values: Vec<String>,
+
+    /// Write a pose in a rotation form, dropping its translation
+    #[arg(long)]
+    pub rotation_only: bool,
 
     /// How rotations are read and written.
     #[command(flatten)]
@@ -361,6 +385,10 @@ pub struct StreamArgs {
     /// Output format [default: from the --out extension, else the input's]
     #[arg(long = "output", short = 'o', value_name = "FORMAT", value_enum)]
     pub output: Option<Format>,
+
+    /// Input and output format at once, as for a trajectory: rot compose T_a - T_b --format tum
+    #[arg(long, value_name = "FORMAT", value_enum)]
+    pub format: Option<Format>,
 
     /// Read from this file rather than standard input (- is standard input)
     #[arg(long, value_name = "PATH")]
@@ -469,6 +497,12 @@ const FORMS: &[&str] = &[
     "euler",
     "ypr",
     "rpy",
+    "pose",
+    "transform",
+    "pose34",
+    "kitti",
+    "tq",
+    "t-euler",
 ];
 
 /// A value parser that parses with `parse` and offers `names` (and the Euler sequences) to shell

@@ -157,6 +157,17 @@ impl Diagnostics {
         Ok(())
     }
 
+    /// Reports a warning about the whole run (not about one record); under `--strict` it is an error.
+    pub fn note(&mut self, text: &str) -> Result<(), Error> {
+        if self.strict {
+            return Err(Error::Usage(format!("{text} (--strict)")));
+        }
+        if !self.quiet {
+            message(&format!("warning: {text}"));
+        }
+        Ok(())
+    }
+
     /// Reports a bad record that the run goes on past (`--on-error skip|pass`).
     pub fn record_error(&mut self, error: &Error) {
         if count(&mut self.errors, error.kind()) && !self.silent {

@@ -1,8 +1,10 @@
-//! The forms a rotation is written in: their names, their values in order, and the reading and writing
-//! of those values through the core.
+//! The forms a rotation or a pose is written in: their names, their values in order, and the reading
+//! and writing of those values through the core. Every form reads to a [`Pose`]; a rotation form reads
+//! to the pose with no translation and writes only the rotation.
 
 use crate::rotation::{
-    Angle, AngleUnit, EulerSequence, ParseSequenceError, QuatSign, Rotation, RotationError, Warning,
+    Angle, AngleUnit, EulerSequence, ParseSequenceError, Pose, QuatSign, Rotation, RotationError,
+    Warning,
 };
 use crate::value::Value;
 use std::fmt;
@@ -20,7 +22,20 @@ pub enum Form {
     Rotvec,
     /// Three angles in the order of the sequence.
     Euler(EulerSequence),
+    /// The 4×4 transform [R t; 0ᵀ 1], row-major; the last row must be 0 0 0 1.
+    Pose,
+    /// The first three rows of the transform, row-major, as KITTI odometry files hold them.
+    Pose34,
+    /// tx ty tz, then the quaternion (w x y z, or x y z w with `scalar_last`).
+    Tq,
+    /// tx ty tz, then Euler angles in the order of the sequence.
+    TEuler(EulerSequence),
 }
+
+const POSE_NAMES: [&str; 16] = [
+    "r11", "r12", "r13", "tx", "r21", "r22", "r23", "ty", "r31", "r32", "r33", "tz", "p41", "p42",
+    "p43", "p44",
+];
 
 /// The names `--from` and `--to` take, with their values in order, for help texts. Every name listed
 /// here is parsed by [`FormName`] (a test checks).
@@ -34,6 +49,10 @@ Forms (values in this order):
   ypr                    yaw pitch roll: Euler ZYX, whatever --seq says
   rpy                    roll pitch yaw about the fixed axes: Euler xyz, the same rotation as ypr
   ZYX, xyz, ZXZ, ...     Euler angles in that sequence (uppercase intrinsic, lowercase extrinsic)
+  pose, transform        the 4×4 T = [R t; 0 0 0 1], row-major: r11 r12 r13 tx ... r33 tz 0 0 0 1
+  pose34, kitti          the first three rows of T (12 values), as KITTI trajectory files hold them
+  tq                     tx ty tz, then the quaternion (w x y z; x y z w with --scalar-last)
+  t-euler                tx ty tz, then Euler angles in --seq (ROS's x y z yaw pitch roll: ZYX)
 Output only (--to):
   quat-left, quat-right  the 4×4 multiplication matrices q⁺ and q⊕ (q_a q_b = q_a⁺ q_b = q_b⊕ q_a)
   all                    everything about one rotation, labelled, for a person";
@@ -42,7 +61,7 @@ Output only (--to):
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum FormNameError {
     /// Not a name of a form.
-    #[error("unknown form '{0}'; expected matrix, quat, axis-angle, rotvec, euler, ypr, rpy or an Euler sequence such as ZYX or xyz")]
+    #[error("unknown form '{0}'; expected matrix, quat, axis-angle, rotvec, euler, ypr, rpy, an Euler sequence such as ZYX or xyz, or a pose form: pose, pose34, tq, t-euler")]
     Unknown(String),
     /// A three-letter name of x, y and z that is not a valid sequence.
     #[error(transparent)]
@@ -56,6 +75,8 @@ pub enum FormName {
     Form(Form),
     /// `euler`: Euler angles in the sequence of `--seq`.
     Euler,
+    /// `t-euler`: a translation and Euler angles in the sequence of `--seq`.
+    TEuler,
 }
 
 impl FormName {
@@ -64,6 +85,7 @@ impl FormName {
         match self {
             FormName::Form(f) => f,
             FormName::Euler => Form::Euler(seq),
+            FormName::TEuler => Form::TEuler(seq),
         }
     }
 }
@@ -84,6 +106,10 @@ impl std::str::FromStr for FormName {
                 "euler" => return Ok(FormName::Euler),
                 "ypr" => Form::Euler(EulerSequence::ZYX),
                 "rpy" => Form::Euler("xyz".parse().expect("a valid sequence")),
+                "pose" | "transform" => Form::Pose,
+                "pose34" | "kitti" => Form::Pose34,
+                "tq" => Form::Tq,
+                "t-euler" | "teuler" => return Ok(FormName::TEuler),
                 _ => return Err(FormNameError::Unknown(name.to_string())),
             },
         ))
@@ -124,7 +150,16 @@ impl Form {
             Form::Matrix => 9,
             Form::Quat | Form::AxisAngle => 4,
             Form::Rotvec | Form::Euler(_) => 3,
+            Form::Pose => 16,
+            Form::Pose34 => 12,
+            Form::Tq => 7,
+            Form::TEuler(_) => 6,
         }
+    }
+
+    /// Whether the form holds a translation as well as a rotation.
+    pub fn is_pose(&self) -> bool {
+        matches!(self, Form::Pose | Form::Pose34 | Form::Tq | Form::TEuler(_))
     }
 
     /// The names of the values, in order.
@@ -139,6 +174,14 @@ impl Form {
             Form::Rotvec => &["x", "y", "z"],
             Form::Euler(s) if *s == EulerSequence::ZYX => &["yaw", "pitch", "roll"],
             Form::Euler(_) => &["e1", "e2", "e3"],
+            Form::Pose => &POSE_NAMES,
+            Form::Pose34 => &POSE_NAMES[..12],
+            Form::Tq if scalar_last => &["tx", "ty", "tz", "x", "y", "z", "w"],
+            Form::Tq => &["tx", "ty", "tz", "w", "x", "y", "z"],
+            Form::TEuler(s) if *s == EulerSequence::ZYX => {
+                &["tx", "ty", "tz", "yaw", "pitch", "roll"]
+            }
+            Form::TEuler(_) => &["tx", "ty", "tz", "e1", "e2", "e3"],
         }
     }
 
@@ -150,7 +193,11 @@ impl Form {
             Form::Quat => &["qw", "qx", "qy", "qz"],
             Form::AxisAngle => &["ax", "ay", "az", "angle"],
             Form::Rotvec => &["rx", "ry", "rz"],
-            Form::Euler(_) => self.value_names(scalar_last),
+            Form::Tq if scalar_last => &["tx", "ty", "tz", "qx", "qy", "qz", "qw"],
+            Form::Tq => &["tx", "ty", "tz", "qw", "qx", "qy", "qz"],
+            Form::Euler(_) | Form::Pose | Form::Pose34 | Form::TEuler(_) => {
+                self.value_names(scalar_last)
+            }
         }
     }
 
@@ -162,24 +209,29 @@ impl Form {
             Form::AxisAngle => "axis_angle",
             Form::Rotvec => "rotvec",
             Form::Euler(_) => "euler",
+            Form::Pose => "pose",
+            Form::Pose34 => "pose34",
+            Form::Tq => "tq",
+            Form::TEuler(_) => "t_euler",
         }
     }
 
     /// Whether value `index` is an angle (which may carry a unit).
     fn is_angle(&self, index: usize) -> bool {
         match self {
-            Form::Matrix | Form::Quat => false,
+            Form::Matrix | Form::Quat | Form::Pose | Form::Pose34 | Form::Tq => false,
             Form::AxisAngle => index == 3,
             Form::Rotvec | Form::Euler(_) => true,
+            Form::TEuler(_) => index >= 3,
         }
     }
 
-    /// The rotation that `values` describe in this form.
+    /// The pose that `values` describe in this form (a rotation form: with no translation).
     pub fn read(
         &self,
         values: &[Value],
         options: &FormOptions,
-    ) -> Result<(Rotation, Option<Warning>), FormError> {
+    ) -> Result<(Pose, Option<Warning>), FormError> {
         if values.len() != self.value_count() {
             return Err(FormError::Count {
                 form: *self,
@@ -202,7 +254,29 @@ impl Form {
             unit: values[i].unit.unwrap_or(options.unit),
         };
         let plain = |r: Result<Rotation, RotationError>| r.map(|r| (r, None));
-        let result = match self {
+        let translation = if self.is_pose() {
+            let t = match self {
+                Form::Pose | Form::Pose34 => [x(3), x(7), x(11)],
+                _ => [x(0), x(1), x(2)],
+            };
+            if t.iter().any(|c| !c.is_finite()) {
+                return Err(FormError::Rotation(RotationError::NotFinite {
+                    what: "translation",
+                }));
+            }
+            t
+        } else {
+            [0.0; 3]
+        };
+        if *self == Form::Pose && [x(12), x(13), x(14), x(15)] != [0.0, 0.0, 0.0, 1.0] {
+            return Err(FormError::LastRow(
+                values[12..]
+                    .iter()
+                    .map(|v| crate::rotation::short(v.number))
+                    .collect(),
+            ));
+        }
+        let rotation = match self {
             Form::Matrix => Rotation::from_matrix(
                 [[x(0), x(1), x(2)], [x(3), x(4), x(5)], [x(6), x(7), x(8)]],
                 options.tolerance,
@@ -223,18 +297,26 @@ impl Form {
                 plain(r)
             }
             Form::Euler(seq) => plain(Rotation::from_euler(*seq, [angle(0), angle(1), angle(2)])),
+            Form::Pose | Form::Pose34 => Rotation::from_matrix(
+                [[x(0), x(1), x(2)], [x(4), x(5), x(6)], [x(8), x(9), x(10)]],
+                options.tolerance,
+            ),
+            Form::Tq if options.scalar_last => {
+                Rotation::from_quat([x(6), x(3), x(4), x(5)], options.tolerance)
+            }
+            Form::Tq => Rotation::from_quat([x(3), x(4), x(5), x(6)], options.tolerance),
+            Form::TEuler(seq) => plain(Rotation::from_euler(*seq, [angle(3), angle(4), angle(5)])),
         };
-        result.map_err(FormError::Rotation)
+        let (rotation, warning) = rotation.map_err(FormError::Rotation)?;
+        Ok((Pose::new(rotation, translation), warning))
     }
 
-    /// Writes the values of `rotation` in this form into `out` (which has [`Form::value_count`] places), and
-    /// returns the warning the output deserves, if any (gimbal lock).
-    pub fn write(
-        &self,
-        rotation: &Rotation,
-        options: &FormOptions,
-        out: &mut [f64],
-    ) -> Option<Warning> {
+    /// Writes the values of `pose` in this form into `out` (which has [`Form::value_count`] places), and
+    /// returns the warning the output deserves, if any (gimbal lock). A rotation form writes the rotation
+    /// alone.
+    pub fn write(&self, pose: &Pose, options: &FormOptions, out: &mut [f64]) -> Option<Warning> {
+        let rotation = &pose.rotation;
+        let [tx, ty, tz] = pose.translation;
         match self {
             Form::Matrix => {
                 for (o, v) in out
@@ -263,6 +345,23 @@ impl Form {
                 out.copy_from_slice(&e.angles);
                 return e.warning(options.gimbal_tolerance);
             }
+            Form::Pose | Form::Pose34 => {
+                let [r1, r2, r3] = rotation.to_matrix();
+                let rows = [
+                    r1[0], r1[1], r1[2], tx, r2[0], r2[1], r2[2], ty, r3[0], r3[1], r3[2], tz, 0.0,
+                    0.0, 0.0, 1.0,
+                ];
+                let n = out.len();
+                out.copy_from_slice(&rows[..n]);
+            }
+            Form::Tq => {
+                out[..3].copy_from_slice(&pose.translation);
+                return Form::Quat.write(pose, options, &mut out[3..]);
+            }
+            Form::TEuler(seq) => {
+                out[..3].copy_from_slice(&pose.translation);
+                return Form::Euler(*seq).write(pose, options, &mut out[3..]);
+            }
         }
         None
     }
@@ -276,6 +375,10 @@ impl fmt::Display for Form {
             Form::AxisAngle => write!(f, "axis-angle"),
             Form::Rotvec => write!(f, "rotvec"),
             Form::Euler(seq) => write!(f, "euler {seq}"),
+            Form::Pose => write!(f, "pose"),
+            Form::Pose34 => write!(f, "pose34"),
+            Form::Tq => write!(f, "tq"),
+            Form::TEuler(seq) => write!(f, "t-euler {seq}"),
         }
     }
 }
@@ -333,6 +436,9 @@ pub enum FormError {
     /// The values are not a rotation.
     #[error(transparent)]
     Rotation(#[from] RotationError),
+    /// The last row of a 4×4 pose is not 0 0 0 1.
+    #[error("the last row of a pose must be 0 0 0 1, got {}", .0.join(" "))]
+    LastRow(Vec<String>),
 }
 
 #[cfg(test)]
@@ -369,7 +475,7 @@ mod tests {
             .flat_map(|l| l[2..23].split(", ").map(str::trim))
             .filter(|n| *n != "...")
             .collect();
-        assert_eq!(names.len(), 16, "{names:?}");
+        assert_eq!(names.len(), 22, "{names:?}");
         for n in names {
             assert!(n.parse::<FormName>().is_ok(), "{n}");
         }
@@ -404,7 +510,7 @@ mod tests {
         ];
         let (r, _) = Form::AxisAngle.read(&v, &o).unwrap();
         let h = std::f64::consts::FRAC_1_SQRT_2;
-        assert_eq!(r.to_quat(QuatSign::Positive), [h, 0.0, 0.0, h]);
+        assert_eq!(r.rotation.to_quat(QuatSign::Positive), [h, 0.0, 0.0, h]);
     }
 
     use crate::rotation::EulerSequence;
@@ -421,10 +527,16 @@ mod tests {
         ]
     }
 
-    fn any_form() -> impl Strategy<Value = Form> {
+    fn all_forms() -> Vec<Form> {
         let mut forms = vec![Form::Matrix, Form::Quat, Form::AxisAngle, Form::Rotvec];
         forms.extend(EulerSequence::all().map(Form::Euler));
-        prop::sample::select(forms)
+        forms.extend([Form::Pose, Form::Pose34, Form::Tq]);
+        forms.extend(EulerSequence::all().map(Form::TEuler));
+        forms
+    }
+
+    fn any_form() -> impl Strategy<Value = Form> {
+        prop::sample::select(all_forms())
     }
 
     proptest! {
@@ -434,22 +546,20 @@ mod tests {
         /// range, or an error does; never a panic, never NaN.
         #[test]
         fn any_values_give_finite_output_or_an_error(
-            from in any_form(), values in prop::collection::vec(number(), 9), degrees: bool,
+            from in any_form(), values in prop::collection::vec(number(), 16), degrees: bool,
         ) {
             let options = FormOptions {
                 unit: if degrees { AngleUnit::Degrees } else { AngleUnit::Radians },
                 ..FormOptions::default()
             };
             let values: Vec<Value> = values[..from.value_count()].iter().map(|&x| Value::plain(x)).collect();
-            if let Ok((rotation, _)) = from.read(&values, &options) {
-                let q = rotation.to_quat(QuatSign::Keep);
+            if let Ok((pose, _)) = from.read(&values, &options) {
+                let q = pose.rotation.to_quat(QuatSign::Keep);
                 let n = q.iter().map(|c| c * c).sum::<f64>().sqrt();
                 prop_assert!((n - 1.0).abs() < 1e-15, "{q:?}");
-                let mut forms = vec![Form::Matrix, Form::Quat, Form::AxisAngle, Form::Rotvec];
-                forms.extend(EulerSequence::all().map(Form::Euler));
-                for to in forms {
-                    let mut out = [0.0; 9];
-                    to.write(&rotation, &options, &mut out[..to.value_count()]);
+                for to in all_forms() {
+                    let mut out = [0.0; 16];
+                    to.write(&pose, &options, &mut out[..to.value_count()]);
                     prop_assert!(out.iter().all(|x| x.is_finite()), "{to}: {out:?}");
                 }
             }

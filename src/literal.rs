@@ -1,24 +1,37 @@
-//! Rotation literals: one argument names one rotation, `FORM:v1,v2,...` (`quat:1,0,0,0`,
-//! `ZYX:90deg,0,0`, `rz:90deg`, `inv:rx:30deg`), and `-` stands for each rotation of the input stream.
+//! Literals: one argument names one rotation or pose, `FORM:v1,v2,...` (`quat:1,0,0,0`,
+//! `ZYX:90deg,0,0`, `rz:90deg`, `tq:1,2,3,1,0,0,0`, `t:1,2,3`, `inv:rx:30deg`), and `-` stands for each
+//! rotation or pose of the input stream.
 
 use crate::diag::{Error, Location};
 use crate::form::{FormName, FormOptions};
-use crate::rotation::{Angle, EulerSequence, Rotation, Warning};
+use crate::rotation::{Angle, EulerSequence, Pose, Rotation, Warning};
 use crate::value::{parse_value, tokens, Value};
 
-/// One operand of a command: a rotation, or the rotations of the input stream.
+/// One operand of a command: a literal, or the records of the input stream.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Operand {
-    /// `-`: each rotation read from the input.
+    /// `-`: each rotation or pose read from the input.
     Stream,
-    /// A rotation given as a literal, and the warning its values deserve.
-    Rotation(Rotation, Option<Warning>),
+    /// A literal.
+    Literal(Literal),
+}
+
+/// A rotation or pose given as a literal.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Literal {
+    /// The pose (a rotation literal: with no translation).
+    pub pose: Pose,
+    /// The warning its values deserve.
+    pub warning: Option<Warning>,
+    /// Whether it was written as a pose (a pose form or `t:`), so that it has a translation to lose.
+    pub is_pose: bool,
 }
 
 /// What a literal looks like, for messages.
 pub const LITERAL_HELP: &str = "FORM:values, such as quat:1,0,0,0, matrix:1,0,0,0,1,0,0,0,1, \
 axis-angle:0,0,1,90deg, rotvec:0,0,1.57, euler:90deg,0,0 (in --seq), ZYX:90deg,0,0 (any sequence), \
-rx:30deg, ry:30deg, rz:30deg, or inv:LITERAL";
+rx:30deg, ry:30deg, rz:30deg; poses: pose:(16 values), pose34:(12 values), tq:tx,ty,tz,w,x,y,z, \
+t-euler:tx,ty,tz,a1,a2,a3, t:x,y,z (a translation); or inv:LITERAL";
 
 /// Parses an operand: `-` or a literal. `seq` is the sequence of `euler:`; `options` give the default
 /// unit of angles and the tolerance.
@@ -30,8 +43,7 @@ pub fn parse_operand(
     if text == "-" {
         return Ok(Operand::Stream);
     }
-    let (rotation, warning) = parse_literal(text, text, seq, options)?;
-    Ok(Operand::Rotation(rotation, warning))
+    parse_literal(text, text, seq, options).map(Operand::Literal)
 }
 
 fn parse_literal(
@@ -39,10 +51,13 @@ fn parse_literal(
     text: &str,
     seq: EulerSequence,
     options: &FormOptions,
-) -> Result<(Rotation, Option<Warning>), Error> {
+) -> Result<Literal, Error> {
     if let Some(rest) = text.strip_prefix("inv:") {
-        let (r, w) = parse_literal(whole, rest, seq, options)?;
-        return Ok((r.inverse(), w));
+        let literal = parse_literal(whole, rest, seq, options)?;
+        return Ok(Literal {
+            pose: literal.pose.inverse(),
+            ..literal
+        });
     }
     let Some((name, values)) = text.split_once(':') else {
         return Err(Error::Usage(format!(
@@ -55,6 +70,27 @@ fn parse_literal(
         .enumerate()
         .map(|(i, t)| parse_value(t).map_err(|e| bad(format!("value {}: {e}", i + 1))))
         .collect::<Result<Vec<Value>, Error>>()?;
+    let rotation = |r: Rotation| Literal {
+        pose: Pose::from(r),
+        warning: None,
+        is_pose: false,
+    };
+    if name.eq_ignore_ascii_case("t") {
+        let [x, y, z] = values[..] else {
+            return Err(bad(format!(
+                "t takes 3 values (x y z), got {}",
+                values.len()
+            )));
+        };
+        if [x, y, z].iter().any(|v| v.unit.is_some()) {
+            return Err(bad("a translation's values take no unit".to_string()));
+        }
+        return Ok(Literal {
+            pose: Pose::translation([x.number, y.number, z.number]),
+            warning: None,
+            is_pose: true,
+        });
+    }
     let axis = match name.to_ascii_lowercase().as_str() {
         "rx" => Some([1.0, 0.0, 0.0]),
         "ry" => Some([0.0, 1.0, 0.0]),
@@ -73,13 +109,20 @@ fn parse_literal(
             unit: v.unit.unwrap_or(options.unit),
         };
         let r = Rotation::from_axis_angle(axis, angle).map_err(|e| bad(e.to_string()))?;
-        return Ok((r, None));
+        return Ok(rotation(r));
     }
     let form = name
         .parse::<FormName>()
         .map_err(|e| Error::Usage(format!("in '{whole}': {e}; a literal is {LITERAL_HELP}")))?
         .resolve(seq);
-    form.read(&values, options).map_err(|e| bad(e.to_string()))
+    let (pose, warning) = form
+        .read(&values, options)
+        .map_err(|e| bad(e.to_string()))?;
+    Ok(Literal {
+        pose,
+        warning,
+        is_pose: form.is_pose(),
+    })
 }
 
 #[cfg(test)]
@@ -87,11 +130,50 @@ mod tests {
     use super::*;
     use crate::rotation::QuatSign;
 
-    fn rot(text: &str) -> Rotation {
+    fn literal(text: &str) -> Literal {
         match parse_operand(text, EulerSequence::ZYX, &FormOptions::default()).unwrap() {
-            Operand::Rotation(r, _) => r,
+            Operand::Literal(l) => l,
             Operand::Stream => panic!("{text}"),
         }
+    }
+
+    fn rot(text: &str) -> Rotation {
+        let l = literal(text);
+        assert!(!l.is_pose && l.pose.translation == [0.0; 3], "{text}");
+        l.pose.rotation
+    }
+
+    #[test]
+    fn pose_literals() {
+        let h = std::f64::consts::FRAC_1_SQRT_2;
+        for text in [
+            "tq:1,2,3,0.7071067811865476,0,0,0.7071067811865476",
+            "pose:0,-1,0,1,1,0,0,2,0,0,1,3,0,0,0,1",
+            "pose34:0,-1,0,1,1,0,0,2,0,0,1,3",
+            "kitti:0,-1,0,1,1,0,0,2,0,0,1,3",
+            "t-euler:1,2,3,90deg,0,0",
+            "inv:inv:tq:1,2,3,0.7071067811865476,0,0,0.7071067811865476",
+        ] {
+            let l = literal(text);
+            assert!(l.is_pose, "{text}");
+            assert_eq!(l.pose.translation, [1.0, 2.0, 3.0], "{text}");
+            let q = l.pose.rotation.to_quat(QuatSign::Positive);
+            assert!(q
+                .iter()
+                .zip([h, 0.0, 0.0, h])
+                .all(|(a, b)| (a - b).abs() < 1e-15));
+        }
+        let t = literal("t:1,-2,3.5");
+        assert!(t.is_pose);
+        assert_eq!(t.pose, Pose::translation([1.0, -2.0, 3.5]));
+        // inv:tq: the inverse [Rᵀ, −Rᵀt]: Rz(90°)ᵀ (1, 2, 3) = (2, −1, 3).
+        let inv = literal("inv:tq:1,2,3,0.7071067811865476,0,0,0.7071067811865476").pose;
+        let want = [-2.0, 1.0, -3.0];
+        assert!(inv
+            .translation
+            .iter()
+            .zip(want)
+            .all(|(a, b)| (a - b).abs() < 1e-15));
     }
 
     #[test]
@@ -148,5 +230,16 @@ mod tests {
         assert!(err("quat:0,0,0,0").contains("the quaternion is zero"));
         assert!(err("inv:matrix:1,0,0,0,1,0,0,0,-1")
             .starts_with("in 'inv:matrix:1,0,0,0,1,0,0,0,-1': the matrix is not a rotation"));
+        assert_eq!(err("t:1,2"), "in 't:1,2': t takes 3 values (x y z), got 2");
+        assert_eq!(
+            err("t:1,2,3deg"),
+            "in 't:1,2,3deg': a translation's values take no unit"
+        );
+        assert_eq!(
+            err("pose:1,0,0,0,0,1,0,0,0,0,1,0,0,0,1,1"),
+            "in 'pose:1,0,0,0,0,1,0,0,0,0,1,0,0,0,1,1': the last row of a pose must be 0 0 0 1, got 0 0 1 1"
+        );
+        assert!(err("tq:1,2,3,0,0,0,0").contains("the quaternion is zero"));
+        assert!(err("tq:1,2,1e999,1,0,0,0").starts_with("in 'tq:1,2,1e999,1,0,0,0': value 3"));
     }
 }

@@ -14,7 +14,7 @@ mod common;
 use common::reference::{angle, angle_between, exact, Mat};
 use common::Rng;
 use rot::form::{Form, FormOptions};
-use rot::rotation::{Angle, AngleUnit, EulerSequence, QuatSign, Rotation};
+use rot::rotation::{Angle, AngleUnit, EulerSequence, Pose, QuatSign, Rotation};
 use rot::value::Value;
 use std::collections::BTreeMap;
 use std::f64::consts::{FRAC_PI_2, PI};
@@ -41,6 +41,7 @@ fn kind(f: Form) -> &'static str {
         Form::AxisAngle => "axis-angle",
         Form::Rotvec => "rotvec",
         Form::Euler(_) => "euler",
+        _ => unreachable!("the accuracy bar is measured on rotation forms"),
     }
 }
 
@@ -69,7 +70,7 @@ fn options(degrees: bool) -> FormOptions {
 
 fn write(form: Form, r: &Rotation) -> Vec<f64> {
     let mut out = vec![0.0; form.value_count()];
-    form.write(r, &options(false), &mut out);
+    form.write(&Pose::from(*r), &options(false), &mut out);
     out
 }
 
@@ -174,6 +175,7 @@ fn check_ranges(form: Form, v: &[f64]) {
             middle && v[0].abs() <= PI && v[2].abs() <= PI
         }
         Form::Matrix => true,
+        _ => unreachable!("the accuracy bar is measured on rotation forms"),
     };
     assert!(
         ok && v.iter().all(|x| x.is_finite()),
@@ -189,6 +191,7 @@ fn measure(worst: &mut Worst, inputs: &[Input], limit: impl Fn(Form, Form) -> f6
         let (r, _) = input
             .form
             .read(&values, &options(input.degrees))
+            .map(|(p, w)| (p.rotation, w))
             .unwrap_or_else(|e| panic!("{} {:?}: {e}", input.form, input.values));
         for output in all_forms() {
             let out = write(output, &r);
@@ -365,7 +368,12 @@ fn gimbal_lock() {
                 }
             };
             let values: Vec<Value> = euler.values.iter().map(|&x| Value::plain(x)).collect();
-            let (r, _) = euler.form.read(&values, &options(euler.degrees)).unwrap();
+            let r = euler
+                .form
+                .read(&values, &options(euler.degrees))
+                .unwrap()
+                .0
+                .rotation;
             let mut inputs: Vec<Input> = every_form(&r)
                 .into_iter()
                 .filter(|inp| !is_euler(inp.form))
@@ -454,7 +462,7 @@ fn mpmath_references() {
             .1
             .is_some();
         let vals: Vec<Value> = input.values.iter().map(|&x| Value::plain(x)).collect();
-        let (r, _) = form.read(&vals, &options(degrees)).unwrap();
+        let r = form.read(&vals, &options(degrees)).unwrap().0.rotation;
         for output in all_forms() {
             let out = write(output, &r);
             let error = angle_between(&mpmath, &exact(output, &out, false, false)) / EPS;
@@ -476,7 +484,12 @@ fn worst_of(input: &Input) -> Result<(f64, f64), String> {
         tolerance: f64::INFINITY,
         ..options(input.degrees)
     };
-    let (r, _) = input.form.read(&values, &opts).map_err(|e| e.to_string())?;
+    let r = input
+        .form
+        .read(&values, &opts)
+        .map_err(|e| e.to_string())?
+        .0
+        .rotation;
     let (mut worst, mut worst_relative) = (0.0f64, 0.0f64);
     for output in all_forms() {
         let out = write(output, &r);
@@ -593,7 +606,7 @@ fn rotation_of(input: &Input) -> Rotation {
         tolerance: f64::INFINITY,
         ..options(input.degrees)
     };
-    input.form.read(&values, &opts).unwrap().0
+    input.form.read(&values, &opts).unwrap().0.rotation
 }
 
 // ---------------------------------------------------------------- operations

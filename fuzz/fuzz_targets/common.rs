@@ -62,7 +62,10 @@ pub fn check_records(mut reader: Reader, from: Form, options: &FormOptions) -> u
                 ..*options
             };
             let (again, _) = to.read(&back, &loose).expect("output reads back");
-            let (angle, _) = rotation.angle_to(&again);
+            let (angle, _) = rotation.rotation.angle_to(&again.rotation);
+            if to.is_pose() {
+                assert_eq!(again.translation, rotation.translation, "{to}: {out:?}");
+            }
             assert!(
                 angle <= 32.0 * f64::EPSILON,
                 "{to}: {out:?} is {angle} rad off"

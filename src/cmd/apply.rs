@@ -1,5 +1,5 @@
-//! `rot apply LITERAL [x y z]`: turns vectors, R v (equal to p v p* of §3.3.3), given as values or read
-//! from a stream.
+//! `rot apply LITERAL [x y z]`: moves points by a pose, R p + t, or (`--vector`, or a rotation) turns
+//! vectors, R v (equal to p v p* of §3.3.3), given as values or read from a stream.
 
 use super::convert::{form_options, warn};
 use super::stream::{self, Input, Records};
@@ -11,14 +11,15 @@ use crate::literal::{parse_operand, Operand};
 /// Runs `rot apply`.
 pub fn run(args: &ApplyArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     let r = &args.rotation;
-    let Operand::Rotation(rotation, warning) =
-        parse_operand(&args.rotation_literal, r.seq, &form_options(r))?
+    let Operand::Literal(literal) = parse_operand(&args.rotation_literal, r.seq, &form_options(r))?
     else {
         return Err(Error::Usage(
-            "the rotation of rot apply is a literal; the stream holds the vectors".to_string(),
+            "the rotation or pose of rot apply is a literal; the stream holds the vectors"
+                .to_string(),
         ));
     };
-    warn(diag, Location::Arguments, warning)?;
+    warn(diag, Location::Arguments, literal.warning)?;
+    let pose = literal.pose;
     let input = Input::values_or_stream(&args.values);
     let records = Records::open(
         &args.stream,
@@ -46,7 +47,12 @@ pub fn run(args: &ApplyArgs, diag: &mut Diagnostics) -> Result<(), Error> {
                     message: "a vector's values are not angles and take no unit".to_string(),
                 });
             }
-            results.copy_from_slice(&rotation.apply([x.number, y.number, z.number]));
+            let v = [x.number, y.number, z.number];
+            results.copy_from_slice(&if args.vector {
+                pose.apply_vector(v)
+            } else {
+                pose.apply(v)
+            });
             Ok(())
         },
     )

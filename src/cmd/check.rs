@@ -126,8 +126,8 @@ pub fn run(args: &CheckArgs, diag: &mut Diagnostics) -> Result<(), Error> {
                 }
                 _ => {}
             }
-            let (rotation, _) = from.read(values, &quiet).map_err(|e| record_error(e, at))?;
-            report(&rotation, r.seq, options.unit, &mut results[k..]);
+            let (pose, _) = from.read(values, &quiet).map_err(|e| record_error(e, at))?;
+            report(&pose.rotation, r.seq, options.unit, &mut results[k..]);
             results[0] = if valid { 1.0 } else { 0.0 };
             if !valid {
                 invalid += 1;

@@ -1,19 +1,22 @@
-//! `rot compose L1 L2 ... Ln`: the product L1·L2·…·Ln (Ln acts first on a vector, as the seed's
-//! T₂T₁, §2.3); with one `-` among the operands, the product for each rotation of the stream.
+//! `rot compose L1 L2 ... Ln`: the product L1·L2·…·Ln of rotations or poses (Ln acts first on a vector,
+//! as the seed's T₂T₁, §2.3); with one `-` among the operands, the product for each record of the
+//! stream.
 
-use super::convert::{form_options, outputs, warn, Converter};
+use super::convert::{form_options, input_form, output_forms, warn, Converter};
 use super::stream::{self, Input, Records};
 use crate::cli::ComposeArgs;
 use crate::diag::{Diagnostics, Error, Location};
-use crate::form::{Form, FormName};
+use crate::form::{Form, FormName, OutputName};
 use crate::literal::{parse_operand, Operand};
-use crate::rotation::Rotation;
+use crate::rotation::Pose;
 
 /// The operands left and right of `-` (or all of them, with none), multiplied out.
 pub(super) struct Operands {
-    pub left: Rotation,
-    pub right: Rotation,
+    pub left: Pose,
+    pub right: Pose,
     pub stream: bool,
+    /// Whether a literal was written as a pose.
+    pub poses: bool,
 }
 
 /// Parses operands, reports their warnings, and multiplies those on each side of `-`.
@@ -23,7 +26,8 @@ pub(super) fn operands(
     diag: &mut Diagnostics,
 ) -> Result<Operands, Error> {
     let options = form_options(r);
-    let (mut left, mut right, mut stream) = (Rotation::identity(), Rotation::identity(), false);
+    let (mut left, mut right, mut stream, mut poses) =
+        (Pose::identity(), Pose::identity(), false, false);
     for text in texts {
         match parse_operand(text, r.seq, &options)? {
             Operand::Stream if stream => {
@@ -32,12 +36,13 @@ pub(super) fn operands(
                 ));
             }
             Operand::Stream => stream = true,
-            Operand::Rotation(rotation, warning) => {
-                warn(diag, Location::Arguments, warning)?;
+            Operand::Literal(literal) => {
+                warn(diag, Location::Arguments, literal.warning)?;
+                poses |= literal.is_pose;
                 if stream {
-                    right = right.compose(&rotation);
+                    right = right.compose(&literal.pose);
                 } else {
-                    left = left.compose(&rotation);
+                    left = left.compose(&literal.pose);
                 }
             }
         }
@@ -46,6 +51,7 @@ pub(super) fn operands(
         left,
         right,
         stream,
+        poses,
     })
 }
 
@@ -53,15 +59,17 @@ pub(super) fn operands(
 pub fn run(args: &ComposeArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     let r = &args.rotation;
     let ops = operands(&args.operands, r, diag)?;
-    let from = args
-        .from
-        .unwrap_or(FormName::Form(Form::Quat))
-        .resolve(r.seq);
-    let (to, all) = outputs(&args.to, r.seq);
+    let from = input_form(args.from, &args.stream, ops.stream, r, Some(Form::Quat))?;
+    let quat = [OutputName::Form(FormName::Form(Form::Quat))];
+    let (to, scalar_last, all) = output_forms(&args.to, &args.stream, ops.stream, r, &quat)?;
     if all {
         return Err(Error::Usage("--to all is for rot convert".to_string()));
     }
-    let mut converter = Converter::new(from, to, r, args.stream.quat_sign);
+    let mut converter = Converter::new(from, (to, scalar_last), r, args.stream.quat_sign);
+    converter.check_rotation_only(
+        ops.poses || (ops.stream && from.0.is_pose()),
+        args.rotation_only,
+    )?;
     let input = if ops.stream {
         Input::Stream
     } else {
@@ -86,8 +94,8 @@ pub fn run(args: &ComposeArgs, diag: &mut Diagnostics) -> Result<(), Error> {
         diag,
         |values, at, diag, results| {
             let product = if ops.stream {
-                let rotation = converter.read(values, at, diag)?;
-                ops.left.compose(&rotation).compose(&ops.right)
+                let pose = converter.read(values, at, diag)?;
+                ops.left.compose(&pose).compose(&ops.right)
             } else {
                 ops.left
             };

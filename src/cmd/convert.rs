@@ -4,9 +4,9 @@
 use super::stream::{self, Input, Records};
 use crate::cli::{ConvertArgs, RotationArgs, SignPolicy, StreamArgs};
 use crate::diag::{Diagnostics, Error, Location};
-use crate::form::{Form, FormError, FormOptions, OutputName};
+use crate::form::{Form, FormError, FormName, FormOptions, OutputName};
 use crate::io::{Item, Shape};
-use crate::rotation::{from_radians, AngleUnit, EulerSequence, QuatSign, Rotation, Warning};
+use crate::rotation::{from_radians, AngleUnit, EulerSequence, Pose, QuatSign, Warning};
 use crate::value::Value;
 
 /// What one output of a rotation is.
@@ -73,26 +73,100 @@ pub(super) fn form_options(r: &RotationArgs) -> FormOptions {
     }
 }
 
-/// Reads rotations in one form and writes them in others, with the sign policy of the stream.
+/// The form read, and whether its quaternions are scalar-last: `from`, or the poses of a trajectory
+/// input (which imply their form); `default` where neither says.
+pub(super) fn input_form(
+    from: Option<FormName>,
+    stream: &StreamArgs,
+    from_stream: bool,
+    r: &RotationArgs,
+    default: Option<Form>,
+) -> Result<(Form, bool), Error> {
+    let format = stream::input_format(stream, from_stream);
+    match (format.trajectory_form(), from) {
+        (Some(form), None) => Ok(form),
+        (Some((form, _)), Some(_)) => Err(Error::Usage(format!(
+            "{} input holds {form} poses; drop --from",
+            format.name()
+        ))),
+        (None, Some(name)) => Ok((name.resolve(r.seq), r.scalar_last)),
+        (None, None) => default.map(|f| (f, r.scalar_last)).ok_or_else(|| {
+            Error::Usage(
+                "--from FORM is needed (or a trajectory input: -i tum, kitti or euroc)".to_string(),
+            )
+        }),
+    }
+}
+
+/// The outputs, whether their quaternions are scalar-last, and whether `--to all` was asked for: the
+/// poses of a trajectory output format, else `to`, else the poses of a trajectory input (written in
+/// its format), else `default`.
+pub(super) fn output_forms(
+    to: &[OutputName],
+    stream: &StreamArgs,
+    from_stream: bool,
+    r: &RotationArgs,
+    default: &[OutputName],
+) -> Result<(Vec<Output>, bool, bool), Error> {
+    let named = stream::output_format(stream);
+    let trajectory = match named {
+        Some(format) => format.trajectory_form().map(|f| (format, f)),
+        None if to.is_empty() => {
+            let format = stream::input_format(stream, from_stream);
+            format.trajectory_form().map(|f| (format, f))
+        }
+        None => None,
+    };
+    if let Some((format, (form, scalar_last))) = trajectory {
+        if !to.is_empty() {
+            return Err(Error::Usage(format!(
+                "{} output holds {form} poses; drop --to",
+                format.name()
+            )));
+        }
+        return Ok((vec![Output::Form(form)], scalar_last, false));
+    }
+    let names = if to.is_empty() { default } else { to };
+    if names.is_empty() {
+        return Err(Error::Usage(
+            "--to FORM is needed (or a trajectory output: -o tum, kitti or euroc)".to_string(),
+        ));
+    }
+    let (outputs, all) = outputs(names, r.seq);
+    Ok((outputs, r.scalar_last, all))
+}
+
+/// Reads rotations or poses in one form and writes them in others, with the sign policy of the stream.
 pub(super) struct Converter {
     from: Form,
     to: Vec<Output>,
+    /// How input values are read: as `options`, but for where a quaternion's scalar is.
+    input_options: FormOptions,
     options: FormOptions,
     sign: SignPolicy,
     previous: Option<[f64; 4]>,
 }
 
 impl Converter {
+    /// Reads `from` (scalar-last as `from.1` says) and writes `to` (as `to.1` says).
     pub(super) fn new(
-        from: Form,
-        to: Vec<Output>,
+        (from, input_scalar_last): (Form, bool),
+        (to, scalar_last): (Vec<Output>, bool),
         r: &RotationArgs,
         sign: SignPolicy,
     ) -> Converter {
+        let options = FormOptions {
+            scalar_last,
+            ..form_options(r)
+        };
         Converter {
             from,
             to,
-            options: form_options(r),
+            input_options: FormOptions {
+                scalar_last: input_scalar_last,
+                ..options
+            },
+            options,
             sign,
             previous: None,
         }
@@ -108,39 +182,61 @@ impl Converter {
 
     /// The item of the input rotations.
     pub(super) fn input(&self) -> Item {
-        Item::of(self.from, self.options.scalar_last)
+        Item::of(self.from, self.input_options.scalar_last)
     }
 
-    /// The rotation of one record's values, its warning reported.
+    /// The pose of one record's values (a rotation form: with no translation), its warning reported.
     #[inline(always)]
     pub(super) fn read(
         &self,
         values: &[Value],
         at: Location,
         diag: &mut Diagnostics,
-    ) -> Result<Rotation, Error> {
-        let (rotation, warning) = self
+    ) -> Result<Pose, Error> {
+        let (pose, warning) = self
             .from
-            .read(values, &self.options)
+            .read(values, &self.input_options)
             .map_err(|e| record_error(e, at))?;
         warn(diag, at, warning)?;
-        Ok(rotation)
+        Ok(pose)
     }
 
-    /// Writes the outputs of `rotation` into `results`.
+    /// Refuses to write a pose in a rotation form, which would drop its translation, unless
+    /// `rotation_only` says so; `poses` is whether the results are poses.
+    pub(super) fn check_rotation_only(
+        &self,
+        poses: bool,
+        rotation_only: bool,
+    ) -> Result<(), Error> {
+        let dropped = self.to.iter().find_map(|o| match o {
+            Output::Form(f) if f.is_pose() => None,
+            Output::Form(f) => Some(f.to_string()),
+            Output::QuatLeft => Some("quat-left".to_string()),
+            Output::QuatRight => Some("quat-right".to_string()),
+        });
+        match dropped {
+            Some(form) if poses && !rotation_only => Err(Error::Usage(format!(
+                "{form} holds only the rotation of a pose; add --rotation-only to drop the translation, or write a pose form (pose, pose34, tq, t-euler)"
+            ))),
+            _ => Ok(()),
+        }
+    }
+
+    /// Writes the outputs of `pose` into `results`.
     #[inline(always)]
     pub(super) fn write(
         &mut self,
-        rotation: &Rotation,
+        pose: &Pose,
         at: Location,
         diag: &mut Diagnostics,
         results: &mut [f64],
     ) -> Result<(), Error> {
+        let rotation = &pose.rotation;
         let mut options = self.options;
         options.quat_sign = match (self.sign, self.previous) {
             (SignPolicy::Positive, _) | (SignPolicy::Continuous, None) => QuatSign::Positive,
             (SignPolicy::Continuous, Some(q)) => QuatSign::Near(q),
-            (SignPolicy::Keep, _) if self.from == Form::Quat => QuatSign::Keep,
+            (SignPolicy::Keep, _) if matches!(self.from, Form::Quat | Form::Tq) => QuatSign::Keep,
             (SignPolicy::Keep, _) => QuatSign::Positive,
         };
         let mut offset = 0;
@@ -149,7 +245,7 @@ impl Converter {
             match output {
                 Output::Form(form) => {
                     let n = form.value_count();
-                    warn(diag, at, form.write(rotation, &options, &mut out[..n]))?;
+                    warn(diag, at, form.write(pose, &options, &mut out[..n]))?;
                     offset += n;
                 }
                 Output::QuatLeft | Output::QuatRight => {
@@ -184,6 +280,7 @@ pub(super) fn record_error(e: FormError, at: Location) -> Error {
         FormError::Count { .. } => "wrong number of values",
         FormError::Unit { .. } => "bad value",
         FormError::Rotation(_) => "not a rotation",
+        FormError::LastRow(_) => "not a pose",
     };
     Error::Input {
         at,
@@ -210,12 +307,14 @@ pub(super) fn outputs(names: &[OutputName], seq: EulerSequence) -> (Vec<Output>,
 /// Runs `rot convert`.
 pub fn run(args: &ConvertArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     let r = &args.rotation;
-    let from = args.from.resolve(r.seq);
-    let (to, all) = outputs(&args.to, r.seq);
-    let converter = Converter::new(from, to, r, args.stream.quat_sign);
+    let from_stream = args.values.is_empty();
+    let from = input_form(args.from, &args.stream, from_stream, r, None)?;
+    let (to, scalar_last, all) = output_forms(&args.to, &args.stream, from_stream, r, &[])?;
+    let converter = Converter::new(from, (to, scalar_last), r, args.stream.quat_sign);
     if all {
-        return everything(args, &converter, diag);
+        return everything(args, &converter, from.0, diag);
     }
+    converter.check_rotation_only(from.0.is_pose(), args.rotation_only)?;
     map(
         converter,
         &args.values,
@@ -234,7 +333,7 @@ pub(super) fn map(
     stream: &StreamArgs,
     precision: Option<u8>,
     diag: &mut Diagnostics,
-    op: impl Fn(Rotation) -> Rotation,
+    op: impl Fn(Pose) -> Pose,
 ) -> Result<(), Error> {
     let input = Input::values_or_stream(values);
     let records = Records::open(
@@ -249,8 +348,8 @@ pub(super) fn map(
         stream.on_error,
         diag,
         |values, at, diag, results| {
-            let rotation = converter.read(values, at, diag)?;
-            converter.write(&op(rotation), at, diag, results)
+            let pose = converter.read(values, at, diag)?;
+            converter.write(&op(pose), at, diag, results)
         },
     )
 }
@@ -259,6 +358,7 @@ pub(super) fn map(
 fn everything(
     args: &ConvertArgs,
     converter: &Converter,
+    from: Form,
     diag: &mut Diagnostics,
 ) -> Result<(), Error> {
     if args.values.is_empty() || args.to.len() > 1 {
@@ -269,7 +369,8 @@ fn everything(
     }
     let at = Location::Arguments;
     let values = super::stream::parse_arguments(&args.values)?;
-    let rotation = converter.read(&values, at, diag)?;
+    let pose = converter.read(&values, at, diag)?;
+    let rotation = pose.rotation;
     let r = &args.rotation;
     let mut numbers = crate::format::NumberFormat::new(r.precision.map(usize::from));
     let mut line = |label: &str, values: &[f64]| {
@@ -283,6 +384,9 @@ fn everything(
         String::from_utf8(text).expect("numbers are ASCII")
     };
     let mut out = Vec::new();
+    if from.is_pose() {
+        out.push(line("translation", &pose.translation));
+    }
     let m = rotation.to_matrix();
     out.push(line("matrix", &m[0]));
     out.push(line("", &m[1]));

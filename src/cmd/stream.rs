@@ -6,6 +6,7 @@ use crate::diag::{Diagnostics, Error, Location};
 use crate::io::csv::{Columns, CsvReader};
 use crate::io::json::JsonReader;
 use crate::io::text::TextReader;
+use crate::io::trajectory::TrajectoryReader;
 use crate::io::{Fields, Format, Item, Layout, Reader, Writer};
 use crate::value::{parse_value, tokens, Value};
 use std::fs::File;
@@ -47,6 +48,39 @@ pub struct Records {
     writer: Writer,
     item: Item,
     width: usize,
+    /// A warning about the whole run, given before the first record (timestamps dropped or made up).
+    note: Option<String>,
+}
+
+/// The input format of a run: `-i`, else `--format`, else the extension of `--file`, else text.
+pub fn input_format(stream: &StreamArgs, from_stream: bool) -> Format {
+    if from_stream {
+        stream
+            .input
+            .or(stream.format)
+            .or_else(|| named(&stream.file).and_then(Format::of_path))
+            .unwrap_or(Format::Text)
+    } else {
+        Format::Text
+    }
+}
+
+/// The output format the command line names: `-o`, else `--format`, else the extension of `--out`.
+pub fn output_format(stream: &StreamArgs) -> Option<Format> {
+    stream
+        .output
+        .or(stream.format)
+        .or_else(|| named(&stream.out).and_then(Format::of_path))
+}
+
+/// The output format of a run whose input is `input` and whose results are `outputs`: as named, else
+/// the input's; a trajectory format only where the results are its poses (so that `rot diff` on a TUM
+/// file writes text).
+fn output_of(stream: &StreamArgs, input: Format, outputs: &[Item]) -> Format {
+    output_format(stream).unwrap_or(match input.trajectory_form() {
+        Some((form, scalar_last)) if outputs != [Item::of(form, scalar_last)] => Format::Text,
+        _ => input,
+    })
 }
 
 fn usage(message: impl Into<String>) -> Error {
@@ -67,6 +101,7 @@ impl Records {
             writer,
             item,
             width,
+            note: None,
         }
     }
 
@@ -87,11 +122,10 @@ impl Records {
     ) -> Result<Records, Error> {
         let file = named(&stream.file);
         let out = named(&stream.out);
-        let format = match input {
-            Input::Stream => stream
-                .input
-                .or_else(|| file.and_then(Format::of_path))
-                .unwrap_or(Format::Text),
+        let format = input_format(stream, matches!(input, Input::Stream));
+        let output = output_of(stream, format, &outputs);
+        match input {
+            Input::Stream => {}
             _ => {
                 if stream.file.is_some() {
                     return Err(usage(match input {
@@ -102,13 +136,8 @@ impl Records {
                 if stream.input.is_some_and(|f| f != Format::Text) {
                     return Err(usage("-i/--input is for --file or standard input, not for values given as arguments"));
                 }
-                Format::Text
             }
         };
-        let output = stream
-            .output
-            .or_else(|| out.and_then(Format::of_path))
-            .unwrap_or(format);
         let tsv = [file, out]
             .iter()
             .flatten()
@@ -133,6 +162,9 @@ impl Records {
                             Columns::Named(&stream.columns)
                         };
                         Reader::Csv(CsvReader::new(reader, &what, delimiter, columns)?)
+                    }
+                    Format::Tum | Format::Kitti | Format::Euroc => {
+                        Reader::Trajectory(TrajectoryReader::new(reader, &what, format))
                     }
                 }))
             }
@@ -159,11 +191,24 @@ impl Records {
             header: !stream.no_header,
             labelled: false,
         };
+        let note = match (format.has_stamps(), output.has_stamps()) {
+            (true, false) => Some(format!(
+                "the timestamps of the {} input are dropped: {} output has none",
+                format.name(),
+                output.name()
+            )),
+            (false, true) => Some(format!(
+                "the input has no timestamps: the {} output numbers its poses 0, 1, 2, ... instead",
+                output.name()
+            )),
+            _ => None,
+        };
         Ok(Records {
             source,
             writer: Writer::new(sink, output, layout, precision.map(usize::from)),
             item,
             width,
+            note,
         })
     }
 }
@@ -223,6 +268,31 @@ fn check_options(
             )));
         }
     }
+    if let Some((form, scalar_last)) = input.trajectory_form() {
+        if *item != Item::of(form, scalar_last) {
+            return Err(usage(format!(
+                "{} files hold poses ({form}), not the {} this reads",
+                input.name(),
+                item.label
+            )));
+        }
+    }
+    if let Some((form, scalar_last)) = output.trajectory_form() {
+        if outputs != [Item::of(form, scalar_last)] {
+            let what: Vec<&str> = outputs.iter().map(|i| i.label).collect();
+            return Err(usage(format!(
+                "{} files hold poses ({form}); this writes {}",
+                output.name(),
+                what.join(", ")
+            )));
+        }
+        if stream.on_error == OnError::Pass {
+            return Err(usage(format!(
+                "--on-error pass writes empty fields, which {} files cannot hold; use skip",
+                output.name()
+            )));
+        }
+    }
     if stream.no_header && output == Format::Json {
         return Err(usage(
             "JSON output needs names for the other columns; a CSV with --no-header has none",
@@ -230,10 +300,12 @@ fn check_options(
     }
     let names: Vec<&str> = match output {
         Format::Json => outputs.iter().map(|i| i.key).collect(),
-        _ => outputs
+        Format::Csv => outputs
             .iter()
             .flat_map(|i| i.columns.iter().copied())
             .collect(),
+        // Text and trajectories have no names to clash.
+        Format::Text | Format::Tum | Format::Kitti | Format::Euroc => Vec::new(),
     };
     if let Some(dup) = duplicate(&names) {
         return Err(usage(format!(
@@ -291,6 +363,9 @@ pub fn run(
     diag: &mut Diagnostics,
     mut compute: impl FnMut(&[Value], Location, &mut Diagnostics, &mut [f64]) -> Result<(), Error>,
 ) -> Result<(), Error> {
+    if let Some(note) = records.note.take() {
+        diag.note(&note)?;
+    }
     let mut results = vec![0.0; records.width];
     let result = each(&mut records, on_error, diag, &mut results, &mut compute);
     // Every result before a failure is written out before the failure is reported.

@@ -278,6 +278,16 @@ impl<R: Read> JsonReader<R> {
                 Ok(m) => push(m.as_flattened()),
                 Err(e) => push(&serde_json::from_slice::<[f64; 9]>(text).map_err(|_| bad(e))?),
             },
+            (Shape::Rows(4), 16) => match serde_json::from_slice::<[[f64; 4]; 4]>(text) {
+                Ok(m) => push(m.as_flattened()),
+                Err(e) => push(&serde_json::from_slice::<[f64; 16]>(text).map_err(|_| bad(e))?),
+            },
+            (Shape::Rows(4), 12) => match serde_json::from_slice::<[[f64; 4]; 3]>(text) {
+                Ok(m) => push(m.as_flattened()),
+                Err(e) => push(&serde_json::from_slice::<[f64; 12]>(text).map_err(|_| bad(e))?),
+            },
+            (_, 7) => push(&serde_json::from_slice::<[f64; 7]>(text).map_err(bad)?),
+            (_, 6) => push(&serde_json::from_slice::<[f64; 6]>(text).map_err(bad)?),
             (Shape::AxisAngle, _) => {
                 let a: AxisAngle = serde_json::from_slice(text).map_err(bad)?;
                 push(&[a.axis[0], a.axis[1], a.axis[2], a.angle]);

@@ -8,6 +8,7 @@
 pub mod csv;
 pub mod json;
 pub mod text;
+pub mod trajectory;
 
 use crate::diag::{Error, Location};
 use crate::form::Form;
@@ -25,9 +26,48 @@ pub enum Format {
     Csv,
     /// JSON Lines: one object per line (or one top-level array of objects).
     Json,
+    /// TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments.
+    Tum,
+    /// KITTI odometry poses: the 3×4 pose, 12 values a line.
+    Kitti,
+    /// EuRoC (ASL) CSV: timestamp [ns], p x y z, q w x y z.
+    Euroc,
 }
 
 impl Format {
+    /// The format's name in messages.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Format::Text => "text",
+            Format::Csv => "CSV",
+            Format::Json => "JSON",
+            Format::Tum => "TUM",
+            Format::Kitti => "KITTI",
+            Format::Euroc => "EuRoC",
+        }
+    }
+
+    /// Whether the format is a trajectory file (TUM, KITTI, EuRoC), whose records are poses of a
+    /// fixed form.
+    pub fn is_trajectory(&self) -> bool {
+        matches!(self, Format::Tum | Format::Kitti | Format::Euroc)
+    }
+
+    /// The form of a trajectory format's poses, and whether its quaternion is scalar-last.
+    pub fn trajectory_form(&self) -> Option<(Form, bool)> {
+        match self {
+            Format::Tum => Some((Form::Tq, true)),
+            Format::Euroc => Some((Form::Tq, false)),
+            Format::Kitti => Some((Form::Pose34, false)),
+            _ => None,
+        }
+    }
+
+    /// Whether the format holds timestamps.
+    pub fn has_stamps(&self) -> bool {
+        matches!(self, Format::Tum | Format::Euroc)
+    }
+
     /// The format a file name says: `.csv` and `.tsv` are CSV, `.json`, `.jsonl` and `.ndjson` JSON.
     pub fn of_path(path: &Path) -> Option<Format> {
         let ext = path.extension()?.to_str()?.to_ascii_lowercase();
@@ -109,12 +149,17 @@ impl Item {
                 Form::AxisAngle => "axis-angle",
                 Form::Rotvec => "rotvec",
                 Form::Euler(_) => "euler",
+                Form::Pose => "pose",
+                Form::Pose34 => "pose34",
+                Form::Tq => "tq",
+                Form::TEuler(_) => "t-euler",
             },
             key: form.json_key(),
             columns: form.columns(scalar_last),
             names: form.value_names(scalar_last),
             shape: match form {
                 Form::Matrix => Shape::Rows(3),
+                Form::Pose | Form::Pose34 => Shape::Rows(4),
                 Form::AxisAngle => Shape::AxisAngle,
                 _ => Shape::Array,
             },
@@ -166,6 +211,8 @@ pub enum Reader {
     Csv(csv::CsvReader<Box<dyn Read>>),
     /// JSON objects.
     Json(json::JsonReader<Box<dyn Read>>),
+    /// Trajectory lines.
+    Trajectory(trajectory::TrajectoryReader<Box<dyn Read>>),
 }
 
 /// The fields of the current record that are not the rotation's values, for a writer to pass on.
@@ -189,6 +236,8 @@ pub enum Fields<'a> {
         /// The rotation's member (none where the object could not be read).
         rotation: &'a [usize],
     },
+    /// The timestamp of a trajectory line, as written, and its unit.
+    Stamp(&'a [u8], trajectory::StampUnit),
 }
 
 impl Reader {
@@ -198,6 +247,7 @@ impl Reader {
             Reader::Text(r) => r.next_record(),
             Reader::Csv(r) => r.next_record(),
             Reader::Json(r) => r.next_record(),
+            Reader::Trajectory(r) => r.next_record(),
         }
     }
 
@@ -207,6 +257,7 @@ impl Reader {
             Reader::Text(r) => r.values(item, values),
             Reader::Csv(r) => r.values(values),
             Reader::Json(r) => r.values(item, values),
+            Reader::Trajectory(r) => r.values(values),
         }
     }
 
@@ -223,6 +274,10 @@ impl Reader {
                 members: r.members(),
                 rotation: r.rotation().as_slice(),
             },
+            Reader::Trajectory(r) => match r.stamp() {
+                Some(stamp) => Fields::Stamp(stamp, r.stamp_unit()),
+                None => Fields::None,
+            },
         }
     }
 
@@ -233,6 +288,7 @@ impl Reader {
             Reader::Text(r) => r.would_wait(),
             Reader::Csv(r) => r.would_wait(),
             Reader::Json(r) => r.would_wait(),
+            Reader::Trajectory(r) => r.would_wait(),
         }
     }
 }
@@ -312,6 +368,8 @@ pub struct Writer {
     csv_keys: Vec<Vec<u8>>,
     /// The keys of the first JSON object, and its rotation: the layout of CSV output from JSON.
     first_object: Option<(Vec<Vec<u8>>, Option<usize>)>,
+    /// Records written so far: the timestamp of a trajectory whose input has none.
+    index: u64,
 }
 
 impl Writer {
@@ -332,6 +390,7 @@ impl Writer {
             newline: b"\n",
             csv_keys: Vec::new(),
             first_object: None,
+            index: 0,
         }
     }
 
@@ -349,12 +408,19 @@ impl Writer {
                 self.csv_keys.push(key);
             }
         }
+        if self.format == Format::Euroc {
+            self.line
+                .extend_from_slice(trajectory::EUROC_HEADER.as_bytes());
+            self.line.extend_from_slice(self.newline);
+        }
         if self.format != Format::Csv || !self.layout.header {
             return Ok(());
         }
         match reader {
             Some(Reader::Json(_)) => return Ok(()), // from the first record, in `accept`
-            None | Some(Reader::Text(_)) => push_names(&mut self.line, &self.layout),
+            None | Some(Reader::Text(_)) | Some(Reader::Trajectory(_)) => {
+                push_names(&mut self.line, &self.layout)
+            }
             Some(Reader::Csv(r)) => {
                 let Some(header) = r.header() else {
                     return Ok(());
@@ -442,6 +508,7 @@ impl Writer {
             newline,
             csv_keys,
             first_object,
+            index,
         } = self;
         match format {
             Format::Text => match results {
@@ -461,7 +528,28 @@ impl Writer {
                 results,
             ),
             Format::Json => json_record(line, numbers, layout, cache, csv_keys, fields, results),
+            Format::Tum | Format::Euroc => {
+                let (unit, separator) = if *format == Format::Tum {
+                    (trajectory::StampUnit::Seconds, b' ')
+                } else {
+                    (trajectory::StampUnit::Nanoseconds, b',')
+                };
+                match fields {
+                    Fields::Stamp(stamp, from) => trajectory::push_stamp(line, stamp, from, unit),
+                    _ => write!(line, "{index}").expect("writing to a Vec cannot fail"),
+                }
+                if let Some(values) = results {
+                    line.push(separator);
+                    push_values(line, numbers, values, separator);
+                }
+            }
+            Format::Kitti => {
+                if let Some(values) = results {
+                    push_values(line, numbers, values, b' ');
+                }
+            }
         }
+        *index += 1;
         line.extend_from_slice(newline);
         if line.len() >= OUTPUT_CHUNK {
             out.write_all(line)?;
@@ -553,7 +641,7 @@ fn json_record(
     results: Option<&[f64]>,
 ) {
     let (n, rotation): (usize, &[usize]) = match fields {
-        Fields::None => (0, &[]),
+        Fields::None | Fields::Stamp(..) => (0, &[]),
         Fields::Csv { record, rotation } => (record.len(), rotation),
         Fields::Json {
             members, rotation, ..
@@ -588,7 +676,7 @@ fn json_record(
                 line.push(b':');
                 line.extend_from_slice(&text[m.value.0..m.value.1]);
             }
-            (Slot::Field(_), Fields::None) => {}
+            (Slot::Field(_), Fields::None | Fields::Stamp(..)) => {}
         }
     }
     line.push(b'}');

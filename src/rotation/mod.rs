@@ -14,6 +14,7 @@ mod axis_angle;
 mod euler;
 mod matrix;
 mod ops;
+mod pose;
 mod quat;
 mod rotvec;
 
@@ -21,6 +22,7 @@ pub use angle::{from_radians, Angle, AngleUnit};
 pub use euler::{Axis, EulerAngles, EulerSequence, ParseSequenceError};
 pub use matrix::matrix_defects;
 pub use ops::hat;
+pub use pose::Pose;
 pub use quat::{quat_norm, QuatSign};
 
 use nalgebra::{Quaternion, UnitQuaternion};

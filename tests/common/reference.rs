@@ -84,6 +84,11 @@ pub fn exact(form: Form, v: &[f64], scalar_last: bool, degrees: bool) -> Mat {
     let d: Vec<Dd> = v.iter().map(|&x| dd(x)).collect();
     match form {
         Form::Matrix => polar([[d[0], d[1], d[2]], [d[3], d[4], d[5]], [d[6], d[7], d[8]]]),
+        Form::Pose | Form::Pose34 => {
+            polar([[d[0], d[1], d[2]], [d[4], d[5], d[6]], [d[8], d[9], d[10]]])
+        }
+        Form::Tq => exact(Form::Quat, &v[3..], scalar_last, degrees),
+        Form::TEuler(seq) => exact(Form::Euler(seq), &v[3..], scalar_last, degrees),
         Form::Quat => {
             let q = if scalar_last {
                 [d[3], d[0], d[1], d[2]]

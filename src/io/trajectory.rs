@@ -1,0 +1,306 @@
+//! Trajectory files, one pose per line: TUM (`timestamp tx ty tz qx qy qz qw`, white space, seconds),
+//! KITTI (the 12 values of the 3×4 pose, row-major, no timestamp) and EuRoC (CSV,
+//! `#timestamp [ns],p_x,p_y,p_z,q_w,q_x,q_y,q_z`, further columns ignored). Lines starting with `#` and
+//! blank lines are skipped (a EuRoC header starts with `#`).
+//!
+//! Timestamps pass through as written; between seconds (TUM) and nanoseconds (EuRoC) they are converted
+//! digit by digit, exactly.
+
+use super::{Format, RecordError};
+use crate::diag::{Error, Location};
+use crate::value::{parse_field, Value};
+use std::io::{BufRead, BufReader, Read};
+
+/// The header a EuRoC file starts with.
+pub const EUROC_HEADER: &str = "#timestamp [ns],p_RS_R_x [m],p_RS_R_y [m],p_RS_R_z [m],\
+q_RS_w [],q_RS_x [],q_RS_y [],q_RS_z []";
+
+/// Reads a trajectory file one line at a time, reusing its buffers.
+pub struct TrajectoryReader<R> {
+    input: BufReader<R>,
+    what: String,
+    format: Format,
+    line: Vec<u8>,
+    fields: Vec<(usize, usize)>,
+    number: u64,
+}
+
+/// The unit of a timestamp as written.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StampUnit {
+    /// Seconds, a decimal (TUM).
+    Seconds,
+    /// Nanoseconds, an integer (EuRoC).
+    Nanoseconds,
+}
+
+impl<R: Read> TrajectoryReader<R> {
+    /// Reads `input` (called `what` in messages) in `format`: tum, kitti or euroc.
+    pub fn new(input: R, what: &str, format: Format) -> TrajectoryReader<R> {
+        TrajectoryReader {
+            input: BufReader::with_capacity(1 << 16, input),
+            what: what.to_string(),
+            format,
+            line: Vec::with_capacity(256),
+            fields: Vec::with_capacity(16),
+            number: 0,
+        }
+    }
+
+    /// Whether the next read has to wait for the operating system.
+    pub fn would_wait(&self) -> bool {
+        self.input.buffer().is_empty()
+    }
+
+    /// Advances to the next line that holds a pose; `None` at the end of the input.
+    pub fn next_record(&mut self) -> Result<Option<Location>, Error> {
+        loop {
+            self.line.clear();
+            let n = self
+                .input
+                .read_until(b'\n', &mut self.line)
+                .map_err(|source| Error::Read {
+                    what: self.what.clone(),
+                    source,
+                })?;
+            if n == 0 {
+                return Ok(None);
+            }
+            self.number += 1;
+            if self.number == 1 && self.line.starts_with(super::csv::BOM) {
+                self.line.drain(..super::csv::BOM.len());
+            }
+            let text = self.line.trim_ascii();
+            if text.is_empty() || text.starts_with(b"#") {
+                continue;
+            }
+            self.split();
+            return Ok(Some(Location::Line(self.number)));
+        }
+    }
+
+    /// Splits the current line into fields: at white space, or at commas for EuRoC.
+    fn split(&mut self) {
+        self.fields.clear();
+        let line = &self.line;
+        if self.format == Format::Euroc {
+            let end = line.trim_ascii_end().len();
+            let mut start = 0;
+            for (i, _) in line[..end].iter().enumerate().filter(|(_, b)| **b == b',') {
+                self.fields.push((start, i));
+                start = i + 1;
+            }
+            self.fields.push((start, end));
+        } else {
+            let mut start = None;
+            for (i, b) in line.iter().enumerate() {
+                match (b.is_ascii_whitespace(), start) {
+                    (true, Some(s)) => {
+                        self.fields.push((s, i));
+                        start = None;
+                    }
+                    (false, None) => start = Some(i),
+                    _ => {}
+                }
+            }
+            if let Some(s) = start {
+                self.fields.push((s, line.len()));
+            }
+        }
+    }
+
+    fn field(&self, i: usize) -> &[u8] {
+        let (s, e) = self.fields[i];
+        self.line[s..e].trim_ascii()
+    }
+
+    /// The pose's values of the current line: tx ty tz qx qy qz qw (TUM), tx ty tz qw qx qy qz (EuRoC),
+    /// or the 12 values of the 3×4 pose (KITTI).
+    pub fn values(&self, values: &mut Vec<Value>) -> Result<(), RecordError> {
+        values.clear();
+        let n = self.fields.len();
+        let (first, count, layout) = match self.format {
+            Format::Tum => (1, 8, "timestamp tx ty tz qx qy qz qw"),
+            Format::Euroc => (1, 8, "timestamp [ns], p x y z, q w x y z"),
+            _ => (0, 12, "r11 r12 r13 tx r21 r22 r23 ty r31 r32 r33 tz"),
+        };
+        let short = n < count || (n > count && self.format != Format::Euroc);
+        if short {
+            return Err(RecordError::new(
+                "wrong number of values",
+                format!(
+                    "a {} line has {count} fields ({layout}), got {n}",
+                    self.format.name()
+                ),
+            ));
+        }
+        if let Some(stamp) = self.stamp() {
+            let ok = match self.format {
+                Format::Euroc => !stamp.is_empty() && stamp.iter().all(u8::is_ascii_digit),
+                _ => parse_field(stamp).is_ok_and(|v| v.unit.is_none()),
+            };
+            if !ok {
+                return Err(RecordError::new(
+                    "bad value",
+                    format!(
+                        "timestamp: '{}' is not {}",
+                        String::from_utf8_lossy(stamp),
+                        if self.format == Format::Euroc {
+                            "a whole number of nanoseconds"
+                        } else {
+                            "a number of seconds"
+                        }
+                    ),
+                ));
+            }
+        }
+        for i in first..count {
+            let v = parse_field(self.field(i))
+                .map_err(|e| RecordError::new("bad value", format!("field {}: {e}", i + 1)))?;
+            if v.unit.is_some() {
+                return Err(RecordError::new(
+                    "bad value",
+                    format!("field {}: a pose's values take no unit", i + 1),
+                ));
+            }
+            values.push(v);
+        }
+        Ok(())
+    }
+
+    /// The timestamp of the current line as written, and its unit; none in KITTI files.
+    pub fn stamp(&self) -> Option<&[u8]> {
+        (self.format != Format::Kitti && !self.fields.is_empty()).then(|| self.field(0))
+    }
+
+    /// The unit of the timestamps.
+    pub fn stamp_unit(&self) -> StampUnit {
+        if self.format == Format::Euroc {
+            StampUnit::Nanoseconds
+        } else {
+            StampUnit::Seconds
+        }
+    }
+}
+
+/// Appends a timestamp written in `from` as one in `to`: seconds and nanoseconds are converted by
+/// moving the decimal point, so no digit is lost (beyond the ninth decimal of a second).
+pub fn push_stamp(out: &mut Vec<u8>, stamp: &[u8], from: StampUnit, to: StampUnit) {
+    match (from, to) {
+        (StampUnit::Seconds, StampUnit::Nanoseconds) => {
+            let (whole, fraction) = match stamp.iter().position(|&b| b == b'.') {
+                Some(i) => (&stamp[..i], &stamp[i + 1..]),
+                None => (stamp, &b""[..]),
+            };
+            let plain = |d: &[u8]| d.iter().all(u8::is_ascii_digit);
+            if !plain(whole) || !plain(fraction) {
+                // A sign or an exponent: through f64, which is exact to about a microsecond today.
+                let seconds = std::str::from_utf8(stamp)
+                    .ok()
+                    .and_then(|s| s.parse::<f64>().ok())
+                    .unwrap_or(0.0);
+                out.extend_from_slice(format!("{:.0}", seconds * 1e9).as_bytes());
+                return;
+            }
+            let start = out.len();
+            out.extend_from_slice(whole);
+            let digits = fraction.len().min(9);
+            out.extend_from_slice(&fraction[..digits]);
+            out.resize(out.len() + 9 - digits, b'0');
+            let zeros = out[start..].iter().take_while(|&&b| b == b'0').count();
+            let zeros = zeros.min(out.len() - start - 1);
+            out.drain(start..start + zeros);
+        }
+        (StampUnit::Nanoseconds, StampUnit::Seconds) => {
+            let n = stamp.len();
+            if n > 9 {
+                out.extend_from_slice(&stamp[..n - 9]);
+            } else {
+                out.push(b'0');
+            }
+            let fraction = if n > 9 { &stamp[n - 9..] } else { stamp };
+            let mut digits = vec![b'0'; 9 - fraction.len()];
+            digits.extend_from_slice(fraction);
+            while digits.last() == Some(&b'0') {
+                digits.pop();
+            }
+            if !digits.is_empty() {
+                out.push(b'.');
+                out.extend_from_slice(&digits);
+            }
+        }
+        _ => out.extend_from_slice(stamp),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn convert(stamp: &str, from: StampUnit, to: StampUnit) -> String {
+        let mut out = Vec::new();
+        push_stamp(&mut out, stamp.as_bytes(), from, to);
+        String::from_utf8(out).unwrap()
+    }
+
+    #[test]
+    fn stamps_convert_exactly() {
+        use StampUnit::*;
+        assert_eq!(
+            convert("1305031102.175304", Seconds, Nanoseconds),
+            "1305031102175304000"
+        );
+        assert_eq!(convert("0.5", Seconds, Nanoseconds), "500000000");
+        assert_eq!(convert("12", Seconds, Nanoseconds), "12000000000");
+        assert_eq!(convert("0", Seconds, Nanoseconds), "0");
+        assert_eq!(convert("1.5e0", Seconds, Nanoseconds), "1500000000");
+        assert_eq!(
+            convert("1403636579758555392", Nanoseconds, Seconds),
+            "1403636579.758555392"
+        );
+        assert_eq!(convert("1500000000", Nanoseconds, Seconds), "1.5");
+        assert_eq!(convert("2000000000", Nanoseconds, Seconds), "2");
+        assert_eq!(convert("42", Nanoseconds, Seconds), "0.000000042");
+        assert_eq!(convert("0", Nanoseconds, Seconds), "0");
+        assert_eq!(convert("1.25", Seconds, Seconds), "1.25");
+        for ns in ["1403636579758555392", "1", "999999999", "1000000000"] {
+            let s = convert(ns, Nanoseconds, Seconds);
+            assert_eq!(convert(&s, Seconds, Nanoseconds), ns);
+        }
+    }
+
+    #[test]
+    fn lines_split_and_check() {
+        let text = "# comment\n\n1.5 1 2 3 0 0 0 1\n2.5  1\t2 3 0 0 0 1 9\nx 1 2 3 0 0 0 1\n";
+        let mut r = TrajectoryReader::new(text.as_bytes(), "t", Format::Tum);
+        let mut v = Vec::new();
+        assert_eq!(r.next_record().unwrap(), Some(Location::Line(3)));
+        r.values(&mut v).unwrap();
+        assert_eq!(r.stamp(), Some(&b"1.5"[..]));
+        let numbers: Vec<f64> = v.iter().map(|x| x.number).collect();
+        assert_eq!(numbers, [1.0, 2.0, 3.0, 0.0, 0.0, 0.0, 1.0]);
+        assert_eq!(r.next_record().unwrap(), Some(Location::Line(4)));
+        let e = r.values(&mut v).unwrap_err();
+        assert_eq!(
+            e.message,
+            "a TUM line has 8 fields (timestamp tx ty tz qx qy qz qw), got 9"
+        );
+        r.next_record().unwrap();
+        let e = r.values(&mut v).unwrap_err();
+        assert_eq!(e.message, "timestamp: 'x' is not a number of seconds");
+        assert_eq!(r.next_record().unwrap(), None);
+
+        let text = "#timestamp [ns],p_x\n1403636579758555392,1,2,3,1,0,0,0,0.1,0.2\n";
+        let mut r = TrajectoryReader::new(text.as_bytes(), "t", Format::Euroc);
+        assert_eq!(r.next_record().unwrap(), Some(Location::Line(2)));
+        r.values(&mut v).unwrap();
+        assert_eq!(r.stamp(), Some(&b"1403636579758555392"[..]));
+        assert_eq!(v.len(), 7);
+        assert_eq!(v[3].number, 1.0);
+
+        let mut r = TrajectoryReader::new("1 0 0 0 0 1 0 0 0 0 1\n".as_bytes(), "t", Format::Kitti);
+        r.next_record().unwrap();
+        assert_eq!(r.stamp(), None);
+        assert_eq!(r.values(&mut v).unwrap_err().kind, "wrong number of values");
+    }
+}

@@ -1,0 +1,81 @@
+//! Rigid motions, SE(3) (§2.1, §2.3): a rotation R and a translation t, the transform
+//! T = [R t; 0ᵀ 1] that maps a point p to R p + t. A rotation is the pose with t = 0.
+//!
+//! Every translation is one compensated sum of products (R t₂ + t₁ as the dot product of a row of R and
+//! 1 with t₂ and t₁), so each component is rounded about once, as the rotation's own operations are.
+
+use super::ops::dot;
+use super::{quaternion_matrix, Rotation};
+
+/// A rigid motion: first turn by `rotation`, then move by `translation`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pose {
+    /// R.
+    pub rotation: Rotation,
+    /// t.
+    pub translation: [f64; 3],
+}
+
+impl From<Rotation> for Pose {
+    fn from(rotation: Rotation) -> Pose {
+        Pose {
+            rotation,
+            translation: [0.0; 3],
+        }
+    }
+}
+
+impl Pose {
+    /// The pose of `rotation` then `translation`.
+    pub fn new(rotation: Rotation, translation: [f64; 3]) -> Pose {
+        Pose {
+            rotation,
+            translation,
+        }
+    }
+
+    /// The identity.
+    pub fn identity() -> Pose {
+        Pose::from(Rotation::identity())
+    }
+
+    /// A pure translation.
+    pub fn translation(t: [f64; 3]) -> Pose {
+        Pose::new(Rotation::identity(), t)
+    }
+
+    /// The composition self·other = [R₁R₂, R₁t₂ + t₁] (§2.3: `other` acts on a point first).
+    pub fn compose(&self, other: &Pose) -> Pose {
+        Pose::new(
+            self.rotation.compose(&other.rotation),
+            self.apply(other.translation),
+        )
+    }
+
+    /// The inverse [Rᵀ, −Rᵀt].
+    pub fn inverse(&self) -> Pose {
+        let r = quaternion_matrix(self.rotation.wxyz());
+        let t = self.translation;
+        let column = |j: usize| -dot([r[0][j], r[1][j], r[2][j]], t);
+        Pose::new(self.rotation.inverse(), [column(0), column(1), column(2)])
+    }
+
+    /// R p + t: the point p moved by the pose.
+    pub fn apply(&self, p: [f64; 3]) -> [f64; 3] {
+        let r = quaternion_matrix(self.rotation.wxyz());
+        let t = self.translation;
+        let row = |i: usize| dot([r[i][0], r[i][1], r[i][2], 1.0], [p[0], p[1], p[2], t[i]]);
+        [row(0), row(1), row(2)]
+    }
+
+    /// R v: a direction turned by the pose (a translation does not move it).
+    pub fn apply_vector(&self, v: [f64; 3]) -> [f64; 3] {
+        self.rotation.apply(v)
+    }
+
+    /// ‖t_other − t_self‖: how far apart the two origins are, the translation of self⁻¹·other.
+    pub fn distance_to(&self, other: &Pose) -> f64 {
+        let [a, b, c] = [0, 1, 2].map(|i| other.translation[i] - self.translation[i]);
+        super::norm(&[a, b, c])
+    }
+}
