@@ -27,11 +27,11 @@ Register-ArgumentCompleter -Native -CommandName 'rot' -ScriptBlock {
             [CompletionResult]::new('-V', '-V ', [CompletionResultType]::ParameterName, 'Print version')
             [CompletionResult]::new('--version', '--version', [CompletionResultType]::ParameterName, 'Print version')
             [CompletionResult]::new('convert', 'convert', [CompletionResultType]::ParameterValue, 'Convert rotations from one form to others')
-            [CompletionResult]::new('compose', 'compose', [CompletionResultType]::ParameterValue, 'Compose rotations: the product L1·L2·…·Ln, Ln acting first on a vector')
-            [CompletionResult]::new('invert', 'invert', [CompletionResultType]::ParameterValue, 'Invert rotations: Rᵀ, the conjugate quaternion')
-            [CompletionResult]::new('apply', 'apply', [CompletionResultType]::ParameterValue, 'Turn vectors by a rotation: R v')
+            [CompletionResult]::new('compose', 'compose', [CompletionResultType]::ParameterValue, 'Compose rotations or poses: the product L1·L2·…·Ln, Ln acting first on a vector')
+            [CompletionResult]::new('invert', 'invert', [CompletionResultType]::ParameterValue, 'Invert rotations (Rᵀ, the conjugate quaternion) or poses ([Rᵀ −Rᵀt; 0 0 0 1])')
+            [CompletionResult]::new('apply', 'apply', [CompletionResultType]::ParameterValue, 'Turn vectors by a rotation, R v, or move points by a pose, R p + t')
             [CompletionResult]::new('check', 'check', [CompletionResultType]::ParameterValue, 'Report what the input is: orthogonality and det, norm, axis, angle, Euler angles, and a verdict')
-            [CompletionResult]::new('diff', 'diff', [CompletionResultType]::ParameterValue, 'The angle between two rotations, and the axis of A⁻¹B')
+            [CompletionResult]::new('diff', 'diff', [CompletionResultType]::ParameterValue, 'The angle between two rotations, the axis of A⁻¹B, and for poses the distance')
             [CompletionResult]::new('hat', 'hat', [CompletionResultType]::ParameterValue, 'The skew matrix v^ of a vector (v^ u = v × u), row-major')
             [CompletionResult]::new('help', 'help', [CompletionResultType]::ParameterValue, 'Print this message or the help of the given subcommand(s)')
             break
@@ -257,11 +257,11 @@ Register-ArgumentCompleter -Native -CommandName 'rot' -ScriptBlock {
         }
         'rot;help' {
             [CompletionResult]::new('convert', 'convert', [CompletionResultType]::ParameterValue, 'Convert rotations from one form to others')
-            [CompletionResult]::new('compose', 'compose', [CompletionResultType]::ParameterValue, 'Compose rotations: the product L1·L2·…·Ln, Ln acting first on a vector')
-            [CompletionResult]::new('invert', 'invert', [CompletionResultType]::ParameterValue, 'Invert rotations: Rᵀ, the conjugate quaternion')
-            [CompletionResult]::new('apply', 'apply', [CompletionResultType]::ParameterValue, 'Turn vectors by a rotation: R v')
+            [CompletionResult]::new('compose', 'compose', [CompletionResultType]::ParameterValue, 'Compose rotations or poses: the product L1·L2·…·Ln, Ln acting first on a vector')
+            [CompletionResult]::new('invert', 'invert', [CompletionResultType]::ParameterValue, 'Invert rotations (Rᵀ, the conjugate quaternion) or poses ([Rᵀ −Rᵀt; 0 0 0 1])')
+            [CompletionResult]::new('apply', 'apply', [CompletionResultType]::ParameterValue, 'Turn vectors by a rotation, R v, or move points by a pose, R p + t')
             [CompletionResult]::new('check', 'check', [CompletionResultType]::ParameterValue, 'Report what the input is: orthogonality and det, norm, axis, angle, Euler angles, and a verdict')
-            [CompletionResult]::new('diff', 'diff', [CompletionResultType]::ParameterValue, 'The angle between two rotations, and the axis of A⁻¹B')
+            [CompletionResult]::new('diff', 'diff', [CompletionResultType]::ParameterValue, 'The angle between two rotations, the axis of A⁻¹B, and for poses the distance')
             [CompletionResult]::new('hat', 'hat', [CompletionResultType]::ParameterValue, 'The skew matrix v^ of a vector (v^ u = v × u), row-major')
             [CompletionResult]::new('help', 'help', [CompletionResultType]::ParameterValue, 'Print this message or the help of the given subcommand(s)')
             break

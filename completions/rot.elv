@@ -24,11 +24,11 @@ set edit:completion:arg-completer[rot] = {|@words|
             cand -V 'Print version'
             cand --version 'Print version'
             cand convert 'Convert rotations from one form to others'
-            cand compose 'Compose rotations: the product L1·L2·…·Ln, Ln acting first on a vector'
-            cand invert 'Invert rotations: Rᵀ, the conjugate quaternion'
-            cand apply 'Turn vectors by a rotation: R v'
+            cand compose 'Compose rotations or poses: the product L1·L2·…·Ln, Ln acting first on a vector'
+            cand invert 'Invert rotations (Rᵀ, the conjugate quaternion) or poses ([Rᵀ −Rᵀt; 0 0 0 1])'
+            cand apply 'Turn vectors by a rotation, R v, or move points by a pose, R p + t'
             cand check 'Report what the input is: orthogonality and det, norm, axis, angle, Euler angles, and a verdict'
-            cand diff 'The angle between two rotations, and the axis of A⁻¹B'
+            cand diff 'The angle between two rotations, the axis of A⁻¹B, and for poses the distance'
             cand hat 'The skew matrix v^ of a vector (v^ u = v × u), row-major'
             cand help 'Print this message or the help of the given subcommand(s)'
         }
@@ -246,11 +246,11 @@ set edit:completion:arg-completer[rot] = {|@words|
         }
         &'rot;help'= {
             cand convert 'Convert rotations from one form to others'
-            cand compose 'Compose rotations: the product L1·L2·…·Ln, Ln acting first on a vector'
-            cand invert 'Invert rotations: Rᵀ, the conjugate quaternion'
-            cand apply 'Turn vectors by a rotation: R v'
+            cand compose 'Compose rotations or poses: the product L1·L2·…·Ln, Ln acting first on a vector'
+            cand invert 'Invert rotations (Rᵀ, the conjugate quaternion) or poses ([Rᵀ −Rᵀt; 0 0 0 1])'
+            cand apply 'Turn vectors by a rotation, R v, or move points by a pose, R p + t'
             cand check 'Report what the input is: orthogonality and det, norm, axis, angle, Euler angles, and a verdict'
-            cand diff 'The angle between two rotations, and the axis of A⁻¹B'
+            cand diff 'The angle between two rotations, the axis of A⁻¹B, and for poses the distance'
             cand hat 'The skew matrix v^ of a vector (v^ u = v × u), row-major'
             cand help 'Print this message or the help of the given subcommand(s)'
         }

@@ -29,7 +29,9 @@ Examples:
   rot convert --from matrix --to axis-angle,rotvec 0,-1,0 1,0,0 0,0,1
   printf '1 0 0 0\\n0 1 0 0\\n' | rot convert --from quat --to matrix
   printf 'qw,qx,qy,qz\\n1,0,0,0\\n' | rot convert -i csv --from quat --to ypr,rotvec
-  printf '{\"quat\": [1, 0, 0, 0]}\\n' | rot convert -i json --from quat --to axis-angle";
+  printf '{\"quat\": [1, 0, 0, 0]}\\n' | rot convert -i json --from quat --to axis-angle
+  rot convert --from tq --to pose34 1 2 3 0.7071067811865476 0 0 0.7071067811865476
+  printf '0 1 2 3 0 0 0 1\\n' | rot convert -i tum -o kitti";
 
 /// `rot`: convert and compose 3D rotations.
 #[derive(Parser, Debug)]
@@ -67,7 +69,7 @@ pub enum Command {
     #[command(after_help = format!("{FORMS_HELP}\n\n{CONVERT_EXAMPLES}"))]
     Convert(ConvertArgs),
 
-    /// Compose rotations: the product L1·L2·…·Ln, Ln acting first on a vector
+    /// Compose rotations or poses: the product L1·L2·…·Ln, Ln acting first on a vector
     ///
     /// Each operand is a rotation literal, FORM:values (see below), or - for each rotation read from
     /// the input stream (in the form of --from): then the product is taken for every record, as to
@@ -75,11 +77,11 @@ pub enum Command {
     #[command(after_help = format!("{LITERALS_HELP}\n\n{COMPOSE_EXAMPLES}"))]
     Compose(ComposeArgs),
 
-    /// Invert rotations: Rᵀ, the conjugate quaternion
+    /// Invert rotations (Rᵀ, the conjugate quaternion) or poses ([Rᵀ −Rᵀt; 0 0 0 1])
     #[command(after_help = format!("{FORMS_HELP}\n\n{INVERT_EXAMPLES}"))]
     Invert(InvertArgs),
 
-    /// Turn vectors by a rotation: R v
+    /// Turn vectors by a rotation, R v, or move points by a pose, R p + t
     ///
     /// The vectors are given as VALUES (x y z), or read from the input stream: text lines of three
     /// values, CSV columns x,y,z (or --columns), or JSON "vector"; other fields pass through.
@@ -95,7 +97,7 @@ pub enum Command {
     #[command(after_help = format!("{FORMS_HELP}\n\n{CHECK_EXAMPLES}"))]
     Check(CheckArgs),
 
-    /// The angle between two rotations, and the axis of A⁻¹B
+    /// The angle between two rotations, the axis of A⁻¹B, and for poses the distance
     ///
     /// The angle is the geodesic distance 2·atan2(‖v‖, |w|) of A⁻¹B, in [0, π]. A and B are rotation
     /// literals; one of them may be - for each rotation of the input stream. --max makes it a check:
@@ -127,22 +129,30 @@ const LITERALS_HELP: &str = "\
 Rotation literals (angles in radians unless --degrees or a suffix):
   quat:w,x,y,z  matrix:r11,...,r33  axis-angle:x,y,z,θ  rotvec:x,y,z  euler:a1,a2,a3 (in --seq)
   ZYX:yaw,pitch,roll (any Euler sequence)  rx:θ  ry:θ  rz:θ  inv:LITERAL (the inverse)
-  -  each rotation of the input stream";
+Pose literals (a rotation literal is a pose with no translation):
+  tq:tx,ty,tz,w,x,y,z  t-euler:tx,ty,tz,a1,a2,a3  pose:(16 values)  pose34:(12 values)  t:x,y,z
+  -  each rotation or pose of the input stream";
 
 const COMPOSE_EXAMPLES: &str = "\
 Examples:
   rot compose rz:90deg rx:90deg --to matrix
   rot compose quat:0.7071067811865476,0,0,0.7071067811865476 inv:rz:45deg --to axis-angle -d
-  printf 'qw,qx,qy,qz\\n1,0,0,0\\n' | rot compose rz:90deg - -i csv --from quat --to quat";
+  printf 'qw,qx,qy,qz\\n1,0,0,0\\n' | rot compose rz:90deg - -i csv --from quat --to quat
+  rot compose t:1,0,0 rz:90deg --to tq
+  printf '0 1 2 3 0 0 0 1\\n' | rot compose tq:0,0,1,1,0,0,0 - rz:90deg --format tum";
 
 const INVERT_EXAMPLES: &str = "\
 Examples:
   rot invert --from ypr --to ypr -d 90 0 0
-  rot invert --from matrix --to matrix 0,-1,0 1,0,0 0,0,1";
+  rot invert --from matrix --to matrix 0,-1,0 1,0,0 0,0,1
+  rot invert --from tq 1 2 3 1 0 0 0
+  printf '1 0 0 1 0 1 0 2 0 0 1 3\\n' | rot invert -i kitti";
 
 const APPLY_EXAMPLES: &str = "\
 Examples:
   rot apply rz:90deg 1 0 0
+  rot apply tq:1,2,3,1,0,0,0 1 1 1
+  rot apply --vector tq:1,2,3,1,0,0,0 1 1 1
   printf 'x,y,z,id\\n1,0,0,a\\n0,1,0,b\\n' | rot apply ZYX:90deg,0,0 -i csv";
 
 const CHECK_EXAMPLES: &str = "\
@@ -154,7 +164,8 @@ Examples:
 const DIFF_EXAMPLES: &str = "\
 Examples:
   rot diff rz:10deg rz:-30deg -d
-  rot diff quat:1,0,0,0 rotvec:0,0,1e-9 --max 1e-6";
+  rot diff quat:1,0,0,0 rotvec:0,0,1e-9 --max 1e-6
+  rot diff tq:0,0,0,1,0,0,0 tq:3,4,0,1,0,0,0 --max-distance 10";
 
 const HAT_EXAMPLES: &str = "\
 Examples:

@@ -69,6 +69,7 @@ pub fn parse_value(token: &str) -> Result<Value, ValueError> {
 
 /// Parses one value from bytes (a CSV field): [`parse_value`], with a quick path for a plain decimal
 /// number, which most fields are.
+#[inline(always)]
 pub fn parse_field(field: &[u8]) -> Result<Value, ValueError> {
     let field = field.trim_ascii();
     // A value ending in a digit has no unit; fast-float2 reads what std reads, to the same f64.
@@ -79,6 +80,13 @@ pub fn parse_field(field: &[u8]) -> Result<Value, ValueError> {
             }
         }
     }
+    parse_field_slowly(field)
+}
+
+/// [`parse_field`] of what the quick path does not read: units, U+2212, errors.
+#[cold]
+#[inline(never)]
+fn parse_field_slowly(field: &[u8]) -> Result<Value, ValueError> {
     match std::str::from_utf8(field) {
         Ok(text) => parse_value(text),
         Err(_) => Err(ValueError::NotANumber(

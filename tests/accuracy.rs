@@ -678,3 +678,63 @@ proptest! {
         }
     }
 }
+
+// ---------------------------------------------------------------- poses
+
+/// A pose of a random rotation and a translation.
+fn pose(q: [f64; 4], t: [f64; 3]) -> Pose {
+    Pose::new(rotation(q), t)
+}
+
+fn norm3(v: [f64; 3]) -> f64 {
+    (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()
+}
+
+/// The largest difference of two translations, in eps of `scale`.
+fn eps_of(a: [f64; 3], b: [f64; 3], scale: f64) -> f64 {
+    (0..3).map(|i| (a[i] - b[i]).abs()).fold(0.0, f64::max) / scale.max(f64::MIN_POSITIVE) / EPS
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(4096))]
+
+    /// T·T⁻¹ = I: the rotation within the core's bar, the translation within a few eps of ‖t‖.
+    #[test]
+    fn a_pose_times_its_inverse_is_the_identity(q in prop::array::uniform4(-1.0f64..1.0),
+                                                t in prop::array::uniform3(-1e3f64..1e3)) {
+        prop_assume!(q.iter().map(|x| x * x).sum::<f64>() > 1e-6);
+        let p = pose(q, t);
+        for id in [p.compose(&p.inverse()), p.inverse().compose(&p)] {
+            prop_assert!(angle(&exact_of(&id.rotation)) / EPS <= 2.0);
+            let e = eps_of(id.translation, [0.0; 3], norm3(t));
+            prop_assert!(e <= 4.0, "{e} eps of |t|: {:?}", id.translation);
+        }
+    }
+
+    /// (T₁T₂)T₃ = T₁(T₂T₃), and apply(T₁T₂, p) = apply(T₁, apply(T₂, p)), within a few eps of the
+    /// sizes involved.
+    #[test]
+    fn poses_compose_and_apply_consistently(q in prop::array::uniform3(prop::array::uniform4(-1.0f64..1.0)),
+                                            t in prop::array::uniform3(prop::array::uniform3(-1e3f64..1e3)),
+                                            p in prop::array::uniform3(-1e3f64..1e3)) {
+        prop_assume!(q.iter().all(|q| q.iter().map(|x| x * x).sum::<f64>() > 1e-6));
+        let [a, b, c] = [0, 1, 2].map(|i| pose(q[i], t[i]));
+        let scale = t.iter().map(|t| norm3(*t)).sum::<f64>() + norm3(p);
+        let left = a.compose(&b).compose(&c);
+        let right = a.compose(&b.compose(&c));
+        prop_assert!(angle_between(&exact_of(&left.rotation), &exact_of(&right.rotation)) / EPS <= 8.0);
+        let e = eps_of(left.translation, right.translation, scale);
+        prop_assert!(e <= 8.0, "{e} eps");
+        let e = eps_of(a.compose(&b).apply(p), a.apply(b.apply(p)), scale);
+        prop_assert!(e <= 8.0, "{e} eps");
+        // The translation of T₁T₂ against the exact R₁t₂ + t₁.
+        let exact_t = common::reference::apply(&exact_of(&a.rotation), t[1]);
+        let ab = a.compose(&b).translation;
+        for i in 0..3 {
+            let e = ((common::dd::dd(ab[i]) - exact_t[i] - common::dd::dd(t[0][i])).to_f64()).abs();
+            prop_assert!(e / scale / EPS <= 3.0, "{} eps", e / scale / EPS);
+        }
+        // A direction is turned, not moved.
+        prop_assert_eq!(a.apply_vector(p), a.rotation.apply(p));
+    }
+}
