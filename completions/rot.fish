@@ -160,19 +160,19 @@ csv\t'CSV with a header naming the columns'
 json\t'JSON Lines: one object per line (or one top-level array of objects)'
 tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
 kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
-euroc\t'EuRoC (ASL) CSV: timestamp [ns], p x y z, q w x y z'"
+euroc\t'EuRoC (ASL) CSV: timestamp in ns, p x y z, q w x y z'"
 complete -c rot -n "__fish_rot_using_subcommand convert" -s o -l output -d 'Output format [default: from the --out extension, else the input\'s]' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
 csv\t'CSV with a header naming the columns'
 json\t'JSON Lines: one object per line (or one top-level array of objects)'
 tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
 kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
-euroc\t'EuRoC (ASL) CSV: timestamp [ns], p x y z, q w x y z'"
+euroc\t'EuRoC (ASL) CSV: timestamp in ns, p x y z, q w x y z'"
 complete -c rot -n "__fish_rot_using_subcommand convert" -l format -d 'Input and output format at once, as for a trajectory: rot compose T_a - T_b --format tum' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
 csv\t'CSV with a header naming the columns'
 json\t'JSON Lines: one object per line (or one top-level array of objects)'
 tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
 kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
-euroc\t'EuRoC (ASL) CSV: timestamp [ns], p x y z, q w x y z'"
+euroc\t'EuRoC (ASL) CSV: timestamp in ns, p x y z, q w x y z'"
 complete -c rot -n "__fish_rot_using_subcommand convert" -l file -d 'Read from this file rather than standard input (- is standard input)' -r -F
 complete -c rot -n "__fish_rot_using_subcommand convert" -l out -d 'Write to this file rather than standard output (- is standard output)' -r -F
 complete -c rot -n "__fish_rot_using_subcommand convert" -l columns -d 'CSV columns of the rotation\'s values, in the form\'s order [default: qw,qx,qy,qz; r11,...,r33; ax,ay,az,angle; rx,ry,rz; yaw,pitch,roll (ZYX) or e1,e2,e3]' -r
@@ -316,19 +316,19 @@ csv\t'CSV with a header naming the columns'
 json\t'JSON Lines: one object per line (or one top-level array of objects)'
 tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
 kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
-euroc\t'EuRoC (ASL) CSV: timestamp [ns], p x y z, q w x y z'"
+euroc\t'EuRoC (ASL) CSV: timestamp in ns, p x y z, q w x y z'"
 complete -c rot -n "__fish_rot_using_subcommand compose" -s o -l output -d 'Output format [default: from the --out extension, else the input\'s]' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
 csv\t'CSV with a header naming the columns'
 json\t'JSON Lines: one object per line (or one top-level array of objects)'
 tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
 kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
-euroc\t'EuRoC (ASL) CSV: timestamp [ns], p x y z, q w x y z'"
+euroc\t'EuRoC (ASL) CSV: timestamp in ns, p x y z, q w x y z'"
 complete -c rot -n "__fish_rot_using_subcommand compose" -l format -d 'Input and output format at once, as for a trajectory: rot compose T_a - T_b --format tum' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
 csv\t'CSV with a header naming the columns'
 json\t'JSON Lines: one object per line (or one top-level array of objects)'
 tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
 kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
-euroc\t'EuRoC (ASL) CSV: timestamp [ns], p x y z, q w x y z'"
+euroc\t'EuRoC (ASL) CSV: timestamp in ns, p x y z, q w x y z'"
 complete -c rot -n "__fish_rot_using_subcommand compose" -l file -d 'Read from this file rather than standard input (- is standard input)' -r -F
 complete -c rot -n "__fish_rot_using_subcommand compose" -l out -d 'Write to this file rather than standard output (- is standard output)' -r -F
 complete -c rot -n "__fish_rot_using_subcommand compose" -l columns -d 'CSV columns of the rotation\'s values, in the form\'s order [default: qw,qx,qy,qz; r11,...,r33; ax,ay,az,angle; rx,ry,rz; yaw,pitch,roll (ZYX) or e1,e2,e3]' -r
@@ -472,19 +472,19 @@ csv\t'CSV with a header naming the columns'
 json\t'JSON Lines: one object per line (or one top-level array of objects)'
 tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
 kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
-euroc\t'EuRoC (ASL) CSV: timestamp [ns], p x y z, q w x y z'"
+euroc\t'EuRoC (ASL) CSV: timestamp in ns, p x y z, q w x y z'"
 complete -c rot -n "__fish_rot_using_subcommand invert" -s o -l output -d 'Output format [default: from the --out extension, else the input\'s]' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
 csv\t'CSV with a header naming the columns'
 json\t'JSON Lines: one object per line (or one top-level array of objects)'
 tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
 kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
-euroc\t'EuRoC (ASL) CSV: timestamp [ns], p x y z, q w x y z'"
+euroc\t'EuRoC (ASL) CSV: timestamp in ns, p x y z, q w x y z'"
 complete -c rot -n "__fish_rot_using_subcommand invert" -l format -d 'Input and output format at once, as for a trajectory: rot compose T_a - T_b --format tum' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
 csv\t'CSV with a header naming the columns'
 json\t'JSON Lines: one object per line (or one top-level array of objects)'
 tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
 kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
-euroc\t'EuRoC (ASL) CSV: timestamp [ns], p x y z, q w x y z'"
+euroc\t'EuRoC (ASL) CSV: timestamp in ns, p x y z, q w x y z'"
 complete -c rot -n "__fish_rot_using_subcommand invert" -l file -d 'Read from this file rather than standard input (- is standard input)' -r -F
 complete -c rot -n "__fish_rot_using_subcommand invert" -l out -d 'Write to this file rather than standard output (- is standard output)' -r -F
 complete -c rot -n "__fish_rot_using_subcommand invert" -l columns -d 'CSV columns of the rotation\'s values, in the form\'s order [default: qw,qx,qy,qz; r11,...,r33; ax,ay,az,angle; rx,ry,rz; yaw,pitch,roll (ZYX) or e1,e2,e3]' -r
@@ -535,19 +535,19 @@ csv\t'CSV with a header naming the columns'
 json\t'JSON Lines: one object per line (or one top-level array of objects)'
 tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
 kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
-euroc\t'EuRoC (ASL) CSV: timestamp [ns], p x y z, q w x y z'"
+euroc\t'EuRoC (ASL) CSV: timestamp in ns, p x y z, q w x y z'"
 complete -c rot -n "__fish_rot_using_subcommand apply" -s o -l output -d 'Output format [default: from the --out extension, else the input\'s]' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
 csv\t'CSV with a header naming the columns'
 json\t'JSON Lines: one object per line (or one top-level array of objects)'
 tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
 kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
-euroc\t'EuRoC (ASL) CSV: timestamp [ns], p x y z, q w x y z'"
+euroc\t'EuRoC (ASL) CSV: timestamp in ns, p x y z, q w x y z'"
 complete -c rot -n "__fish_rot_using_subcommand apply" -l format -d 'Input and output format at once, as for a trajectory: rot compose T_a - T_b --format tum' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
 csv\t'CSV with a header naming the columns'
 json\t'JSON Lines: one object per line (or one top-level array of objects)'
 tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
 kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
-euroc\t'EuRoC (ASL) CSV: timestamp [ns], p x y z, q w x y z'"
+euroc\t'EuRoC (ASL) CSV: timestamp in ns, p x y z, q w x y z'"
 complete -c rot -n "__fish_rot_using_subcommand apply" -l file -d 'Read from this file rather than standard input (- is standard input)' -r -F
 complete -c rot -n "__fish_rot_using_subcommand apply" -l out -d 'Write to this file rather than standard output (- is standard output)' -r -F
 complete -c rot -n "__fish_rot_using_subcommand apply" -l columns -d 'CSV columns of the rotation\'s values, in the form\'s order [default: qw,qx,qy,qz; r11,...,r33; ax,ay,az,angle; rx,ry,rz; yaw,pitch,roll (ZYX) or e1,e2,e3]' -r
@@ -643,19 +643,19 @@ csv\t'CSV with a header naming the columns'
 json\t'JSON Lines: one object per line (or one top-level array of objects)'
 tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
 kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
-euroc\t'EuRoC (ASL) CSV: timestamp [ns], p x y z, q w x y z'"
+euroc\t'EuRoC (ASL) CSV: timestamp in ns, p x y z, q w x y z'"
 complete -c rot -n "__fish_rot_using_subcommand check" -s o -l output -d 'Output format [default: from the --out extension, else the input\'s]' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
 csv\t'CSV with a header naming the columns'
 json\t'JSON Lines: one object per line (or one top-level array of objects)'
 tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
 kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
-euroc\t'EuRoC (ASL) CSV: timestamp [ns], p x y z, q w x y z'"
+euroc\t'EuRoC (ASL) CSV: timestamp in ns, p x y z, q w x y z'"
 complete -c rot -n "__fish_rot_using_subcommand check" -l format -d 'Input and output format at once, as for a trajectory: rot compose T_a - T_b --format tum' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
 csv\t'CSV with a header naming the columns'
 json\t'JSON Lines: one object per line (or one top-level array of objects)'
 tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
 kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
-euroc\t'EuRoC (ASL) CSV: timestamp [ns], p x y z, q w x y z'"
+euroc\t'EuRoC (ASL) CSV: timestamp in ns, p x y z, q w x y z'"
 complete -c rot -n "__fish_rot_using_subcommand check" -l file -d 'Read from this file rather than standard input (- is standard input)' -r -F
 complete -c rot -n "__fish_rot_using_subcommand check" -l out -d 'Write to this file rather than standard output (- is standard output)' -r -F
 complete -c rot -n "__fish_rot_using_subcommand check" -l columns -d 'CSV columns of the rotation\'s values, in the form\'s order [default: qw,qx,qy,qz; r11,...,r33; ax,ay,az,angle; rx,ry,rz; yaw,pitch,roll (ZYX) or e1,e2,e3]' -r
@@ -753,19 +753,19 @@ csv\t'CSV with a header naming the columns'
 json\t'JSON Lines: one object per line (or one top-level array of objects)'
 tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
 kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
-euroc\t'EuRoC (ASL) CSV: timestamp [ns], p x y z, q w x y z'"
+euroc\t'EuRoC (ASL) CSV: timestamp in ns, p x y z, q w x y z'"
 complete -c rot -n "__fish_rot_using_subcommand diff" -s o -l output -d 'Output format [default: from the --out extension, else the input\'s]' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
 csv\t'CSV with a header naming the columns'
 json\t'JSON Lines: one object per line (or one top-level array of objects)'
 tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
 kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
-euroc\t'EuRoC (ASL) CSV: timestamp [ns], p x y z, q w x y z'"
+euroc\t'EuRoC (ASL) CSV: timestamp in ns, p x y z, q w x y z'"
 complete -c rot -n "__fish_rot_using_subcommand diff" -l format -d 'Input and output format at once, as for a trajectory: rot compose T_a - T_b --format tum' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
 csv\t'CSV with a header naming the columns'
 json\t'JSON Lines: one object per line (or one top-level array of objects)'
 tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
 kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
-euroc\t'EuRoC (ASL) CSV: timestamp [ns], p x y z, q w x y z'"
+euroc\t'EuRoC (ASL) CSV: timestamp in ns, p x y z, q w x y z'"
 complete -c rot -n "__fish_rot_using_subcommand diff" -l file -d 'Read from this file rather than standard input (- is standard input)' -r -F
 complete -c rot -n "__fish_rot_using_subcommand diff" -l out -d 'Write to this file rather than standard output (- is standard output)' -r -F
 complete -c rot -n "__fish_rot_using_subcommand diff" -l columns -d 'CSV columns of the rotation\'s values, in the form\'s order [default: qw,qx,qy,qz; r11,...,r33; ax,ay,az,angle; rx,ry,rz; yaw,pitch,roll (ZYX) or e1,e2,e3]' -r
@@ -815,19 +815,19 @@ csv\t'CSV with a header naming the columns'
 json\t'JSON Lines: one object per line (or one top-level array of objects)'
 tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
 kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
-euroc\t'EuRoC (ASL) CSV: timestamp [ns], p x y z, q w x y z'"
+euroc\t'EuRoC (ASL) CSV: timestamp in ns, p x y z, q w x y z'"
 complete -c rot -n "__fish_rot_using_subcommand hat" -s o -l output -d 'Output format [default: from the --out extension, else the input\'s]' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
 csv\t'CSV with a header naming the columns'
 json\t'JSON Lines: one object per line (or one top-level array of objects)'
 tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
 kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
-euroc\t'EuRoC (ASL) CSV: timestamp [ns], p x y z, q w x y z'"
+euroc\t'EuRoC (ASL) CSV: timestamp in ns, p x y z, q w x y z'"
 complete -c rot -n "__fish_rot_using_subcommand hat" -l format -d 'Input and output format at once, as for a trajectory: rot compose T_a - T_b --format tum' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
 csv\t'CSV with a header naming the columns'
 json\t'JSON Lines: one object per line (or one top-level array of objects)'
 tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
 kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
-euroc\t'EuRoC (ASL) CSV: timestamp [ns], p x y z, q w x y z'"
+euroc\t'EuRoC (ASL) CSV: timestamp in ns, p x y z, q w x y z'"
 complete -c rot -n "__fish_rot_using_subcommand hat" -l file -d 'Read from this file rather than standard input (- is standard input)' -r -F
 complete -c rot -n "__fish_rot_using_subcommand hat" -l out -d 'Write to this file rather than standard output (- is standard output)' -r -F
 complete -c rot -n "__fish_rot_using_subcommand hat" -l columns -d 'CSV columns of the rotation\'s values, in the form\'s order [default: qw,qx,qy,qz; r11,...,r33; ax,ay,az,angle; rx,ry,rz; yaw,pitch,roll (ZYX) or e1,e2,e3]' -r

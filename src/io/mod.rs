@@ -30,7 +30,7 @@ pub enum Format {
     Tum,
     /// KITTI odometry poses: the 3×4 pose, 12 values a line.
     Kitti,
-    /// EuRoC (ASL) CSV: timestamp [ns], p x y z, q w x y z.
+    /// EuRoC (ASL) CSV: timestamp in ns, p x y z, q w x y z
     Euroc,
 }
 
