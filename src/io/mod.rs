@@ -47,12 +47,6 @@ impl Format {
         }
     }
 
-    /// Whether the format is a trajectory file (TUM, KITTI, EuRoC), whose records are poses of a
-    /// fixed form.
-    pub fn is_trajectory(&self) -> bool {
-        matches!(self, Format::Tum | Format::Kitti | Format::Euroc)
-    }
-
     /// The form of a trajectory format's poses, and whether its quaternion is scalar-last.
     pub fn trajectory_form(&self) -> Option<(Form, bool)> {
         match self {
