@@ -333,14 +333,48 @@ fn trajectories_convert_between_formats() {
     )
     .success();
     assert_eq!(stdout(&a), "90 0 0\n0 0 0\n");
-    let a = piped(
-        &["convert", "-i", "tum", "-o", "csv", "--to", "tq", "-q"],
-        TUM,
-    )
-    .success();
+    // CSV and JSON keep the timestamps as a column of their own, and TUM or EuRoC output takes them
+    // back from it.
+    let a = piped(&["convert", "-i", "tum", "-o", "csv", "--to", "tq"], TUM)
+        .success()
+        .stderr("");
+    let csv = stdout(&a);
+    assert_eq!(
+        csv,
+        format!("timestamp,tx,ty,tz,qw,qx,qy,qz\n1305031102.175304,1,2,3,{H},0,0,{H}\n1305031102.2,4,5,6,1,0,0,0\n")
+    );
+    let a = piped(&["convert", "-i", "csv", "--from", "tq", "-o", "tum"], &csv)
+        .success()
+        .stderr("");
     assert_eq!(
         stdout(&a),
-        format!("tx,ty,tz,qw,qx,qy,qz\n1,2,3,{H},0,0,{H}\n4,5,6,1,0,0,0\n")
+        format!("1305031102.175304 1 2 3 0 0 {H} {H}\n1305031102.2 4 5 6 0 0 0 1\n")
+    );
+    let a = piped(
+        &["convert", "-i", "csv", "--from", "tq", "-o", "euroc"],
+        &csv,
+    )
+    .success()
+    .stderr("");
+    assert!(
+        stdout(&a).ends_with("\n1305031102200000000,4,5,6,1,0,0,0\n"),
+        "{}",
+        stdout(&a)
+    );
+    let a = piped(&["convert", "-i", "tum", "-o", "json"], TUM)
+        .success()
+        .stderr("");
+    assert_eq!(
+        stdout(&a),
+        format!("{{\"timestamp\":1305031102.175304,\"tq\":[1,2,3,0,0,{H},{H}]}}\n{{\"timestamp\":1305031102.2,\"tq\":[4,5,6,0,0,0,1]}}\n")
+    );
+    let euroc = "#timestamp [ns],x\n1403636579758555392,1,2,3,1,0,0,0\n";
+    let a = piped(&["convert", "-i", "euroc", "-o", "csv"], euroc)
+        .success()
+        .stderr("");
+    assert_eq!(
+        stdout(&a),
+        "timestamp_ns,tx,ty,tz,qw,qx,qy,qz\n1403636579758555392,1,2,3,1,0,0,0\n"
     );
 }
 

@@ -99,8 +99,8 @@ pub(super) fn input_form(
 }
 
 /// The outputs, whether their quaternions are scalar-last, and whether `--to all` was asked for: the
-/// poses of a trajectory output format, else `to`, else the poses of a trajectory input (written in
-/// its format), else `default`.
+/// poses of a trajectory output format, else `to`, else the poses of a trajectory input (as the file
+/// has them), else `default`.
 pub(super) fn output_forms(
     to: &[OutputName],
     stream: &StreamArgs,
@@ -109,15 +109,9 @@ pub(super) fn output_forms(
     default: &[OutputName],
 ) -> Result<(Vec<Output>, bool, bool), Error> {
     let named = stream::output_format(stream);
-    let trajectory = match named {
-        Some(format) => format.trajectory_form().map(|f| (format, f)),
-        None if to.is_empty() => {
-            let format = stream::input_format(stream, from_stream);
-            format.trajectory_form().map(|f| (format, f))
-        }
-        None => None,
-    };
-    if let Some((format, (form, scalar_last))) = trajectory {
+    if let Some((format, (form, scalar_last))) =
+        named.and_then(|f| f.trajectory_form().map(|t| (f, t)))
+    {
         if !to.is_empty() {
             return Err(Error::Usage(format!(
                 "{} output holds {form} poses; drop --to",
@@ -125,6 +119,12 @@ pub(super) fn output_forms(
             )));
         }
         return Ok((vec![Output::Form(form)], scalar_last, false));
+    }
+    if to.is_empty() {
+        let input = stream::input_format(stream, from_stream).trajectory_form();
+        if let Some((form, scalar_last)) = input {
+            return Ok((vec![Output::Form(form)], scalar_last, false));
+        }
     }
     let names = if to.is_empty() { default } else { to };
     if names.is_empty() {

@@ -191,13 +191,22 @@ impl Records {
             header: !stream.no_header,
             labelled: false,
         };
-        let note = match (format.has_stamps(), output.has_stamps()) {
+        // CSV and JSON output keep a trajectory's timestamps as a column (key) of their own.
+        let keeps_stamps = output.has_stamps() || matches!(output, Format::Csv | Format::Json);
+        let csv_stamps = match &source {
+            Source::Stream(reader) => match reader.as_ref() {
+                Reader::Csv(r) => crate::io::trajectory::stamp_column(r.names()).is_some(),
+                _ => false,
+            },
+            Source::Arguments(_) => false,
+        };
+        let note = match (format.has_stamps() || csv_stamps, keeps_stamps) {
             (true, false) => Some(format!(
                 "the timestamps of the {} input are dropped: {} output has none",
                 format.name(),
                 output.name()
             )),
-            (false, true) => Some(format!(
+            (false, true) if output.has_stamps() => Some(format!(
                 "the input has no timestamps: the {} output numbers its poses 0, 1, 2, ... instead",
                 output.name()
             )),

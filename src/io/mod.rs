@@ -364,6 +364,8 @@ pub struct Writer {
     first_object: Option<(Vec<Vec<u8>>, Option<usize>)>,
     /// Records written so far: the timestamp of a trajectory whose input has none.
     index: u64,
+    /// The timestamp column of CSV input, for trajectory output.
+    stamp_column: Option<(usize, trajectory::StampUnit)>,
 }
 
 impl Writer {
@@ -385,6 +387,7 @@ impl Writer {
             csv_keys: Vec::new(),
             first_object: None,
             index: 0,
+            stamp_column: None,
         }
     }
 
@@ -396,6 +399,7 @@ impl Writer {
             if r.crlf() {
                 self.newline = b"\r\n";
             }
+            self.stamp_column = trajectory::stamp_column(r.names());
             for name in r.names() {
                 let mut key = Vec::new();
                 json::push_string(&mut key, name);
@@ -412,7 +416,12 @@ impl Writer {
         }
         match reader {
             Some(Reader::Json(_)) => return Ok(()), // from the first record, in `accept`
-            None | Some(Reader::Text(_)) | Some(Reader::Trajectory(_)) => {
+            None | Some(Reader::Text(_)) => push_names(&mut self.line, &self.layout),
+            Some(Reader::Trajectory(r)) => {
+                if let Some(name) = r.stamp_name() {
+                    self.line.extend_from_slice(name.as_bytes());
+                    self.line.push(self.layout.delimiter);
+                }
                 push_names(&mut self.line, &self.layout)
             }
             Some(Reader::Csv(r)) => {
@@ -503,6 +512,7 @@ impl Writer {
             csv_keys,
             first_object,
             index,
+            stamp_column,
         } = self;
         match format {
             Format::Text => match results {
@@ -528,8 +538,13 @@ impl Writer {
                 } else {
                     (trajectory::StampUnit::Nanoseconds, b',')
                 };
-                match fields {
-                    Fields::Stamp(stamp, from) => trajectory::push_stamp(line, stamp, from, unit),
+                match (fields, *stamp_column) {
+                    (Fields::Stamp(stamp, from), _) => {
+                        trajectory::push_stamp(line, stamp, from, unit)
+                    }
+                    (Fields::Csv { record, .. }, Some((i, from))) if i < record.len() => {
+                        trajectory::push_stamp(line, record.raw(i).trim_ascii(), from, unit)
+                    }
                     _ => write!(line, "{index}").expect("writing to a Vec cannot fail"),
                 }
                 if let Some(values) = results {
@@ -587,6 +602,11 @@ fn csv_record(
     results: Option<&[f64]>,
 ) {
     let delimiter = layout.delimiter;
+    if let Fields::Stamp(stamp, _) = fields {
+        // A trajectory's timestamp comes first, as in the file.
+        csv::push_field(line, stamp, delimiter);
+        line.push(delimiter);
+    }
     // CSV input lays out its own fields; JSON input is laid out as its first object was.
     let (n, rotation): (usize, &[usize]) = match (fields, first_object) {
         (Fields::Csv { record, rotation }, _) => (record.len(), rotation),
@@ -642,6 +662,16 @@ fn json_record(
         } => (members.len(), rotation),
     };
     line.push(b'{');
+    if let Fields::Stamp(stamp, unit) = fields {
+        json::push_string(line, unit.column());
+        line.push(b':');
+        if json::is_json_number(stamp) {
+            line.extend_from_slice(stamp);
+        } else {
+            json::push_string(line, &String::from_utf8_lossy(stamp));
+        }
+        line.push(b',');
+    }
     for (k, &slot) in cache.get(n, rotation, layout.keep_input).iter().enumerate() {
         if k > 0 {
             line.push(b',');

@@ -173,6 +173,15 @@ impl<R: Read> TrajectoryReader<R> {
         (self.format != Format::Kitti && !self.fields.is_empty()).then(|| self.field(0))
     }
 
+    /// The name of the timestamp column that CSV and JSON output give the timestamps: `timestamp`
+    /// (seconds, TUM) or `timestamp_ns` (EuRoC); none for KITTI.
+    pub fn stamp_name(&self) -> Option<&'static str> {
+        match self.format {
+            Format::Kitti => None,
+            _ => Some(self.stamp_unit().column()),
+        }
+    }
+
     /// The unit of the timestamps.
     pub fn stamp_unit(&self) -> StampUnit {
         if self.format == Format::Euroc {
@@ -181,6 +190,24 @@ impl<R: Read> TrajectoryReader<R> {
             StampUnit::Seconds
         }
     }
+}
+
+impl StampUnit {
+    /// The name of a CSV column or JSON key of timestamps in this unit.
+    pub fn column(&self) -> &'static str {
+        match self {
+            StampUnit::Seconds => "timestamp",
+            StampUnit::Nanoseconds => "timestamp_ns",
+        }
+    }
+}
+
+/// The column of a CSV header that holds timestamps (`timestamp` in seconds, `timestamp_ns`), as CSV
+/// output of a trajectory writes them, so that TUM or EuRoC output can take them back.
+pub fn stamp_column(names: &[String]) -> Option<(usize, StampUnit)> {
+    [StampUnit::Seconds, StampUnit::Nanoseconds]
+        .into_iter()
+        .find_map(|unit| Some((names.iter().position(|n| n == unit.column())?, unit)))
 }
 
 /// Appends a timestamp written in `from` as one in `to`: seconds and nanoseconds are converted by
