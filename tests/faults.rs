@@ -200,6 +200,7 @@ mod fuzz_like {
     use rot::io::csv::{Columns, CsvReader};
     use rot::io::json::JsonReader;
     use rot::io::text::TextReader;
+    use rot::io::trajectory::TrajectoryReader;
     use rot::io::{Format, Item, Reader};
 
     fn cursor(data: &[u8]) -> Box<dyn std::io::Read> {
@@ -222,6 +223,9 @@ mod fuzz_like {
                 Just(b"qw,qx,qy,qz\n".to_vec()),
                 Just(b"{\"quat\":[1,0,0,0]}\n".to_vec()),
                 Just(b"\"a,b\",\"\n".to_vec()),
+                Just(b"1305031102.1 1 2 3 0 0 0 1\n".to_vec()),
+                Just(b"1403636579758555392,1,2,3,1,0,0,0\n".to_vec()),
+                Just(b"1 0 0 4 0 1 0 5 0 0 1 6\n".to_vec()),
                 prop::collection::vec(any::<u8>(), 0..12),
             ],
             0..12,
@@ -256,6 +260,17 @@ mod fuzz_like {
                 let out = convert(make().unwrap(), from, to, &options, Format::Text).unwrap();
                 prop_assert_eq!(lines(&out), records);
             }
+        }
+
+        #[test]
+        fn trajectory_records(a: u8, b: u8, data in records()) {
+            let (format, from, options) = fuzz_common::trajectory(a);
+            let make = || Reader::Trajectory(TrajectoryReader::new(cursor(&data), "t", format));
+            let records = check_records(make(), from, &options);
+            let out = convert(make(), from, from, &options, Format::Text).unwrap();
+            prop_assert_eq!(lines(&out), records);
+            let (to_format, to, _) = fuzz_common::trajectory(b);
+            prop_assert!(convert(make(), from, to, &options, to_format).is_some());
         }
 
         #[test]

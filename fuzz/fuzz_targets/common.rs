@@ -12,11 +12,24 @@ use std::cell::RefCell;
 use std::io::Write;
 use std::rc::Rc;
 
-/// Every form, the 24 Euler sequences included.
+/// Every form, the 24 Euler sequences and the pose forms included.
 pub fn forms() -> Vec<Form> {
     let mut f = vec![Form::Matrix, Form::Quat, Form::AxisAngle, Form::Rotvec];
     f.extend(EulerSequence::all().map(Form::Euler));
+    f.extend([Form::Pose, Form::Pose34, Form::Tq]);
+    f.extend(EulerSequence::all().map(Form::TEuler));
     f
+}
+
+/// The trajectory format the byte `b` picks, with the options its poses are read with.
+pub fn trajectory(b: u8) -> (Format, Form, FormOptions) {
+    let format = [Format::Tum, Format::Kitti, Format::Euroc][b as usize % 3];
+    let (form, scalar_last) = format.trajectory_form().expect("a trajectory format");
+    let options = FormOptions {
+        scalar_last,
+        ..FormOptions::default()
+    };
+    (format, form, options)
 }
 
 /// The form the byte `b` picks.

@@ -11,7 +11,10 @@ fuzz_target!(|data: &[u8]| {
     let args: Vec<&str> = text.lines().next().unwrap_or("").split(' ').collect();
     let mut argv = vec!["rot", "convert"];
     argv.extend(args);
-    if argv.iter().any(|a| *a == "--out" || *a == "--file" || a.starts_with("--generate")) {
+    if argv
+        .iter()
+        .any(|a| *a == "--out" || *a == "--file" || a.starts_with("--generate"))
+    {
         return; // no files touched by the fuzzer
     }
     let protected = rot::cli::protect_negative_values(argv.iter().map(std::ffi::OsString::from));

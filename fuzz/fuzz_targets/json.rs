@@ -13,7 +13,13 @@ fuzz_target!(|data: &[u8]| {
     let [a, b, c, rest @ ..] = data else { return };
     let (from, to, options) = (common::form(*a), common::form(*b), common::options(*c));
     let item = Item::of(from, options.scalar_last);
-    let make = || Reader::Json(JsonReader::new(Box::new(std::io::Cursor::new(rest.to_vec())), "fuzz", &item));
+    let make = || {
+        Reader::Json(JsonReader::new(
+            Box::new(std::io::Cursor::new(rest.to_vec())),
+            "fuzz",
+            &item,
+        ))
+    };
     let records = common::check_records(make(), from, &options);
     // An unclosed top-level array ends the stream with an error; every record before it was written.
     if let Some(out) = common::convert(make(), from, to, &options, Format::Csv) {

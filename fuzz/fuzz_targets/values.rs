@@ -25,10 +25,11 @@ fuzz_target!(|data: &[u8]| {
         }
     }
     for seq in [EulerSequence::ZYX, "xzx".parse().unwrap()] {
-        if let Ok(Operand::Rotation(r, _)) = parse_operand(&text, seq, &FormOptions::default()) {
-            let q = r.to_quat(QuatSign::Keep);
+        if let Ok(Operand::Literal(l)) = parse_operand(&text, seq, &FormOptions::default()) {
+            let q = l.pose.rotation.to_quat(QuatSign::Keep);
             let n = q.iter().map(|c| c * c).sum::<f64>().sqrt();
             assert!((n - 1.0).abs() < 1e-15, "{text}: {q:?}");
+            assert!(l.pose.translation.iter().all(|t| t.is_finite()), "{text}");
         }
     }
 });

@@ -88,12 +88,15 @@ the rotation vector angle\(mu axis; output norm \(<= \(*p.
 .TP
 \fBeuler\fR, \fBypr\fR, \fBrpy\fR, \fBZYX\fR, \fBxyz\fR, ...
 three angles in the order of the sequence (\fB\-\-seq\fR for \fBeuler\fR, default ZYX: yaw pitch roll; \fBypr\fR is ZYX, \fBrpy\fR is xyz).
+.TP
+\fBpose\fR (transform), \fBpose34\fR (kitti), \fBtq\fR, \fBt\-euler\fR
+poses, T = [R t; 0 0 0 1], mapping a point p to R p + t: the 4\(mu4 row\-major (the last row must be 0 0 0 1), its first three rows, tx ty tz and a quaternion, tx ty tz and Euler angles in \fB\-\-seq\fR. A rotation is a pose with t = 0; a pose is written in a rotation form only with \fB\-\-rotation\-only\fR. \fBrot compose\fR multiplies poses, \fBrot invert\fR gives [R\(aa \-R\(aat], \fBrot apply\fR moves points (\fB\-\-vector\fR: turns directions), \fBrot diff\fR adds the distance between the origins.
 .SS Euler sequences
 Three of X, Y, Z with no two neighbours equal, spelt as in scipy: uppercase intrinsic (intrinsic ABC with angles a, b, c is R = R_A(a) R_B(b) R_C(c)), lowercase extrinsic (abc is R = R_C(c) R_B(b) R_A(a)). Output: first and third angles in [\-\(*p, \(*p], the middle in [\-\(*p/2, \(*p/2] (Tait\-Bryan) or [0, \(*p] (proper Euler). At gimbal lock the third angle is set to 0, with a warning.
 .SS Angles and numbers
 Angles are radians unless \fB\-\-degrees\fR; a value may carry its own unit: 90deg, 90\(de, 1.5rad. Values may be separate arguments or comma\-separated; a leading minus is a number, not a flag. Output numbers are the shortest decimal that reads back to the same double, never \-0; \fB\-\-precision\fR rounds for people.
 .SS Streams
-With no values, rotations are read from standard input or \fB\-\-file\fR: text (one per line), CSV with named columns (qw,qx,qy,qz; r11,...,r33; ax,ay,az,angle; rx,ry,rz; yaw,pitch,roll or e1,e2,e3), or JSON Lines (keys matrix, quat, axis_angle, rotvec, euler). Every other column or key passes through.
+With no values, rotations are read from standard input or \fB\-\-file\fR: text (one per line), CSV with named columns (qw,qx,qy,qz; r11,...,r33; ax,ay,az,angle; rx,ry,rz; yaw,pitch,roll or e1,e2,e3), or JSON Lines (keys matrix, quat, axis_angle, rotvec, euler). Every other column or key passes through. Trajectory files: \fB\-i\fR/\fB\-o\fR/\fB\-\-format\fR \fBtum\fR (timestamp tx ty tz qx qy qz qw), \fBkitti\fR (12 values of the 3\(mu4 pose), \fBeuroc\fR (CSV, timestamp in ns, p, q w x y z); timestamps pass through and convert between seconds and nanoseconds exactly, and a warning says where they are dropped or made up.
 .SH EXIT STATUS
 .TP
 0
