@@ -368,6 +368,14 @@ fn trajectories_convert_between_formats() {
         stdout(&a),
         format!("{{\"timestamp\":1305031102.175304,\"tq\":[1,2,3,0,0,{H},{H}]}}\n{{\"timestamp\":1305031102.2,\"tq\":[4,5,6,0,0,0,1]}}\n")
     );
+    // A CSV of rotations whose timestamps a text output drops says nothing: only trajectories warn.
+    let a = piped(
+        &[
+            "convert", "-i", "csv", "-o", "text", "--from", "quat", "--to", "ypr",
+        ],
+        "timestamp,qw,qx,qy,qz\n1,1,0,0,0\n",
+    );
+    a.success().stdout("0 0 0\n").stderr("");
     let euroc = "#timestamp [ns],x\n1403636579758555392,1,2,3,1,0,0,0\n";
     let a = piped(&["convert", "-i", "euroc", "-o", "csv"], euroc)
         .success()

@@ -200,17 +200,19 @@ impl Records {
             },
             Source::Arguments(_) => false,
         };
-        let note = match (format.has_stamps() || csv_stamps, keeps_stamps) {
-            (true, false) => Some(format!(
+        let note = if format.has_stamps() && !keeps_stamps {
+            Some(format!(
                 "the timestamps of the {} input are dropped: {} output has none",
                 format.name(),
                 output.name()
-            )),
-            (false, true) if output.has_stamps() => Some(format!(
+            ))
+        } else if output.has_stamps() && !format.has_stamps() && !csv_stamps {
+            Some(format!(
                 "the input has no timestamps: the {} output numbers its poses 0, 1, 2, ... instead",
                 output.name()
-            )),
-            _ => None,
+            ))
+        } else {
+            None
         };
         Ok(Records {
             source,

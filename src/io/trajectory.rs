@@ -221,12 +221,17 @@ pub fn push_stamp(out: &mut Vec<u8>, stamp: &[u8], from: StampUnit, to: StampUni
             };
             let plain = |d: &[u8]| d.iter().all(u8::is_ascii_digit);
             if !plain(whole) || !plain(fraction) {
-                // A sign or an exponent: through f64, which is exact to about a microsecond today.
-                let seconds = std::str::from_utf8(stamp)
+                // A sign or an exponent: through f64, which is exact to about a microsecond today;
+                // what is not a number at all (a CSV column of anything) is written as it is.
+                match std::str::from_utf8(stamp)
                     .ok()
                     .and_then(|s| s.parse::<f64>().ok())
-                    .unwrap_or(0.0);
-                out.extend_from_slice(format!("{:.0}", seconds * 1e9).as_bytes());
+                {
+                    Some(seconds) if seconds.is_finite() => {
+                        out.extend_from_slice(format!("{:.0}", seconds * 1e9).as_bytes())
+                    }
+                    _ => out.extend_from_slice(stamp),
+                }
                 return;
             }
             let start = out.len();
@@ -238,7 +243,7 @@ pub fn push_stamp(out: &mut Vec<u8>, stamp: &[u8], from: StampUnit, to: StampUni
             let zeros = zeros.min(out.len() - start - 1);
             out.drain(start..start + zeros);
         }
-        (StampUnit::Nanoseconds, StampUnit::Seconds) => {
+        (StampUnit::Nanoseconds, StampUnit::Seconds) if stamp.iter().all(u8::is_ascii_digit) => {
             let n = stamp.len();
             if n > 9 {
                 out.extend_from_slice(&stamp[..n - 9]);
@@ -281,6 +286,8 @@ mod tests {
         assert_eq!(convert("12", Seconds, Nanoseconds), "12000000000");
         assert_eq!(convert("0", Seconds, Nanoseconds), "0");
         assert_eq!(convert("1.5e0", Seconds, Nanoseconds), "1500000000");
+        assert_eq!(convert("soon", Seconds, Nanoseconds), "soon");
+        assert_eq!(convert("-5", Nanoseconds, Seconds), "-5");
         assert_eq!(
             convert("1403636579758555392", Nanoseconds, Seconds),
             "1403636579.758555392"
