@@ -7,6 +7,8 @@
 
 use std::f64::consts::{FRAC_1_SQRT_2, PI};
 
+use super::atan::two_sum;
+
 /// The unit an angle is written in.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
 pub enum AngleUnit {
@@ -147,22 +149,25 @@ fn sin_cos_degrees(x: f64) -> (f64, f64) {
     }
 }
 
-/// x + y, brought into [−π, π] by a whole turn where needed, with one rounding for the whole.
+/// x + y for two angles given as double-doubles (hi, lo), brought into [−π, π] by a whole turn where
+/// needed, with one rounding for the whole.
 ///
-/// `x` and `y` must each lie in [−π, π]. The sum is formed exactly (TwoSum), the whole turn is taken off
-/// as a double-double, and only the result is rounded.
-pub(crate) fn wrapped_sum(x: f64, y: f64) -> f64 {
-    let s = x + y;
-    let bp = s - x;
-    let err = (x - (s - bp)) + (y - bp);
-    if s > PI {
+/// The high parts must each lie in [−π, π]. Their sum is formed exactly (TwoSum), the whole turn is
+/// taken off as a double-double, and only the result is rounded.
+pub(crate) fn wrapped_sum((x, x_lo): (f64, f64), (y, y_lo): (f64, f64)) -> f64 {
+    let (s, e) = two_sum(x, y);
+    let err = e + (x_lo + y_lo);
+    let sum = if s > PI {
         // s ∈ (π, 2π]: s − TAU.hi is exact (Sterbenz).
         (s - TAU.0) + (err - TAU.1)
     } else if s < -PI {
         (s + TAU.0) + (err + TAU.1)
     } else {
-        s
-    }
+        s + err
+    };
+    // Next to ±π the low parts can round the sum one ulp past fl(π); ±fl(π) is the same turn to
+    // within that ulp.
+    sum.clamp(-PI, PI)
 }
 
 #[cfg(test)]
@@ -206,12 +211,21 @@ mod tests {
 
     #[test]
     fn wrapped_sum_stays_in_range() {
-        assert_eq!(wrapped_sum(1.0, 2.0), 3.0);
+        let plain = |x: f64| (x, 0.0);
+        assert_eq!(wrapped_sum(plain(1.0), plain(2.0)), 3.0);
         // fl(π) + fl(π) = 2π − TAU.lo, one whole turn too far.
-        assert_eq!(wrapped_sum(PI, PI), -TAU.1);
-        let w = wrapped_sum(3.0, 3.0);
+        assert_eq!(wrapped_sum(plain(PI), plain(PI)), -TAU.1);
+        // π as a double-double, twice, is a whole turn: 0.
+        assert_eq!(wrapped_sum((PI, PI_LO), (PI, PI_LO)), 0.0);
+        // The low parts count: (1 + 2⁻⁵²) + (1 + 2⁻⁵²) is the double after 2.
+        let e = f64::EPSILON;
+        assert_eq!(wrapped_sum((1.0, e), (1.0, e)), 2.0 + 2.0 * e);
+        // Low parts that would round the sum one ulp past fl(π) stop at fl(π).
+        assert_eq!(wrapped_sum((PI, 2e-16), (0.0, 2e-16)), PI);
+        assert_eq!(wrapped_sum((-PI, -2e-16), (0.0, -2e-16)), -PI);
+        let w = wrapped_sum(plain(3.0), plain(3.0));
         assert!((w - (6.0 - 2.0 * PI)).abs() < 1e-15 && w.abs() <= PI);
-        let w = wrapped_sum(-3.0, -3.0);
+        let w = wrapped_sum(plain(-3.0), plain(-3.0));
         assert!((w - (2.0 * PI - 6.0)).abs() < 1e-15 && w.abs() <= PI);
     }
 }

@@ -1,6 +1,7 @@
 //! Euler angles in all twelve sequences, intrinsic and extrinsic (§3.2).
 
 use super::angle::{from_radians, wrapped_sum, Angle, AngleUnit};
+use super::atan::atan2_ddn;
 use super::quat::positive;
 use super::{Rotation, RotationError, Warning};
 use std::fmt;
@@ -269,8 +270,10 @@ impl Rotation {
             let cos = 4.0 * w.mul_add(v[j], -(sign * v[i]) * v[k]);
             (cos.atan2(sin), cos.abs())
         };
-        let half_sum = b.atan2(a);
-        let half_diff = (-d).atan2(c);
+        // The half sum and half difference of the other two angles, together (two SIMD lanes), as
+        // double-doubles so that their sum and difference are rounded once.
+        let [half_sum, half_diff] = atan2_ddn([b, -d], [a, c]);
+        let minus_half_diff = (-half_diff.0, -half_diff.1);
         let extrinsic = !sequence.intrinsic;
         let (t1, t3) = if cd2 == 0.0 {
             let whole = wrapped_sum(half_sum, half_sum);
@@ -283,12 +286,12 @@ impl Rotation {
             if extrinsic {
                 (wrapped_sum(half_diff, half_diff), 0.0)
             } else {
-                (0.0, wrapped_sum(-half_diff, -half_diff))
+                (0.0, wrapped_sum(minus_half_diff, minus_half_diff))
             }
         } else {
             (
                 wrapped_sum(half_sum, half_diff),
-                wrapped_sum(half_sum, -half_diff),
+                wrapped_sum(half_sum, minus_half_diff),
             )
         };
         let t3 = if proper { t3 } else { sign * t3 };

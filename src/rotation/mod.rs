@@ -10,6 +10,7 @@
 //! to the singularities, where nalgebra's built-ins do not.
 
 mod angle;
+mod atan;
 mod axis_angle;
 mod euler;
 mod matrix;
