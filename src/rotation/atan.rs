@@ -56,7 +56,7 @@ pub(crate) fn two_sum(a: f64, b: f64) -> (f64, f64) {
 /// |a|, |b| below 2⁹⁹⁵). In the hot path this beats `mul_add`, which is a call on baseline x86-64 and
 /// makes every live register spill.
 #[inline(always)]
-pub(crate) fn two_prod(a: f64, b: f64) -> (f64, f64) {
+fn two_prod(a: f64, b: f64) -> (f64, f64) {
     let split = |x: f64| {
         let c = 134_217_729.0 * x; // 2²⁷ + 1
         let hi = c - (c - x);
@@ -69,7 +69,7 @@ pub(crate) fn two_prod(a: f64, b: f64) -> (f64, f64) {
 
 /// atan2(y, x) ∈ [−π, π] as a double-double: hi = fl(hi + lo), within a hair of atan2 correctly rounded
 /// (and exactly [`f64::atan2`] at signed zeros, infinities and NaN).
-pub(crate) fn atan2_dd(y: f64, x: f64) -> (f64, f64) {
+fn atan2_dd(y: f64, x: f64) -> (f64, f64) {
     let (ax, ay) = (x.abs(), y.abs());
     if !(ax < f64::INFINITY && ay < f64::INFINITY) || (ax == 0.0 && ay == 0.0) {
         // NaN, infinities and (±0, ±0): exactly as std has them.
