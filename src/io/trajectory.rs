@@ -6,10 +6,11 @@
 //! Timestamps pass through as written; between seconds (TUM) and nanoseconds (EuRoC) they are converted
 //! digit by digit, exactly.
 
+use super::text::Lines;
 use super::{Format, RecordError};
 use crate::diag::{Error, Location};
 use crate::value::{parse_field, Value};
-use std::io::{BufRead, BufReader, Read};
+use std::io::Read;
 
 /// The header a EuRoC file starts with.
 pub const EUROC_HEADER: &str = "#timestamp [ns],p_RS_R_x [m],p_RS_R_y [m],p_RS_R_z [m],\
@@ -17,12 +18,9 @@ q_RS_w [],q_RS_x [],q_RS_y [],q_RS_z []";
 
 /// Reads a trajectory file one line at a time, reusing its buffers.
 pub struct TrajectoryReader<R> {
-    input: BufReader<R>,
-    what: String,
+    lines: Lines<R>,
     format: Format,
-    line: Vec<u8>,
     fields: Vec<(usize, usize)>,
-    number: u64,
 }
 
 /// The unit of a timestamp as written.
@@ -38,51 +36,30 @@ impl<R: Read> TrajectoryReader<R> {
     /// Reads `input` (called `what` in messages) in `format`: tum, kitti or euroc.
     pub fn new(input: R, what: &str, format: Format) -> TrajectoryReader<R> {
         TrajectoryReader {
-            input: BufReader::with_capacity(1 << 16, input),
-            what: what.to_string(),
+            lines: Lines::new(input, what),
             format,
-            line: Vec::with_capacity(256),
             fields: Vec::with_capacity(16),
-            number: 0,
         }
     }
 
     /// Whether the next read has to wait for the operating system.
     pub fn would_wait(&self) -> bool {
-        self.input.buffer().is_empty()
+        self.lines.would_wait()
     }
 
     /// Advances to the next line that holds a pose; `None` at the end of the input.
     pub fn next_record(&mut self) -> Result<Option<Location>, Error> {
-        loop {
-            self.line.clear();
-            let n = self
-                .input
-                .read_until(b'\n', &mut self.line)
-                .map_err(|source| Error::Read {
-                    what: self.what.clone(),
-                    source,
-                })?;
-            if n == 0 {
-                return Ok(None);
-            }
-            self.number += 1;
-            if self.number == 1 && self.line.starts_with(super::csv::BOM) {
-                self.line.drain(..super::csv::BOM.len());
-            }
-            let text = self.line.trim_ascii();
-            if text.is_empty() || text.starts_with(b"#") {
-                continue;
-            }
+        let at = self.lines.next_record()?;
+        if at.is_some() {
             self.split();
-            return Ok(Some(Location::Line(self.number)));
         }
+        Ok(at)
     }
 
     /// Splits the current line into fields: at white space, or at commas for EuRoC.
     fn split(&mut self) {
         self.fields.clear();
-        let line = &self.line;
+        let line = &self.lines.line;
         if self.format == Format::Euroc {
             let end = line.trim_ascii_end().len();
             let mut start = 0;
@@ -111,7 +88,7 @@ impl<R: Read> TrajectoryReader<R> {
 
     fn field(&self, i: usize) -> &[u8] {
         let (s, e) = self.fields[i];
-        self.line[s..e].trim_ascii()
+        self.lines.line[s..e].trim_ascii()
     }
 
     /// The pose's values of the current line: tx ty tz qx qy qz qw (TUM), tx ty tz qw qx qy qz (EuRoC),
