@@ -376,6 +376,24 @@ fn trajectories_convert_between_formats() {
         "timestamp,qw,qx,qy,qz\n1,1,0,0,0\n",
     );
     a.success().stdout("0 0 0\n").stderr("");
+    let json = stdout(&piped(&["convert", "-i", "tum", "-o", "json"], TUM).success());
+    let a = piped(
+        &[
+            "convert",
+            "-i",
+            "json",
+            "--from",
+            "tq",
+            "--scalar-last",
+            "-o",
+            "tum",
+        ],
+        &json,
+    );
+    assert_eq!(
+        stdout(&a.success().stderr("")),
+        format!("1305031102.175304 1 2 3 0 0 {H} {H}\n1305031102.2 4 5 6 0 0 0 1\n")
+    );
     let euroc = "#timestamp [ns],x\n1403636579758555392,1,2,3,1,0,0,0\n";
     let a = piped(&["convert", "-i", "euroc", "-o", "csv"], euroc)
         .success()

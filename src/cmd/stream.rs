@@ -206,7 +206,12 @@ impl Records {
                 format.name(),
                 output.name()
             ))
-        } else if output.has_stamps() && !format.has_stamps() && !csv_stamps {
+        } else if output.has_stamps()
+            && !format.has_stamps()
+            && !csv_stamps
+            && format != Format::Json
+        {
+            // (JSON objects may each have a "timestamp"; those that have none are numbered.)
             Some(format!(
                 "the input has no timestamps: the {} output numbers its poses 0, 1, 2, ... instead",
                 output.name()

@@ -545,6 +545,12 @@ impl Writer {
                     (Fields::Csv { record, .. }, Some((i, from))) if i < record.len() => {
                         trajectory::push_stamp(line, record.raw(i).trim_ascii(), from, unit)
                     }
+                    (Fields::Json { text, members, .. }, _) => {
+                        match trajectory::json_stamp(text, members) {
+                            Some((stamp, from)) => trajectory::push_stamp(line, stamp, from, unit),
+                            None => write!(line, "{index}").expect("writing to a Vec cannot fail"),
+                        }
+                    }
                     _ => write!(line, "{index}").expect("writing to a Vec cannot fail"),
                 }
                 if let Some(values) = results {

@@ -187,6 +187,29 @@ pub fn stamp_column(names: &[String]) -> Option<(usize, StampUnit)> {
         .find_map(|unit| Some((names.iter().position(|n| n == unit.column())?, unit)))
 }
 
+/// The timestamp member of a JSON object (`"timestamp"` in seconds, `"timestamp_ns"`), as JSON output
+/// of a trajectory writes it: its text, without quotes where it is a string.
+pub fn json_stamp<'a>(
+    text: &'a [u8],
+    members: &[super::json::Member],
+) -> Option<(&'a [u8], StampUnit)> {
+    [StampUnit::Seconds, StampUnit::Nanoseconds]
+        .into_iter()
+        .find_map(|unit| {
+            let m = members.iter().find(|m| {
+                let key = &text[m.key.0..m.key.1];
+                key.len() == unit.column().len() + 2
+                    && &key[1..key.len() - 1] == unit.column().as_bytes()
+            })?;
+            let value = &text[m.value.0..m.value.1];
+            let value = value
+                .strip_prefix(b"\"")
+                .and_then(|v| v.strip_suffix(b"\""))
+                .unwrap_or(value);
+            Some((value, unit))
+        })
+}
+
 /// Appends a timestamp written in `from` as one in `to`: seconds and nanoseconds are converted by
 /// moving the decimal point, so no digit is lost (beyond the ninth decimal of a second).
 pub fn push_stamp(out: &mut Vec<u8>, stamp: &[u8], from: StampUnit, to: StampUnit) {
