@@ -39,20 +39,6 @@ const NORM: Item = Item {
     names: &["norm"],
     shape: Shape::Number,
 };
-const AXIS: Item = Item {
-    label: "axis",
-    key: "axis",
-    columns: &["ax", "ay", "az"],
-    names: &["x", "y", "z"],
-    shape: Shape::Array,
-};
-const ANGLE: Item = Item {
-    label: "angle",
-    key: "angle",
-    columns: &["angle"],
-    names: &["angle"],
-    shape: Shape::Number,
-};
 const LOCK: Item = Item {
     label: "lock distance",
     key: "lock_distance",
@@ -72,7 +58,12 @@ pub fn run(args: &CheckArgs, diag: &mut Diagnostics) -> Result<(), Error> {
         Form::Quat => items.push(NORM),
         _ => {}
     }
-    items.extend([AXIS, ANGLE, Item::of(Form::Euler(r.seq), false), LOCK]);
+    items.extend([
+        Item::AXIS,
+        Item::ANGLE,
+        Item::of(Form::Euler(r.seq), false),
+        LOCK,
+    ]);
     let input = Input::values_or_stream(&args.values);
     let records = Records::open(
         &args.stream,

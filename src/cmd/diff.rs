@@ -12,22 +12,6 @@ use crate::literal::{parse_operand, Operand};
 use crate::rotation::{from_radians, Angle, Pose};
 use crate::value::{parse_plain, parse_value};
 
-const ANGLE: Item = Item {
-    label: "angle",
-    key: "angle",
-    columns: &["angle"],
-    names: &["angle"],
-    shape: Shape::Number,
-};
-
-const AXIS: Item = Item {
-    label: "axis",
-    key: "axis",
-    columns: &["ax", "ay", "az"],
-    names: &["x", "y", "z"],
-    shape: Shape::Array,
-};
-
 const DISTANCE: Item = Item {
     label: "distance",
     key: "distance",
@@ -99,7 +83,7 @@ pub fn run(args: &DiffArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     } else {
         Input::Nothing
     };
-    let mut outputs = vec![ANGLE, AXIS];
+    let mut outputs = vec![Item::ANGLE, Item::AXIS];
     if poses {
         outputs.push(DISTANCE);
     }

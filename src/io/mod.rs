@@ -169,6 +169,24 @@ impl Item {
         shape: Shape::Array,
     };
 
+    /// A unit axis x y z (CSV ax,ay,az), as `rot check` and `rot diff` report it.
+    pub const AXIS: Item = Item {
+        label: "axis",
+        key: "axis",
+        columns: &["ax", "ay", "az"],
+        names: &["x", "y", "z"],
+        shape: Shape::Array,
+    };
+
+    /// An angle, as `rot check` and `rot diff` report it.
+    pub const ANGLE: Item = Item {
+        label: "angle",
+        key: "angle",
+        columns: &["angle"],
+        names: &["angle"],
+        shape: Shape::Number,
+    };
+
     /// How many values the item has.
     pub fn len(&self) -> usize {
         self.columns.len()
