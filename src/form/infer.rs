@@ -155,8 +155,9 @@ pub fn from_keys(object: Object, at: Location) -> Result<(Form, String), Error> 
     Err(Error::input(
         at,
         format!(
-            "the object names no form (its keys: {}){hint}; a form's key is its name: quat, quat_xyzw, matrix, axis_angle, rotvec, ypr, rpy, euler_SEQ, pose, pose34, tq, tq_xyzw, t_ypr, t_rpy, t_euler_SEQ; name the form with --from, and its member with --key",
-            all.join(", ")
+            "the object names no form (its keys: {}){hint}; a form's key is its name: {}; name the form with --from, and its member with --key",
+            all.join(", "),
+            super::layout::json_keys().join(", ")
         ),
     ))
 }

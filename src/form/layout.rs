@@ -2,10 +2,10 @@
 //! its quaternion order and Euler sequence applied), the help of the forms, and their names for
 //! completions and suggestions.
 
-use super::table::{Kind, Listed, ALL, OUTPUT_ONLY, TABLE};
-use super::{Form, QuatOrder};
+use super::table::{Fixed, Kind, Listed, ALL, OUTPUT_ONLY, TABLE};
+use super::{Form, FormName, QuatOrder};
 use crate::io::Item;
-use crate::rotation::EulerSequence;
+use crate::rotation::{Axis, EulerSequence};
 use std::sync::OnceLock;
 
 /// Leaks `s`: the layouts of forms are made once per run and live as long as it.
@@ -116,9 +116,54 @@ pub fn every_name() -> impl Iterator<Item = &'static str> {
     TABLE.iter().flat_map(|row| row.names).map(|n| n.name)
 }
 
+/// The JSON keys of the forms, for messages: each kind's, with its x y z w quaternion's and its
+/// Euler sequences' (`euler_SEQ` for the sequences other than ZYX and xyz).
+pub fn json_keys() -> Vec<String> {
+    let mut keys = Vec::new();
+    for row in &TABLE {
+        let form = |fixed| {
+            FormName {
+                kind: row.kind,
+                fixed,
+            }
+            .resolve(EulerSequence::ZYX, false)
+        };
+        let plain = form(Fixed::Flags);
+        keys.push(plain.item().key.to_string());
+        if plain.order().is_some() {
+            keys.push(
+                form(Fixed::Order(QuatOrder::ScalarLast))
+                    .item()
+                    .key
+                    .to_string(),
+            );
+        }
+        if plain.sequence().is_some() {
+            keys.push(
+                form(Fixed::Sequence(EulerSequence::RPY))
+                    .item()
+                    .key
+                    .to_string(),
+            );
+            let other = EulerSequence::new([Axis::X, Axis::Y, Axis::Z], true).expect("a sequence");
+            let key = form(Fixed::Sequence(other)).item().key;
+            keys.push(key.replace(&other.to_string(), "SEQ"));
+        }
+    }
+    keys
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_keys_of_forms_for_messages() {
+        assert_eq!(
+            json_keys().join(", "),
+            "matrix, quat, quat_xyzw, axis_angle, rotvec, ypr, rpy, euler_SEQ, pose, pose34, tq, tq_xyzw, t_ypr, t_rpy, t_euler_SEQ"
+        );
+    }
 
     #[test]
     fn every_layout_has_distinct_columns_and_keys() {

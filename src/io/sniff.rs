@@ -3,7 +3,7 @@
 //! delimiter of a CSV header.
 
 use super::buffer::BOM;
-use super::trajectory::is_euroc_header;
+use super::trajectory::{is_euroc_header, TUM_HEADER};
 use super::Format;
 use crate::diag::Error;
 use crate::value::{parse_field, ValueError};
@@ -126,22 +126,10 @@ fn look(head: &[u8]) -> Sniffed {
             };
         }
         // TUM: "# timestamp tx ty tz qx qy qz qw", as TUM's own files and rot write it.
-        let words: Vec<&[u8]> = comment
-            .split(|b| b.is_ascii_whitespace())
-            .filter(|w| !w.is_empty())
-            .collect();
-        if words
-            == [
-                &b"timestamp"[..],
-                b"tx",
-                b"ty",
-                b"tz",
-                b"qx",
-                b"qy",
-                b"qz",
-                b"qw",
-            ]
-        {
+        let words = comment
+            .split(u8::is_ascii_whitespace)
+            .filter(|w| !w.is_empty());
+        if words.eq(TUM_HEADER[1..].split_whitespace().map(str::as_bytes)) {
             return Sniffed {
                 format: Some(Format::Tum),
                 ..unknown

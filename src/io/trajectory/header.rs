@@ -2,8 +2,12 @@
 //! `p_RS_R_x [m]`, `qw`, `q_RS_w []`, ...), whether a header is EuRoC's, and whether it names the
 //! columns in the format's order.
 
+use super::TUM_HEADER;
 use crate::diag::{Error, Location};
 use crate::io::Format;
+
+/// A EuRoC line's columns, for messages.
+pub const EUROC_LINE: &str = "timestamp [ns], p x y z, q w x y z";
 
 /// What a header names a pose column: a translation or a quaternion component, and its axis.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -150,19 +154,19 @@ pub fn check(format: Format, line: &[u8], at: Location) -> Result<bool, Error> {
         )
     } else {
         format!(
-            "a {} line is timestamp {}",
+            "a {} line is {}",
             format.name(),
             if format == Format::Tum {
-                "tx ty tz qx qy qz qw"
+                &TUM_HEADER[2..]
             } else {
-                "p x y z, q w x y z"
+                EUROC_LINE
             }
         )
     };
     let csv = if format == Format::Tum {
-        "-i csv --delimiter ' ', under a header of rot's names without the '#': timestamp tx ty tz qx qy qz qw, in the file's order"
+        format!("-i csv --delimiter ' ', under a header of rot's names without the '#': {}, in the file's order", &TUM_HEADER[2..])
     } else {
-        "-i csv, under a header of rot's names without the '#': timestamp_ns,tx,ty,tz,qx,qy,qz,qw, in the file's order"
+        "-i csv, under a header of rot's names without the '#': timestamp_ns,tx,ty,tz,qx,qy,qz,qw, in the file's order".to_string()
     };
     Err(Error::input(
         at,
@@ -234,7 +238,7 @@ mod tests {
         let e = check(Format::Euroc, b"timestamp,qw,qx,qy,qz,tx,ty,tz", at).unwrap_err();
         assert!(
             e.to_string()
-                .contains("a EuRoC line is timestamp p x y z, q w x y z"),
+                .contains("a EuRoC line is timestamp [ns], p x y z, q w x y z"),
             "{e}"
         );
     }

@@ -183,15 +183,19 @@ impl TrajectoryReader {
     pub fn values(&mut self, values: &mut Vec<Value>) -> Result<(), RecordError> {
         values.clear();
         let n = self.fields.len();
-        let (first, count, layout) = match self.format {
-            Format::Tum => (1, 8, "timestamp tx ty tz qx qy qz qw"),
-            Format::Euroc => (1, 8, "timestamp [ns], p x y z, q w x y z"),
-            Format::Kitti | Format::Text | Format::Csv | Format::Json => {
-                (0, 12, "r11 r12 r13 tx r21 r22 r23 ty r31 r32 r33 tz")
-            }
+        let (first, count) = match self.format {
+            Format::Tum | Format::Euroc => (1, 8),
+            Format::Kitti | Format::Text | Format::Csv | Format::Json => (0, 12),
         };
         let short = n < count || (n > count && self.format != Format::Euroc);
         if short {
+            let layout = match self.format {
+                Format::Tum => &TUM_HEADER[2..],
+                Format::Euroc => header::EUROC_LINE,
+                Format::Kitti | Format::Text | Format::Csv | Format::Json => {
+                    "r11 r12 r13 tx r21 r22 r23 ty r31 r32 r33 tz"
+                }
+            };
             return Err(RecordError::new(
                 ErrorKind::WrongCount,
                 format!(
