@@ -22,6 +22,7 @@ pub fn map_poses(
     op_error: f64,
     op: impl Fn(Pose) -> Pose,
 ) -> Result<(), Error> {
+    plan.check_angle_order([codec.from])?;
     let (mut writer, note) = plan.writer(Some(input), codec.items(), false)?;
     let mut run = plan.run(diag, note);
     run.notes

@@ -51,6 +51,8 @@ pub mod form;
 #[doc(hidden)]
 pub mod format;
 #[doc(hidden)]
+pub mod frame;
+#[doc(hidden)]
 pub mod io;
 #[doc(hidden)]
 pub mod literal;

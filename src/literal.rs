@@ -3,7 +3,7 @@
 //! rotation or pose of the input stream.
 
 use crate::diag::{Error, Location, Warning};
-use crate::form::{angle_of, FormName, FormOptions};
+use crate::form::{angle_of, FormName, FormOptions, Role};
 use crate::rotation::{EulerSequence, Pose, Rotation};
 use crate::value::{parse_value, tokens, Value};
 
@@ -138,6 +138,28 @@ fn parse_literal(
         error: f64::EPSILON,
         is_pose: false,
     })
+}
+
+/// The roles of a literal's values (angles, translations, plain numbers), in order, for what their
+/// digits say of their precision; none where the literal does not parse so far.
+pub fn literal_roles(text: &str, names: Names) -> Option<(Vec<Role>, &str)> {
+    let mut text = text;
+    while let Some(rest) = text.strip_prefix("inv:") {
+        text = rest;
+    }
+    let (name, values) = text.split_once(':')?;
+    let roles = match name.to_ascii_lowercase().as_str() {
+        "rx" | "ry" | "rz" => vec![Role::Angle],
+        "t" => vec![Role::Translation; 3],
+        _ => {
+            let form = name
+                .parse::<FormName>()
+                .ok()?
+                .resolve(names.seq, names.scalar_last);
+            form.kind().row().values.iter().map(|v| v.role).collect()
+        }
+    };
+    Some((roles, values))
 }
 
 #[cfg(test)]

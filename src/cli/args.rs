@@ -3,7 +3,8 @@
 
 use crate::form::layout::listed_names;
 use crate::form::table::{ALL, OUTPUT_ONLY};
-use crate::form::{FormName, FormNameError, OutputName};
+use crate::form::{AngleOrder, FormName, FormNameError, OutputName};
+use crate::frame::Change;
 use crate::io::stamp::StampUnit;
 use crate::io::Format;
 use crate::rotation::EulerSequence;
@@ -66,10 +67,50 @@ names are also forms of their own (--from ZYX --to xyz).")]
     #[arg(long, short = 'd')]
     pub degrees: bool,
 
+    /// Euler values by axis rather than in the sequence's order: x, y, z once each, in the order the
+    /// values come, - before an angle counted the other way (xyz for Unity's x, y, z fields)
+    #[arg(
+        long,
+        value_name = "AXES",
+        allow_hyphen_values = true,
+        long_help = "Euler values by axis \
+rather than in the sequence's order: the letters x, y and z once each, in the order the values come, \
+with - before an angle that is counted the other way. Unity's inspector shows x, y, z of the sequence \
+zxy: --seq zxy --angle-order xyz; Unreal's FRotator(pitch, yaw, roll) is --seq ZYX --angle-order=-y,z,-x \
+(pitch and roll counted the other way). For sequences of three different axes; on input and output \
+alike."
+    )]
+    pub angle_order: Option<AngleOrder>,
+
+    /// Matrices are frame transformations C = Rᵀ (passive, as DCMs), and pose matrices the
+    /// transformation of coordinates [C, −C t]; quaternions and Euler angles are the same numbers
+    #[arg(long)]
+    pub passive: bool,
+
     /// Largest ‖RᵀR − I‖ of a matrix, and |‖q‖ − 1| of a quaternion, accepted without a warning
     #[arg(long, value_name = "TOL", default_value = "1e-5", value_parser = parse_tolerance, help_heading = "Validation")]
     pub tolerance: f64,
+
+    /// Re-express the reference frame: from one axis convention to another (enu:ned)
+    #[arg(long, value_name = "FROM:TO", help_heading = "Frames", long_help = FRAMES_HELP)]
+    pub world: Option<Change>,
+
+    /// Re-express the moving frame: from one axis convention to another (flu:frd, opencv:opengl)
+    #[arg(long, value_name = "FROM:TO", help_heading = "Frames")]
+    pub body: Option<Change>,
+
+    /// Re-express both frames at once: the same as --world FROM:TO --body FROM:TO (unity:ros)
+    #[arg(long, value_name = "FROM:TO", help_heading = "Frames", conflicts_with_all = ["world", "body"])]
+    pub axes: Option<Change>,
 }
+
+/// The long help of `--world`, which says what the conventions are.
+const FRAMES_HELP: &str = "Re-express the reference frame: the rotations and poses read are in the \
+axes FROM, and are written in the axes TO (R′ = S_w R S_bᵀ, with --body's S_b). A convention is three \
+letters, the directions of x, y and z: F/B, L/R, U/D for a body frame, N/S, E/W, U/D for a world \
+frame; or a preset: ros and flu (FLU), frd (FRD), opencv and ros-optical (RDF), opengl (RUB), unity \
+(RUF, left-handed), unreal (FRU, left-handed), enu, ned. A change of handedness is allowed where both \
+frames change it (--axes unity:ros).";
 
 /// How forms are written: `--gimbal-tolerance` of Euler output and `--quat-sign` of quaternions;
 /// the commands that convert have them. Their defaults are a command's without them.

@@ -88,6 +88,13 @@ const HAT_EXAMPLES: &str = "\
 Examples:
   rot hat 1 2 3";
 
+const IDENTIFY_EXAMPLES: &str = "\
+Examples:
+  rot identify 30 20 10 --as quat:0.9515,0.2393,0.1893,0.0381
+  rot identify 0 0 0.3826834 0.9238795 --as rz:45deg
+  rot identify 1 0 0 0 0 -1 0 1 0 --as rx:-90deg
+  printf 'a,b,c,qw,qx,qy,qz\\n30,20,10,0.9515,0.2393,0.1893,0.0381\\n' | rot identify";
+
 /// `rot`: convert and compose 3D rotations.
 #[derive(Parser, Debug)]
 #[command(
@@ -164,6 +171,19 @@ pub enum Command {
     /// The skew matrix v^ of a vector (v^ u = v × u), row-major
     #[command(after_help = HAT_EXAMPLES)]
     Hat(HatArgs),
+
+    /// Which convention are these numbers in? The readings that give the rotation they are known to be
+    ///
+    /// Every reading rot knows for that many values is tried: the forms of that count; the 24 Euler
+    /// sequences in radians and degrees, in the sequence's order and by axis (--angle-order xyz);
+    /// quaternions w-first and w-last; matrices active and passive (transposed, or column-major);
+    /// and each also as the inverse. The readings that reproduce the known rotation (--as, or the
+    /// known columns of each record of a CSV or JSON stream) within what the digits given allow are
+    /// printed best first, with their residual angle in radians, as the command that reads the
+    /// values so; readings that are one and the same follow after =. Several pairs keep only the
+    /// readings that fit every pair. Exit status 1 when nothing fits.
+    #[command(after_help = IDENTIFY_EXAMPLES)]
+    Identify(IdentifyArgs),
 }
 
 impl Command {
@@ -177,6 +197,7 @@ impl Command {
             Command::Check(a) => &a.report,
             Command::Diff(a) => &a.report,
             Command::Hat(a) => &a.report,
+            Command::Identify(a) => &a.report,
         }
     }
 }
@@ -318,6 +339,27 @@ pub struct HatArgs {
     /// The vector x y z; none: read vectors from the stream
     #[arg(value_name = "VALUES")]
     pub values: Vec<String>,
+    #[command(flatten)]
+    pub report: ReportArgs,
+    #[command(flatten)]
+    pub stream: StreamArgs,
+}
+
+/// `rot identify`.
+#[derive(Args, Debug)]
+pub struct IdentifyArgs {
+    /// The values whose convention is unknown; none: read pairs from a CSV or JSON stream
+    #[arg(value_name = "VALUES")]
+    pub values: Vec<String>,
+
+    /// The rotation or pose the values are known to be, a literal (quat:w,x,y,z, ZYX:30deg,20deg,10deg)
+    #[arg(long = "as", value_name = "LITERAL")]
+    pub known: Option<String>,
+
+    /// The largest residual angle of a reading that fits (radians unless a suffix) [default: two
+    /// quanta of the least precise number given: 2e-4 for four decimals]
+    #[arg(long, value_name = "ANGLE")]
+    pub tolerance: Option<String>,
     #[command(flatten)]
     pub report: ReportArgs,
     #[command(flatten)]

@@ -36,7 +36,7 @@ pub fn run(args: &ApplyArgs, diag: &mut Diagnostics) -> Result<(), Error> {
         ));
     };
     diag.warn_if(Location::Arguments, literal.warning)?;
-    let pose = literal.pose;
+    let (pose, frames) = (literal.pose, plan.frames);
     let mut input = plan.open(Source::values_or_stream(&args.values), Holds::Vectors)?;
     let (mut writer, note) = plan.writer(Some(&input), vec![Item::VECTOR], false)?;
     let mut run = plan.run(diag, note);
@@ -47,11 +47,11 @@ pub fn run(args: &ApplyArgs, diag: &mut Diagnostics) -> Result<(), Error> {
         3,
         |values, at, _, results| {
             let v = vector(values, at)?;
-            results.copy_from_slice(&if args.vector {
+            results.copy_from_slice(&frames.world_point(if args.vector {
                 pose.apply_vector(v)
             } else {
                 pose.apply(v)
-            });
+            }));
             Ok(())
         },
     )

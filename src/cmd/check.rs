@@ -99,7 +99,7 @@ pub fn run(args: &CheckArgs, diag: &mut Diagnostics) -> Result<(), Error> {
             }
             match from.read(values, &quiet) {
                 Ok(read) => report(
-                    &read.pose.rotation,
+                    &plan.frames.pose(&read.pose).rotation,
                     seq,
                     plan.options.unit,
                     &mut results[first_report..],

@@ -75,7 +75,13 @@ pub fn run(args: &ComposeArgs, diag: &mut Diagnostics) -> Result<(), Error> {
         let mut run = plan.run(diag, None);
         let error = ops.error.max(f64::EPSILON);
         return stream::generate(&mut run, &mut writer, 1, width, |_, diag, results| {
-            codec.write(&ops.left, error, Location::Arguments, diag, results)
+            codec.write(
+                &plan.frames.pose(&ops.left),
+                error,
+                Location::Arguments,
+                diag,
+                results,
+            )
         });
     }
     let from = args.from.from.map(|n| plan.form(n));
@@ -95,7 +101,8 @@ pub fn run(args: &ComposeArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     };
     let codec = Codec::new(from, to, plan.options, plan.sign);
     codec.check_rotation_only(ops.poses || from.is_pose(), args.to.rotation_only)?;
+    let frames = plan.frames;
     map_poses(&plan, &mut input, codec, diag, ops.error, |pose| {
-        ops.left.compose(&pose).compose(&ops.right)
+        frames.pose(&ops.left.compose(&pose).compose(&ops.right))
     })
 }

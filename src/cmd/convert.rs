@@ -23,7 +23,8 @@ pub fn run(args: &ConvertArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     };
     let codec = Codec::new(from, to, plan.options, plan.sign);
     codec.check_rotation_only(from.is_pose(), args.to.rotation_only)?;
-    map_poses(&plan, &mut input, codec, diag, 0.0, |p| p)
+    let frames = plan.frames;
+    map_poses(&plan, &mut input, codec, diag, 0.0, |p| frames.pose(&p))
 }
 
 /// `--to all`: every form of one rotation, labelled, for a person.
@@ -49,11 +50,13 @@ fn everything(
         .read(&values, &plan.options)
         .map_err(|e| form_error(e, at))?;
     diag.warn_if(at, read.warning.take())?;
-    let pose = read.pose;
+    plan.check_angle_order([from, Form::Euler(plan.seq)])?;
+    let pose = plan.frames.pose(&read.pose);
     let rotation = pose.rotation;
     let mut numbers = crate::format::NumberFormat::new(args.report.precision.map(usize::from));
     let mut line = |label: &str, values: &[f64]| {
-        let mut text = format!("{label:<22}").into_bytes();
+        // A label as long as the column still ends with a space.
+        let mut text = format!("{label:<21} ").into_bytes();
         for (i, &x) in values.iter().enumerate() {
             if i > 0 {
                 text.push(b' ');
@@ -66,8 +69,13 @@ fn everything(
     if from.is_pose() {
         out.push(line("translation", &pose.translation));
     }
-    let m = rotation.to_matrix();
-    out.push(line("matrix", &m[0]));
+    let m = plan.options.matrix(&rotation);
+    let label = if plan.options.passive {
+        "matrix C = Rᵀ"
+    } else {
+        "matrix"
+    };
+    out.push(line(label, &m[0]));
     out.push(line("", &m[1]));
     out.push(line("", &m[2]));
     let [w, x, y, z] = rotation.to_quat(QuatSign::Positive);
@@ -87,10 +95,31 @@ fn everything(
         .chain((plan.seq != EulerSequence::ZYX).then_some(plan.seq))
     {
         let e = rotation.to_euler(seq, AngleUnit::Degrees);
-        out.push(line(&format!("euler {seq} (deg)"), &e.angles));
+        let order = match plan.options.angle_order {
+            Some(order) if seq == plan.seq => format!(", {order}"),
+            _ => String::new(),
+        };
+        let ordered = |unit, angles| {
+            let options = crate::form::FormOptions {
+                unit,
+                ..plan.options
+            };
+            if order.is_empty() {
+                angles
+            } else {
+                options.ordered(seq, angles)
+            }
+        };
         out.push(line(
-            &format!("euler {seq} (rad)"),
-            &rotation.to_euler(seq, AngleUnit::Radians).angles,
+            &format!("euler {seq} (deg{order})"),
+            &ordered(AngleUnit::Degrees, e.angles),
+        ));
+        out.push(line(
+            &format!("euler {seq} (rad{order})"),
+            &ordered(
+                AngleUnit::Radians,
+                rotation.to_euler(seq, AngleUnit::Radians).angles,
+            ),
         ));
         diag.warn_if(at, e.warning(plan.options.gimbal_tolerance, read.error))?;
     }

@@ -128,7 +128,9 @@ pub fn run(args: &DiffArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     let (mut writer, note) = plan.writer(input.as_ref(), outputs, false)?;
     let mut run = plan.run(diag, note);
     let (mut count, mut over_angle, mut over_distance) = (0usize, Over::default(), Over::default());
+    let frames = plan.frames;
     let mut compare = |pa: Pose, pb: Pose, at: Location, results: &mut [f64]| {
+        let (pa, pb) = (frames.pose(&pa), frames.pose(&pb));
         let (angle, axis) = pa.rotation.angle_to(&pb.rotation);
         let distance = pa.distance_to(&pb);
         count += 1;

@@ -7,6 +7,7 @@ mod convert;
 mod diff;
 pub mod generate;
 mod hat;
+mod identify;
 mod invert;
 
 use crate::cli::{Cli, Command};
@@ -43,6 +44,7 @@ fn run_command(command: &Command) -> u8 {
         Command::Check(args) => check::run(args, &mut diag),
         Command::Diff(args) => diff::run(args, &mut diag),
         Command::Hat(args) => hat::run(args, &mut diag),
+        Command::Identify(args) => identify::run(args, &mut diag),
     };
     finish(result, &diag)
 }

@@ -5,9 +5,11 @@
 
 pub mod infer;
 pub mod layout;
+pub mod order;
 pub mod table;
 mod values;
 
+pub use order::AngleOrder;
 pub use table::{Checks, Fixed, Kind, Role};
 pub use values::{angle_of, Defects, FormError, FormOptions, Read};
 

@@ -1,10 +1,12 @@
 //! The values of each form, read into a pose through the core and written from one.
 
+use super::order::{AngleOrder, ProperSequence};
 use super::{Checks, Form, QuatOrder, Role};
 use crate::diag::{ErrorKind, Warning};
 use crate::format::shortest;
 use crate::rotation::{
-    matrix_defects, quat_norm, Angle, AngleUnit, Pose, QuatSign, Reading, Rotation, RotationError,
+    matrix_defects, quat_norm, Angle, AngleUnit, EulerSequence, Pose, QuatSign, Reading, Rotation,
+    RotationError,
 };
 use crate::value::Value;
 use std::f64::consts::TAU;
@@ -20,6 +22,11 @@ pub struct FormOptions {
     pub gimbal_tolerance: f64,
     /// The sign of output quaternions.
     pub quat_sign: QuatSign,
+    /// Matrices (and the 3×3 blocks of poses) are frame transformations C = Rᵀ, and pose matrices
+    /// the transformation of coordinates [C, −C t]: `--passive`.
+    pub passive: bool,
+    /// The angle each value of an Euler form is, where not the sequence's order: `--angle-order`.
+    pub angle_order: Option<AngleOrder>,
 }
 
 impl Default for FormOptions {
@@ -29,6 +36,8 @@ impl Default for FormOptions {
             tolerance: 1e-5,
             gimbal_tolerance: 1e-6,
             quat_sign: QuatSign::Positive,
+            passive: false,
+            angle_order: None,
         }
     }
 }
@@ -56,6 +65,9 @@ pub enum FormError {
     /// The last row of a 4×4 pose is not 0 0 0 1.
     #[error("the last row of a pose must be 0 0 0 1, got {}", .0.join(" "))]
     LastRow(Vec<String>),
+    /// `--angle-order` with a sequence that turns about one axis twice.
+    #[error(transparent)]
+    AngleOrder(#[from] ProperSequence),
 }
 
 impl FormError {
@@ -66,6 +78,7 @@ impl FormError {
             FormError::Unit { .. } => ErrorKind::BadValue,
             FormError::Rotation(_) => ErrorKind::NotARotation,
             FormError::LastRow(_) => ErrorKind::NotAPose,
+            FormError::AngleOrder(_) => ErrorKind::BadValue,
         }
     }
 }
@@ -151,19 +164,31 @@ impl Form {
             let [w, i, j, k] = quat_indices(order).map(|n| x(at + n));
             Rotation::from_quat([w, i, j, k], options.tolerance)
         };
-        let euler = |at: usize, seq| {
-            exact(Rotation::from_euler(
-                seq,
-                [angle(at), angle(at + 1), angle(at + 2)],
-            ))
+        let euler = |at: usize, seq| -> Result<Reading, FormError> {
+            let angles = match options.angle_order {
+                None => [angle(at), angle(at + 1), angle(at + 2)],
+                Some(order) => order.places(seq)?.map(|(k, negated)| {
+                    let a = angle(at + k);
+                    Angle {
+                        value: if negated { -a.value } else { a.value },
+                        ..a
+                    }
+                }),
+            };
+            Ok(exact(Rotation::from_euler(seq, angles))?)
         };
         // The rows of a 3×3 block whose rows start at `rows`.
         let block = |[a, b, c]: [usize; 3]| {
-            [
+            let m = [
                 [x(a), x(a + 1), x(a + 2)],
                 [x(b), x(b + 1), x(b + 2)],
                 [x(c), x(c + 1), x(c + 2)],
-            ]
+            ];
+            if options.passive {
+                transposed(m)
+            } else {
+                m
+            }
         };
         let translation = |t: [usize; 3]| match t.map(x) {
             t if t.iter().all(|c| c.is_finite()) => Ok(t),
@@ -204,10 +229,20 @@ impl Form {
                         values[12..].iter().map(|v| shortest(v.number)).collect(),
                     ));
                 }
-                (
-                    Rotation::from_matrix(block([0, 4, 8]), options.tolerance)?,
-                    t,
-                )
+                let reading = Rotation::from_matrix(block([0, 4, 8]), options.tolerance)?;
+                if options.passive {
+                    // [C, c] maps world coordinates to the body's: the pose is its inverse.
+                    let pose = Pose::new(reading.rotation, t).inverse();
+                    (
+                        Reading {
+                            rotation: pose.rotation,
+                            ..reading
+                        },
+                        pose.translation,
+                    )
+                } else {
+                    (reading, t)
+                }
             }
             Form::Tq(order) => (quat(3, *order)?, translation([0, 1, 2])?),
             Form::TEuler(seq) => (euler(3, *seq)?, translation([0, 1, 2])?),
@@ -288,14 +323,14 @@ impl Form {
         };
         let euler = |seq, out: &mut [f64]| {
             let e = rotation.to_euler(seq, options.unit);
-            out.copy_from_slice(&e.angles);
+            out.copy_from_slice(&options.ordered(seq, e.angles));
             e.warning(options.gimbal_tolerance, input_error)
         };
         match self {
             Form::Matrix => {
                 for (o, v) in out
                     .iter_mut()
-                    .zip(rotation.to_matrix().into_iter().flatten())
+                    .zip(options.matrix(rotation).into_iter().flatten())
                 {
                     *o = v;
                 }
@@ -308,7 +343,12 @@ impl Form {
             Form::Rotvec => out.copy_from_slice(&rotation.to_rotvec(options.unit)),
             Form::Euler(seq) => return euler(*seq, out),
             Form::Pose | Form::Pose34 => {
-                let [r1, r2, r3] = rotation.to_matrix();
+                let pose = if options.passive {
+                    pose.inverse()
+                } else {
+                    *pose
+                };
+                let [r1, r2, r3] = pose.rotation.to_matrix();
                 let [tx, ty, tz] = pose.translation;
                 let rows = [
                     r1[0], r1[1], r1[2], tx, r2[0], r2[1], r2[2], ty, r3[0], r3[1], r3[2], tz, 0.0,
@@ -327,6 +367,41 @@ impl Form {
             }
         }
         None
+    }
+}
+
+fn transposed(m: [[f64; 3]; 3]) -> [[f64; 3]; 3] {
+    std::array::from_fn(|i| std::array::from_fn(|j| m[j][i]))
+}
+
+impl FormOptions {
+    /// The matrix a rotation is written as: R, or with `--passive` C = Rᵀ.
+    pub fn matrix(&self, rotation: &Rotation) -> [[f64; 3]; 3] {
+        let m = rotation.to_matrix();
+        if self.passive {
+            transposed(m)
+        } else {
+            m
+        }
+    }
+
+    /// Euler angles of `seq`, in its order, as they are written: in `--angle-order` where it is
+    /// given, an angle counted the other way negated (−0 as 0, and −π as π, so the ranges stay
+    /// (−π, π]). A sequence the order does not apply to was refused when the outputs were settled.
+    pub fn ordered(&self, seq: EulerSequence, angles: [f64; 3]) -> [f64; 3] {
+        let Some(Ok(places)) = self.angle_order.map(|o| o.places(seq)) else {
+            return angles;
+        };
+        let half_turn = crate::rotation::from_radians(std::f64::consts::PI, self.unit);
+        let mut out = [0.0; 3];
+        for (j, (k, negated)) in places.into_iter().enumerate() {
+            out[k] = match (negated, 0.0 - angles[j]) {
+                (false, _) => angles[j],
+                (true, x) if x == -half_turn => half_turn,
+                (true, x) => x,
+            };
+        }
+        out
     }
 }
 

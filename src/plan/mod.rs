@@ -13,6 +13,7 @@ pub use write::WriteSpec;
 use crate::cli::{OnError, OutputArgs, ReportArgs, RotationArgs, SignPolicy, StreamArgs};
 use crate::diag::{Diagnostics, Error};
 use crate::form::{Form, FormName, FormOptions, Output, OutputName};
+use crate::frame::Frames;
 use crate::io::{Format, Item, Writer};
 use crate::rotation::{AngleUnit, EulerSequence};
 use crate::stream::Run;
@@ -30,6 +31,8 @@ pub struct Plan {
     pub sign: SignPolicy,
     /// What a bad record does.
     pub on_error: OnError,
+    /// The changes of axes of the rotations read.
+    pub frames: Frames,
     /// How the input is opened.
     pub read: ReadSpec,
     /// How the output is opened.
@@ -138,7 +141,10 @@ impl Plan {
                 tolerance: rotations.tolerance,
                 gimbal_tolerance: output.gimbal_tolerance,
                 quat_sign: crate::rotation::QuatSign::Positive,
+                passive: rotations.passive,
+                angle_order: rotations.angle_order,
             },
+            frames: Frames::new(rotations.world, rotations.body, rotations.axes)?,
             seq: rotations.seq,
             scalar_last: rotations.scalar_last,
             sign: output.quat_sign,
@@ -188,9 +194,34 @@ impl Plan {
         }
     }
 
+    /// Refuses `--angle-order` for a form of Euler angles whose sequence turns about an axis twice.
+    pub fn check_angle_order(&self, forms: impl IntoIterator<Item = Form>) -> Result<(), Error> {
+        let Some(order) = self.options.angle_order else {
+            return Ok(());
+        };
+        for seq in forms.into_iter().filter_map(|f| f.sequence()) {
+            order.places(seq).map_err(|e| Error::usage(e.to_string()))?;
+        }
+        Ok(())
+    }
+
     /// The outputs: a trajectory output's poses, else what `to` names, else a trajectory input's
     /// poses (as the file has them), else `default`; and whether `--to all` was asked for.
     pub fn outputs(
+        &self,
+        to: &[OutputName],
+        input: Format,
+        default: Option<Output>,
+    ) -> Result<(Vec<Output>, bool), Error> {
+        let (outputs, all) = self.settle_outputs(to, input, default)?;
+        self.check_angle_order(outputs.iter().filter_map(|o| match o {
+            Output::Form(f) => Some(*f),
+            _ => None,
+        }))?;
+        Ok((outputs, all))
+    }
+
+    fn settle_outputs(
         &self,
         to: &[OutputName],
         input: Format,

@@ -11,6 +11,7 @@
 
 mod angle;
 mod atan;
+mod axes;
 mod axis_angle;
 mod euler;
 mod matrix;
@@ -20,6 +21,7 @@ mod quat;
 mod rotvec;
 
 pub use angle::{from_radians, Angle, AngleUnit};
+pub use axes::AxisMap;
 pub use euler::{Axis, EulerAngles, EulerSequence, ParseSequenceError};
 pub use matrix::matrix_defects;
 pub use ops::hat;

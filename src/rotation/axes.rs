@@ -1,0 +1,284 @@
+//! Changes of axes: a rotation or pose re-expressed in other axes, R′ = S_w R S_bᵀ and T′ = S_w T S_bᵀ,
+//! where S_w and S_b are signed permutations (each new axis is an old one, or its opposite) of the
+//! reference frame and of the moving frame.
+//!
+//! Signed permutations move numbers without arithmetic, so a translation or a vector is mapped
+//! exactly. A rotation's quaternion is mapped by one integer 4×4 matrix (the product of the left and
+//! right multiplications by the two maps' quaternions, scaled to entries −2..2), each component a
+//! compensated dot product, rounded once, and then scaled by a power of two or by √½: 1.5 ulp at most.
+//! A change of handedness (det S = −1) is allowed where both frames change it, so that the result is
+//! still a rotation.
+
+use super::ops::dot;
+use super::{Pose, Rotation};
+use std::f64::consts::FRAC_1_SQRT_2;
+
+/// A signed permutation of three axes: new coordinates from old ones, v′ = S v, where each row of S
+/// has one entry ±1.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct AxisMap {
+    /// For each new axis, the old axis it is (0, 1, 2) and whether it points the other way.
+    rows: [(usize, bool); 3],
+}
+
+impl AxisMap {
+    /// The identity: the same axes.
+    pub const IDENTITY: AxisMap = AxisMap {
+        rows: [(0, false), (1, false), (2, false)],
+    };
+
+    /// The map whose new axis i is the old axis `rows[i].0`, reversed where `rows[i].1`; none where
+    /// two new axes would be one old axis.
+    ///
+    /// ```
+    /// use rot::rotation::AxisMap;
+    ///
+    /// // ENU to NED: north is the old y, east the old x, down the old −z.
+    /// let enu_ned = AxisMap::new([(1, false), (0, false), (2, true)]).unwrap();
+    /// assert_eq!(enu_ned.apply([1.0, 2.0, 3.0]), [2.0, 1.0, -3.0]);
+    /// assert_eq!(enu_ned.det(), 1);
+    /// assert!(AxisMap::new([(0, false), (0, true), (2, false)]).is_none());
+    /// ```
+    pub fn new(rows: [(usize, bool); 3]) -> Option<AxisMap> {
+        let mut seen = [false; 3];
+        for (axis, _) in rows {
+            if axis > 2 || std::mem::replace(&mut seen[axis], true) {
+                return None;
+            }
+        }
+        Some(AxisMap { rows })
+    }
+
+    /// The matrix S, row-major.
+    pub fn matrix(&self) -> [[i8; 3]; 3] {
+        let mut m = [[0; 3]; 3];
+        for (i, (axis, reversed)) in self.rows.iter().enumerate() {
+            m[i][*axis] = if *reversed { -1 } else { 1 };
+        }
+        m
+    }
+
+    /// det S: 1 where the map keeps handedness, −1 where it changes it.
+    pub fn det(&self) -> i8 {
+        let [a, b, c] = self.matrix();
+        a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
+            + a[2] * (b[0] * c[1] - b[1] * c[0])
+    }
+
+    /// The inverse map, Sᵀ.
+    pub fn inverse(&self) -> AxisMap {
+        let mut rows = [(0, false); 3];
+        for (i, (axis, reversed)) in self.rows.iter().enumerate() {
+            rows[*axis] = (i, *reversed);
+        }
+        AxisMap { rows }
+    }
+
+    /// The map `self` after `first`: v ↦ S_self S_first v.
+    pub fn after(&self, first: &AxisMap) -> AxisMap {
+        AxisMap {
+            rows: self.rows.map(|(axis, reversed)| {
+                let (old, r) = first.rows[axis];
+                (old, reversed != r)
+            }),
+        }
+    }
+
+    /// S v, exactly.
+    pub fn apply(&self, v: [f64; 3]) -> [f64; 3] {
+        self.rows
+            .map(|(axis, reversed)| if reversed { -v[axis] } else { v[axis] })
+    }
+
+    /// The quaternion of the rotation det(S)·S, scaled so that its components are 0 or ±1 (the 24
+    /// rotations of a cube have unit quaternions whose non-zero components are all equal in size).
+    fn quaternion(&self) -> [i32; 4] {
+        let m = self.matrix().map(|r| r.map(|x| i32::from(x * self.det())));
+        let trace = m[0][0] + m[1][1] + m[2][2];
+        // 4·q·q_k for the largest component q_k (Shepperd), all integers.
+        let q = if trace >= m[0][0].max(m[1][1]).max(m[2][2]) {
+            [
+                1 + trace,
+                m[2][1] - m[1][2],
+                m[0][2] - m[2][0],
+                m[1][0] - m[0][1],
+            ]
+        } else if m[0][0] >= m[1][1] && m[0][0] >= m[2][2] {
+            [
+                m[2][1] - m[1][2],
+                1 + m[0][0] - m[1][1] - m[2][2],
+                m[0][1] + m[1][0],
+                m[0][2] + m[2][0],
+            ]
+        } else if m[1][1] >= m[2][2] {
+            [
+                m[0][2] - m[2][0],
+                m[0][1] + m[1][0],
+                1 + m[1][1] - m[0][0] - m[2][2],
+                m[1][2] + m[2][1],
+            ]
+        } else {
+            [
+                m[1][0] - m[0][1],
+                m[0][2] + m[2][0],
+                m[1][2] + m[2][1],
+                1 + m[2][2] - m[0][0] - m[1][1],
+            ]
+        };
+        q.map(i32::signum)
+    }
+}
+
+/// The Hamilton product of integer quaternions.
+fn product([w1, x1, y1, z1]: [i32; 4], [w2, x2, y2, z2]: [i32; 4]) -> [i32; 4] {
+    [
+        w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2,
+        w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
+        w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
+        w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2,
+    ]
+}
+
+impl Rotation {
+    /// The rotation re-expressed in other axes: S_w R S_bᵀ, where `world` maps the axes of the
+    /// reference frame and `body` those of the moving frame. None where the two maps differ in
+    /// handedness, which would make a reflection of the rotation.
+    ///
+    /// ```
+    /// use rot::rotation::{Angle, AxisMap, QuatSign, Rotation};
+    ///
+    /// // A yaw of 30° about up (ENU, FLU) is a yaw of −30° about down (NED, FRD).
+    /// let enu_ned = AxisMap::new([(1, false), (0, false), (2, true)]).unwrap();
+    /// let flu_frd = AxisMap::new([(0, false), (1, true), (2, true)]).unwrap();
+    /// let yaw = Rotation::from_axis_angle([0.0, 0.0, 1.0], Angle::degrees(30.0))?;
+    /// let ned = yaw.re_expressed(&enu_ned, &flu_frd).unwrap();
+    /// let m = ned.to_matrix();
+    /// // The body's forward axis, north-east at 60° from north: (cos 60°, sin 60°, 0) in NED.
+    /// assert!((m[0][0] - 0.5).abs() < 1e-16 && (m[1][0] - 0.75f64.sqrt()).abs() < 1e-16);
+    /// # Ok::<(), rot::rotation::RotationError>(())
+    /// ```
+    pub fn re_expressed(&self, world: &AxisMap, body: &AxisMap) -> Option<Rotation> {
+        if world.det() != body.det() {
+            return None;
+        }
+        let (a, b) = (world.quaternion(), body.quaternion());
+        let b_conj = [b[0], -b[1], -b[2], -b[3]];
+        // The rows of the integer matrix q ↦ a ⊗ q ⊗ b*: the images of the unit quaternions.
+        let columns = [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]
+            .map(|e| product(product(a, e), b_conj));
+        let q = self.wxyz();
+        let mapped: [f64; 4] = std::array::from_fn(|i| dot(columns.map(|c| f64::from(c[i])), q));
+        // ‖a‖²‖b‖² is 1, 2, 4, 8 or 16.
+        let squares = |q: [i32; 4]| q.iter().map(|x| x * x).sum::<i32>();
+        let scale = match squares(a) * squares(b) {
+            1 => 1.0,
+            2 => FRAC_1_SQRT_2,
+            4 => 0.5,
+            8 => 0.5 * FRAC_1_SQRT_2,
+            _ => 0.25,
+        };
+        Some(Rotation::from_unit(mapped.map(|c| c * scale)))
+    }
+}
+
+impl Pose {
+    /// The pose re-expressed in other axes, S_w T S_bᵀ = [S_w R S_bᵀ, S_w t] (see
+    /// [`Rotation::re_expressed`]); none where the two maps differ in handedness.
+    pub fn re_expressed(&self, world: &AxisMap, body: &AxisMap) -> Option<Pose> {
+        Some(Pose::new(
+            self.rotation.re_expressed(world, body)?,
+            world.apply(self.translation),
+        ))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rotation::{Angle, EulerSequence, QuatSign};
+
+    /// Every signed permutation of three axes.
+    fn all_maps() -> Vec<AxisMap> {
+        let perms = [
+            [0, 1, 2],
+            [0, 2, 1],
+            [1, 0, 2],
+            [1, 2, 0],
+            [2, 0, 1],
+            [2, 1, 0],
+        ];
+        let mut maps = Vec::new();
+        for p in perms {
+            for signs in 0..8 {
+                let rows = std::array::from_fn(|i| (p[i], signs & (1 << i) != 0));
+                maps.push(AxisMap::new(rows).unwrap());
+            }
+        }
+        maps
+    }
+
+    fn matrix_product(a: [[f64; 3]; 3], b: [[f64; 3]; 3]) -> [[f64; 3]; 3] {
+        std::array::from_fn(|i| std::array::from_fn(|j| (0..3).map(|k| a[i][k] * b[k][j]).sum()))
+    }
+
+    fn as_f64(m: [[i8; 3]; 3]) -> [[f64; 3]; 3] {
+        m.map(|r| r.map(f64::from))
+    }
+
+    fn transpose(m: [[f64; 3]; 3]) -> [[f64; 3]; 3] {
+        std::array::from_fn(|i| std::array::from_fn(|j| m[j][i]))
+    }
+
+    #[test]
+    fn maps_compose_and_invert() {
+        let maps = all_maps();
+        assert_eq!(maps.len(), 48);
+        assert_eq!(maps.iter().filter(|m| m.det() == 1).count(), 24);
+        for a in &maps {
+            assert_eq!(a.after(&a.inverse()), AxisMap::IDENTITY);
+            let v = [1.5, -2.25, 3.125];
+            assert_eq!(a.inverse().apply(a.apply(v)), v);
+            for b in &maps {
+                assert_eq!(a.after(b).apply(v), a.apply(b.apply(v)));
+            }
+        }
+    }
+
+    /// S_w R S_bᵀ as a quaternion agrees with the product of the matrices, for every pair of maps of
+    /// one handedness, and is exact where the maps are the same (a permutation of the components).
+    #[test]
+    fn re_expression_is_the_matrix_product() {
+        let r =
+            Rotation::from_euler(EulerSequence::ZYX, [0.3, -1.1, 2.0].map(Angle::radians)).unwrap();
+        let maps = all_maps();
+        for w in &maps {
+            for b in &maps {
+                let mapped = r.re_expressed(w, b);
+                if w.det() != b.det() {
+                    assert!(mapped.is_none());
+                    continue;
+                }
+                let m = mapped.unwrap().to_matrix();
+                let expected = matrix_product(
+                    matrix_product(as_f64(w.matrix()), r.to_matrix()),
+                    transpose(as_f64(b.matrix())),
+                );
+                for i in 0..3 {
+                    for j in 0..3 {
+                        assert!((m[i][j] - expected[i][j]).abs() < 1e-15, "{w:?} {b:?}");
+                    }
+                }
+                if w == b {
+                    let q = r.to_quat(QuatSign::Keep);
+                    let p = mapped.unwrap().to_quat(QuatSign::Keep);
+                    let sorted = |x: [f64; 4]| {
+                        let mut v = x[1..].iter().map(|c| c.abs()).collect::<Vec<_>>();
+                        v.sort_by(f64::total_cmp);
+                        (x[0].abs(), v)
+                    };
+                    assert_eq!(sorted(p), sorted(q), "{w:?}");
+                }
+            }
+        }
+    }
+}
