@@ -34,6 +34,7 @@ complete -c rot -n "__fish_rot_needs_command" -f -a "apply" -d 'Turn vectors by 
 complete -c rot -n "__fish_rot_needs_command" -f -a "check" -d 'Report what the input is: orthogonality and det, norm, axis, angle, Euler angles, and a verdict'
 complete -c rot -n "__fish_rot_needs_command" -f -a "diff" -d 'The angle between two rotations, the axis of A⁻¹B, and for poses the distance'
 complete -c rot -n "__fish_rot_needs_command" -f -a "hat" -d 'The skew matrix v^ of a vector (v^ u = v × u), row-major'
+complete -c rot -n "__fish_rot_needs_command" -f -a "identify" -d 'Which convention are these numbers in? The readings that give the rotation they are known to be'
 complete -c rot -n "__fish_rot_needs_command" -f -a "help" -d 'Print this message or the help of the given subcommand(s)'
 complete -c rot -n "__fish_rot_using_subcommand convert" -s f -l from -d 'The form of the input (forms below) [default: the form the input names: CSV columns, JSON keys, a trajectory format; for text, quat where - is an operand]' -r -f -a "matrix\t''
 mat\t''
@@ -152,7 +153,11 @@ zxy\t''
 zxz\t''
 zyx\t''
 zyz\t''"
+complete -c rot -n "__fish_rot_using_subcommand convert" -l angle-order -d 'Euler values by axis rather than in the sequence\'s order: x, y, z once each, in the order the values come, - before an angle counted the other way (xyz for Unity\'s x, y, z fields)' -r
 complete -c rot -n "__fish_rot_using_subcommand convert" -l tolerance -d 'Largest ‖RᵀR − I‖ of a matrix, and |‖q‖ − 1| of a quaternion, accepted without a warning' -r
+complete -c rot -n "__fish_rot_using_subcommand convert" -l world -d 'Re-express the reference frame: from one axis convention to another (enu:ned)' -r
+complete -c rot -n "__fish_rot_using_subcommand convert" -l body -d 'Re-express the moving frame: from one axis convention to another (flu:frd, opencv:opengl)' -r
+complete -c rot -n "__fish_rot_using_subcommand convert" -l axes -d 'Re-express both frames at once: the same as --world FROM:TO --body FROM:TO (unity:ros)' -r
 complete -c rot -n "__fish_rot_using_subcommand convert" -l gimbal-tolerance -d 'Largest uncertainty (radians) of the first and third Euler angles near gimbal lock accepted without a warning: the input\'s own error (one ulp for exact input) over the sine of the middle angle\'s distance to the singularity' -r
 complete -c rot -n "__fish_rot_using_subcommand convert" -l quat-sign -d 'Sign of output quaternions' -r -f -a "positive\t'w ≥ 0 (where w = 0, the first non-zero of x, y, z positive)'
 continuous\t'Each quaternion takes the sign nearer to the previous one: no jumps, as plots and interpolation need'
@@ -189,6 +194,7 @@ pass\t'Write the record with empty (CSV, text) or null (JSON) results, so no row
 complete -c rot -n "__fish_rot_using_subcommand convert" -l rotation-only -d 'Write a pose in a rotation form, dropping its translation'
 complete -c rot -n "__fish_rot_using_subcommand convert" -l scalar-last -d 'Quaternions of the forms quat and tq are x y z w (ROS, TUM, scipy) rather than w x y z, on input and output alike (wxyz and xyzw are quaternions in one order, whatever this says)'
 complete -c rot -n "__fish_rot_using_subcommand convert" -s d -l degrees -d 'Angles in degrees, for input and output (a value\'s own suffix still wins)'
+complete -c rot -n "__fish_rot_using_subcommand convert" -l passive -d 'Matrices are frame transformations C = Rᵀ (passive, as DCMs), and pose matrices the transformation of coordinates [C, −C t]; quaternions and Euler angles are the same numbers'
 complete -c rot -n "__fish_rot_using_subcommand convert" -l strict -d 'Turn every warning into an error (exit 1)'
 complete -c rot -n "__fish_rot_using_subcommand convert" -s q -l quiet -d 'Do not print warnings'
 complete -c rot -n "__fish_rot_using_subcommand convert" -l no-header -d 'CSV without a header: the values read are the first fields, and no header is written'
@@ -311,7 +317,11 @@ zxy\t''
 zxz\t''
 zyx\t''
 zyz\t''"
+complete -c rot -n "__fish_rot_using_subcommand compose" -l angle-order -d 'Euler values by axis rather than in the sequence\'s order: x, y, z once each, in the order the values come, - before an angle counted the other way (xyz for Unity\'s x, y, z fields)' -r
 complete -c rot -n "__fish_rot_using_subcommand compose" -l tolerance -d 'Largest ‖RᵀR − I‖ of a matrix, and |‖q‖ − 1| of a quaternion, accepted without a warning' -r
+complete -c rot -n "__fish_rot_using_subcommand compose" -l world -d 'Re-express the reference frame: from one axis convention to another (enu:ned)' -r
+complete -c rot -n "__fish_rot_using_subcommand compose" -l body -d 'Re-express the moving frame: from one axis convention to another (flu:frd, opencv:opengl)' -r
+complete -c rot -n "__fish_rot_using_subcommand compose" -l axes -d 'Re-express both frames at once: the same as --world FROM:TO --body FROM:TO (unity:ros)' -r
 complete -c rot -n "__fish_rot_using_subcommand compose" -l gimbal-tolerance -d 'Largest uncertainty (radians) of the first and third Euler angles near gimbal lock accepted without a warning: the input\'s own error (one ulp for exact input) over the sine of the middle angle\'s distance to the singularity' -r
 complete -c rot -n "__fish_rot_using_subcommand compose" -l quat-sign -d 'Sign of output quaternions' -r -f -a "positive\t'w ≥ 0 (where w = 0, the first non-zero of x, y, z positive)'
 continuous\t'Each quaternion takes the sign nearer to the previous one: no jumps, as plots and interpolation need'
@@ -348,6 +358,7 @@ pass\t'Write the record with empty (CSV, text) or null (JSON) results, so no row
 complete -c rot -n "__fish_rot_using_subcommand compose" -l rotation-only -d 'Write a pose in a rotation form, dropping its translation'
 complete -c rot -n "__fish_rot_using_subcommand compose" -l scalar-last -d 'Quaternions of the forms quat and tq are x y z w (ROS, TUM, scipy) rather than w x y z, on input and output alike (wxyz and xyzw are quaternions in one order, whatever this says)'
 complete -c rot -n "__fish_rot_using_subcommand compose" -s d -l degrees -d 'Angles in degrees, for input and output (a value\'s own suffix still wins)'
+complete -c rot -n "__fish_rot_using_subcommand compose" -l passive -d 'Matrices are frame transformations C = Rᵀ (passive, as DCMs), and pose matrices the transformation of coordinates [C, −C t]; quaternions and Euler angles are the same numbers'
 complete -c rot -n "__fish_rot_using_subcommand compose" -l strict -d 'Turn every warning into an error (exit 1)'
 complete -c rot -n "__fish_rot_using_subcommand compose" -s q -l quiet -d 'Do not print warnings'
 complete -c rot -n "__fish_rot_using_subcommand compose" -l no-header -d 'CSV without a header: the values read are the first fields, and no header is written'
@@ -470,7 +481,11 @@ zxy\t''
 zxz\t''
 zyx\t''
 zyz\t''"
+complete -c rot -n "__fish_rot_using_subcommand invert" -l angle-order -d 'Euler values by axis rather than in the sequence\'s order: x, y, z once each, in the order the values come, - before an angle counted the other way (xyz for Unity\'s x, y, z fields)' -r
 complete -c rot -n "__fish_rot_using_subcommand invert" -l tolerance -d 'Largest ‖RᵀR − I‖ of a matrix, and |‖q‖ − 1| of a quaternion, accepted without a warning' -r
+complete -c rot -n "__fish_rot_using_subcommand invert" -l world -d 'Re-express the reference frame: from one axis convention to another (enu:ned)' -r
+complete -c rot -n "__fish_rot_using_subcommand invert" -l body -d 'Re-express the moving frame: from one axis convention to another (flu:frd, opencv:opengl)' -r
+complete -c rot -n "__fish_rot_using_subcommand invert" -l axes -d 'Re-express both frames at once: the same as --world FROM:TO --body FROM:TO (unity:ros)' -r
 complete -c rot -n "__fish_rot_using_subcommand invert" -l gimbal-tolerance -d 'Largest uncertainty (radians) of the first and third Euler angles near gimbal lock accepted without a warning: the input\'s own error (one ulp for exact input) over the sine of the middle angle\'s distance to the singularity' -r
 complete -c rot -n "__fish_rot_using_subcommand invert" -l quat-sign -d 'Sign of output quaternions' -r -f -a "positive\t'w ≥ 0 (where w = 0, the first non-zero of x, y, z positive)'
 continuous\t'Each quaternion takes the sign nearer to the previous one: no jumps, as plots and interpolation need'
@@ -507,6 +522,7 @@ pass\t'Write the record with empty (CSV, text) or null (JSON) results, so no row
 complete -c rot -n "__fish_rot_using_subcommand invert" -l rotation-only -d 'Write a pose in a rotation form, dropping its translation'
 complete -c rot -n "__fish_rot_using_subcommand invert" -l scalar-last -d 'Quaternions of the forms quat and tq are x y z w (ROS, TUM, scipy) rather than w x y z, on input and output alike (wxyz and xyzw are quaternions in one order, whatever this says)'
 complete -c rot -n "__fish_rot_using_subcommand invert" -s d -l degrees -d 'Angles in degrees, for input and output (a value\'s own suffix still wins)'
+complete -c rot -n "__fish_rot_using_subcommand invert" -l passive -d 'Matrices are frame transformations C = Rᵀ (passive, as DCMs), and pose matrices the transformation of coordinates [C, −C t]; quaternions and Euler angles are the same numbers'
 complete -c rot -n "__fish_rot_using_subcommand invert" -l strict -d 'Turn every warning into an error (exit 1)'
 complete -c rot -n "__fish_rot_using_subcommand invert" -s q -l quiet -d 'Do not print warnings'
 complete -c rot -n "__fish_rot_using_subcommand invert" -l no-header -d 'CSV without a header: the values read are the first fields, and no header is written'
@@ -536,7 +552,11 @@ zxy\t''
 zxz\t''
 zyx\t''
 zyz\t''"
+complete -c rot -n "__fish_rot_using_subcommand apply" -l angle-order -d 'Euler values by axis rather than in the sequence\'s order: x, y, z once each, in the order the values come, - before an angle counted the other way (xyz for Unity\'s x, y, z fields)' -r
 complete -c rot -n "__fish_rot_using_subcommand apply" -l tolerance -d 'Largest ‖RᵀR − I‖ of a matrix, and |‖q‖ − 1| of a quaternion, accepted without a warning' -r
+complete -c rot -n "__fish_rot_using_subcommand apply" -l world -d 'Re-express the reference frame: from one axis convention to another (enu:ned)' -r
+complete -c rot -n "__fish_rot_using_subcommand apply" -l body -d 'Re-express the moving frame: from one axis convention to another (flu:frd, opencv:opengl)' -r
+complete -c rot -n "__fish_rot_using_subcommand apply" -l axes -d 'Re-express both frames at once: the same as --world FROM:TO --body FROM:TO (unity:ros)' -r
 complete -c rot -n "__fish_rot_using_subcommand apply" -l precision -d 'Round output to N decimals, for people (default: shortest exact round-trip)' -r
 complete -c rot -n "__fish_rot_using_subcommand apply" -s i -l input -d 'Input format [default: what the input says: JSON where it starts with { or [, CSV where its first line is a header of names, TUM or EuRoC where it has their header; else from the --file extension, else text]' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
 csv\t'CSV with a header naming the columns'
@@ -569,6 +589,7 @@ pass\t'Write the record with empty (CSV, text) or null (JSON) results, so no row
 complete -c rot -n "__fish_rot_using_subcommand apply" -l vector -d 'The vectors are directions, which a pose turns but does not move: R v rather than R p + t'
 complete -c rot -n "__fish_rot_using_subcommand apply" -l scalar-last -d 'Quaternions of the forms quat and tq are x y z w (ROS, TUM, scipy) rather than w x y z, on input and output alike (wxyz and xyzw are quaternions in one order, whatever this says)'
 complete -c rot -n "__fish_rot_using_subcommand apply" -s d -l degrees -d 'Angles in degrees, for input and output (a value\'s own suffix still wins)'
+complete -c rot -n "__fish_rot_using_subcommand apply" -l passive -d 'Matrices are frame transformations C = Rᵀ (passive, as DCMs), and pose matrices the transformation of coordinates [C, −C t]; quaternions and Euler angles are the same numbers'
 complete -c rot -n "__fish_rot_using_subcommand apply" -l strict -d 'Turn every warning into an error (exit 1)'
 complete -c rot -n "__fish_rot_using_subcommand apply" -s q -l quiet -d 'Do not print warnings'
 complete -c rot -n "__fish_rot_using_subcommand apply" -l no-header -d 'CSV without a header: the values read are the first fields, and no header is written'
@@ -643,7 +664,11 @@ zxy\t''
 zxz\t''
 zyx\t''
 zyz\t''"
+complete -c rot -n "__fish_rot_using_subcommand check" -l angle-order -d 'Euler values by axis rather than in the sequence\'s order: x, y, z once each, in the order the values come, - before an angle counted the other way (xyz for Unity\'s x, y, z fields)' -r
 complete -c rot -n "__fish_rot_using_subcommand check" -l tolerance -d 'Largest ‖RᵀR − I‖ of a matrix, and |‖q‖ − 1| of a quaternion, accepted without a warning' -r
+complete -c rot -n "__fish_rot_using_subcommand check" -l world -d 'Re-express the reference frame: from one axis convention to another (enu:ned)' -r
+complete -c rot -n "__fish_rot_using_subcommand check" -l body -d 'Re-express the moving frame: from one axis convention to another (flu:frd, opencv:opengl)' -r
+complete -c rot -n "__fish_rot_using_subcommand check" -l axes -d 'Re-express both frames at once: the same as --world FROM:TO --body FROM:TO (unity:ros)' -r
 complete -c rot -n "__fish_rot_using_subcommand check" -l precision -d 'Round output to N decimals, for people (default: shortest exact round-trip)' -r
 complete -c rot -n "__fish_rot_using_subcommand check" -s i -l input -d 'Input format [default: what the input says: JSON where it starts with { or [, CSV where its first line is a header of names, TUM or EuRoC where it has their header; else from the --file extension, else text]' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
 csv\t'CSV with a header naming the columns'
@@ -675,6 +700,7 @@ skip\t'Drop the record (with a message), and go on'
 pass\t'Write the record with empty (CSV, text) or null (JSON) results, so no row is lost'"
 complete -c rot -n "__fish_rot_using_subcommand check" -l scalar-last -d 'Quaternions of the forms quat and tq are x y z w (ROS, TUM, scipy) rather than w x y z, on input and output alike (wxyz and xyzw are quaternions in one order, whatever this says)'
 complete -c rot -n "__fish_rot_using_subcommand check" -s d -l degrees -d 'Angles in degrees, for input and output (a value\'s own suffix still wins)'
+complete -c rot -n "__fish_rot_using_subcommand check" -l passive -d 'Matrices are frame transformations C = Rᵀ (passive, as DCMs), and pose matrices the transformation of coordinates [C, −C t]; quaternions and Euler angles are the same numbers'
 complete -c rot -n "__fish_rot_using_subcommand check" -l strict -d 'Turn every warning into an error (exit 1)'
 complete -c rot -n "__fish_rot_using_subcommand check" -s q -l quiet -d 'Do not print warnings'
 complete -c rot -n "__fish_rot_using_subcommand check" -l no-header -d 'CSV without a header: the values read are the first fields, and no header is written'
@@ -752,7 +778,11 @@ zxy\t''
 zxz\t''
 zyx\t''
 zyz\t''"
+complete -c rot -n "__fish_rot_using_subcommand diff" -l angle-order -d 'Euler values by axis rather than in the sequence\'s order: x, y, z once each, in the order the values come, - before an angle counted the other way (xyz for Unity\'s x, y, z fields)' -r
 complete -c rot -n "__fish_rot_using_subcommand diff" -l tolerance -d 'Largest ‖RᵀR − I‖ of a matrix, and |‖q‖ − 1| of a quaternion, accepted without a warning' -r
+complete -c rot -n "__fish_rot_using_subcommand diff" -l world -d 'Re-express the reference frame: from one axis convention to another (enu:ned)' -r
+complete -c rot -n "__fish_rot_using_subcommand diff" -l body -d 'Re-express the moving frame: from one axis convention to another (flu:frd, opencv:opengl)' -r
+complete -c rot -n "__fish_rot_using_subcommand diff" -l axes -d 'Re-express both frames at once: the same as --world FROM:TO --body FROM:TO (unity:ros)' -r
 complete -c rot -n "__fish_rot_using_subcommand diff" -l precision -d 'Round output to N decimals, for people (default: shortest exact round-trip)' -r
 complete -c rot -n "__fish_rot_using_subcommand diff" -s i -l input -d 'Input format [default: what the input says: JSON where it starts with { or [, CSV where its first line is a header of names, TUM or EuRoC where it has their header; else from the --file extension, else text]' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
 csv\t'CSV with a header naming the columns'
@@ -784,6 +814,7 @@ skip\t'Drop the record (with a message), and go on'
 pass\t'Write the record with empty (CSV, text) or null (JSON) results, so no row is lost'"
 complete -c rot -n "__fish_rot_using_subcommand diff" -l scalar-last -d 'Quaternions of the forms quat and tq are x y z w (ROS, TUM, scipy) rather than w x y z, on input and output alike (wxyz and xyzw are quaternions in one order, whatever this says)'
 complete -c rot -n "__fish_rot_using_subcommand diff" -s d -l degrees -d 'Angles in degrees, for input and output (a value\'s own suffix still wins)'
+complete -c rot -n "__fish_rot_using_subcommand diff" -l passive -d 'Matrices are frame transformations C = Rᵀ (passive, as DCMs), and pose matrices the transformation of coordinates [C, −C t]; quaternions and Euler angles are the same numbers'
 complete -c rot -n "__fish_rot_using_subcommand diff" -l strict -d 'Turn every warning into an error (exit 1)'
 complete -c rot -n "__fish_rot_using_subcommand diff" -s q -l quiet -d 'Do not print warnings'
 complete -c rot -n "__fish_rot_using_subcommand diff" -l no-header -d 'CSV without a header: the values read are the first fields, and no header is written'
@@ -823,11 +854,48 @@ complete -c rot -n "__fish_rot_using_subcommand hat" -s q -l quiet -d 'Do not pr
 complete -c rot -n "__fish_rot_using_subcommand hat" -l no-header -d 'CSV without a header: the values read are the first fields, and no header is written'
 complete -c rot -n "__fish_rot_using_subcommand hat" -l keep-input -d 'Keep the input\'s columns (members) of the values read, and add the output\'s after them'
 complete -c rot -n "__fish_rot_using_subcommand hat" -s h -l help -d 'Print help (see more with \'--help\')'
-complete -c rot -n "__fish_rot_using_subcommand help; and not __fish_seen_subcommand_from convert compose invert apply check diff hat help" -f -a "convert" -d 'Convert rotations from one form to others'
-complete -c rot -n "__fish_rot_using_subcommand help; and not __fish_seen_subcommand_from convert compose invert apply check diff hat help" -f -a "compose" -d 'Compose rotations or poses: the product L1·L2·…·Ln, Ln acting first on a vector'
-complete -c rot -n "__fish_rot_using_subcommand help; and not __fish_seen_subcommand_from convert compose invert apply check diff hat help" -f -a "invert" -d 'Invert rotations (Rᵀ, the conjugate quaternion) or poses ([Rᵀ −Rᵀt; 0 0 0 1])'
-complete -c rot -n "__fish_rot_using_subcommand help; and not __fish_seen_subcommand_from convert compose invert apply check diff hat help" -f -a "apply" -d 'Turn vectors by a rotation, R v, or move points by a pose, R p + t'
-complete -c rot -n "__fish_rot_using_subcommand help; and not __fish_seen_subcommand_from convert compose invert apply check diff hat help" -f -a "check" -d 'Report what the input is: orthogonality and det, norm, axis, angle, Euler angles, and a verdict'
-complete -c rot -n "__fish_rot_using_subcommand help; and not __fish_seen_subcommand_from convert compose invert apply check diff hat help" -f -a "diff" -d 'The angle between two rotations, the axis of A⁻¹B, and for poses the distance'
-complete -c rot -n "__fish_rot_using_subcommand help; and not __fish_seen_subcommand_from convert compose invert apply check diff hat help" -f -a "hat" -d 'The skew matrix v^ of a vector (v^ u = v × u), row-major'
-complete -c rot -n "__fish_rot_using_subcommand help; and not __fish_seen_subcommand_from convert compose invert apply check diff hat help" -f -a "help" -d 'Print this message or the help of the given subcommand(s)'
+complete -c rot -n "__fish_rot_using_subcommand identify" -l as -d 'The rotation or pose the values are known to be, a literal (quat:w,x,y,z, ZYX:30deg,20deg,10deg)' -r
+complete -c rot -n "__fish_rot_using_subcommand identify" -l tolerance -d 'The largest residual angle of a reading that fits (radians unless a suffix) [default: two quanta of the least precise number given: 2e-4 for four decimals]' -r
+complete -c rot -n "__fish_rot_using_subcommand identify" -l precision -d 'Round output to N decimals, for people (default: shortest exact round-trip)' -r
+complete -c rot -n "__fish_rot_using_subcommand identify" -s i -l input -d 'Input format [default: what the input says: JSON where it starts with { or [, CSV where its first line is a header of names, TUM or EuRoC where it has their header; else from the --file extension, else text]' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
+csv\t'CSV with a header naming the columns'
+json\t'JSON: objects one after another (JSON Lines, or pretty-printed), or one top-level array of them'
+tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
+kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
+euroc\t'EuRoC (ASL) CSV: timestamp in ns, p x y z, q w x y z'"
+complete -c rot -n "__fish_rot_using_subcommand identify" -s o -l output -d 'Output format [default: from the --out extension, else the input\'s]' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
+csv\t'CSV with a header naming the columns'
+json\t'JSON: objects one after another (JSON Lines, or pretty-printed), or one top-level array of them'
+tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
+kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
+euroc\t'EuRoC (ASL) CSV: timestamp in ns, p x y z, q w x y z'"
+complete -c rot -n "__fish_rot_using_subcommand identify" -l format -d 'Input and output format at once, as for a trajectory: rot compose T_a - T_b --format tum' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
+csv\t'CSV with a header naming the columns'
+json\t'JSON: objects one after another (JSON Lines, or pretty-printed), or one top-level array of them'
+tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
+kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
+euroc\t'EuRoC (ASL) CSV: timestamp in ns, p x y z, q w x y z'"
+complete -c rot -n "__fish_rot_using_subcommand identify" -l file -d 'Read from this file rather than standard input (- is standard input)' -r -F
+complete -c rot -n "__fish_rot_using_subcommand identify" -l out -d 'Write to this file rather than standard output (- is standard output)' -r -F
+complete -c rot -n "__fish_rot_using_subcommand identify" -l columns -d 'CSV columns of the values read, in the form\'s order [default: the form\'s own: qw,qx,qy,qz; r11,...,r33; ax,ay,az,angle; rx,ry,rz; yaw,pitch,roll (ZYX), roll,pitch,yaw (xyz) or euler_SEQ_1,euler_SEQ_2,euler_SEQ_3; tx,ty,tz,...]' -r
+complete -c rot -n "__fish_rot_using_subcommand identify" -l key -d 'JSON key of the member read [default: the form\'s own: quat, quat_xyzw, matrix, axis_angle, rotvec, ypr, rpy, euler_SEQ, tq, ...]' -r
+complete -c rot -n "__fish_rot_using_subcommand identify" -l delimiter -d 'CSV delimiter: one character, or tab [default: the header\'s (a comma, a tab or a semicolon), tab for .tsv files, else ,]' -r
+complete -c rot -n "__fish_rot_using_subcommand identify" -l stamp-unit -d 'The unit of a TUM or EuRoC input\'s timestamps, where the file does not hold its format\'s (seconds for TUM, nanoseconds for EuRoC): a TUM file of nanoseconds, as some tools write' -r -f -a "s\t'Seconds, a decimal (TUM)'
+ns\t'Nanoseconds, an integer (EuRoC)'"
+complete -c rot -n "__fish_rot_using_subcommand identify" -l on-error -d 'What to do with a bad record' -r -f -a "fail\t'Stop with status 1, after writing every earlier record'
+skip\t'Drop the record (with a message), and go on'
+pass\t'Write the record with empty (CSV, text) or null (JSON) results, so no row is lost'"
+complete -c rot -n "__fish_rot_using_subcommand identify" -l strict -d 'Turn every warning into an error (exit 1)'
+complete -c rot -n "__fish_rot_using_subcommand identify" -s q -l quiet -d 'Do not print warnings'
+complete -c rot -n "__fish_rot_using_subcommand identify" -l no-header -d 'CSV without a header: the values read are the first fields, and no header is written'
+complete -c rot -n "__fish_rot_using_subcommand identify" -l keep-input -d 'Keep the input\'s columns (members) of the values read, and add the output\'s after them'
+complete -c rot -n "__fish_rot_using_subcommand identify" -s h -l help -d 'Print help (see more with \'--help\')'
+complete -c rot -n "__fish_rot_using_subcommand help; and not __fish_seen_subcommand_from convert compose invert apply check diff hat identify help" -f -a "convert" -d 'Convert rotations from one form to others'
+complete -c rot -n "__fish_rot_using_subcommand help; and not __fish_seen_subcommand_from convert compose invert apply check diff hat identify help" -f -a "compose" -d 'Compose rotations or poses: the product L1·L2·…·Ln, Ln acting first on a vector'
+complete -c rot -n "__fish_rot_using_subcommand help; and not __fish_seen_subcommand_from convert compose invert apply check diff hat identify help" -f -a "invert" -d 'Invert rotations (Rᵀ, the conjugate quaternion) or poses ([Rᵀ −Rᵀt; 0 0 0 1])'
+complete -c rot -n "__fish_rot_using_subcommand help; and not __fish_seen_subcommand_from convert compose invert apply check diff hat identify help" -f -a "apply" -d 'Turn vectors by a rotation, R v, or move points by a pose, R p + t'
+complete -c rot -n "__fish_rot_using_subcommand help; and not __fish_seen_subcommand_from convert compose invert apply check diff hat identify help" -f -a "check" -d 'Report what the input is: orthogonality and det, norm, axis, angle, Euler angles, and a verdict'
+complete -c rot -n "__fish_rot_using_subcommand help; and not __fish_seen_subcommand_from convert compose invert apply check diff hat identify help" -f -a "diff" -d 'The angle between two rotations, the axis of A⁻¹B, and for poses the distance'
+complete -c rot -n "__fish_rot_using_subcommand help; and not __fish_seen_subcommand_from convert compose invert apply check diff hat identify help" -f -a "hat" -d 'The skew matrix v^ of a vector (v^ u = v × u), row-major'
+complete -c rot -n "__fish_rot_using_subcommand help; and not __fish_seen_subcommand_from convert compose invert apply check diff hat identify help" -f -a "identify" -d 'Which convention are these numbers in? The readings that give the rotation they are known to be'
+complete -c rot -n "__fish_rot_using_subcommand help; and not __fish_seen_subcommand_from convert compose invert apply check diff hat identify help" -f -a "help" -d 'Print this message or the help of the given subcommand(s)'

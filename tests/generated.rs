@@ -41,6 +41,19 @@ fn committed_files_are_up_to_date() {
     );
 }
 
+#[test]
+fn every_command_has_its_man_page() {
+    use clap::CommandFactory;
+    for sub in rot::cli::Cli::command().get_subcommands() {
+        let what = format!("man-{}", sub.get_name());
+        assert!(
+            GENERATED.iter().any(|(w, _)| *w == what),
+            "no man page for rot {}",
+            sub.get_name()
+        );
+    }
+}
+
 fn exists(program: &str) -> bool {
     Command::new("sh")
         .arg("-c")

@@ -15,6 +15,7 @@ pub const GENERATED: &[(&str, &str)] = &[
     ("man-check", "man/rot-check.1"),
     ("man-diff", "man/rot-diff.1"),
     ("man-hat", "man/rot-hat.1"),
+    ("man-identify", "man/rot-identify.1"),
     ("complete-bash", "completions/rot.bash"),
     ("complete-zsh", "completions/_rot"),
     ("complete-fish", "completions/rot.fish"),

@@ -4,14 +4,17 @@
 //!
 //! Signed permutations move numbers without arithmetic, so a translation or a vector is mapped
 //! exactly. A rotation's quaternion is mapped by one integer 4×4 matrix (the product of the left and
-//! right multiplications by the two maps' quaternions, scaled to entries −2..2), each component a
-//! compensated dot product, rounded once, and then scaled by a power of two or by √½: 1.5 ulp at most.
+//! right multiplications by the two maps' quaternions, scaled to small integers), each component a
+//! compensated dot product scaled by a power of two or by √½ in double-double and rounded once.
 //! A change of handedness (det S = −1) is allowed where both frames change it, so that the result is
 //! still a rotation.
 
-use super::ops::dot;
+use super::ops::dot_dd;
 use super::{Pose, Rotation};
 use std::f64::consts::FRAC_1_SQRT_2;
+
+/// √½ − FRAC_1_SQRT_2: what the double left out.
+const FRAC_1_SQRT_2_LO: f64 = -4.833646656726457e-17;
 
 /// A signed permutation of three axes: new coordinates from old ones, v′ = S v, where each row of S
 /// has one entry ±1.
@@ -154,7 +157,8 @@ impl Rotation {
     /// let ned = yaw.re_expressed(&enu_ned, &flu_frd).unwrap();
     /// let m = ned.to_matrix();
     /// // The body's forward axis, north-east at 60° from north: (cos 60°, sin 60°, 0) in NED.
-    /// assert!((m[0][0] - 0.5).abs() < 1e-16 && (m[1][0] - 0.75f64.sqrt()).abs() < 1e-16);
+    /// assert!((m[0][0] - 0.5).abs() <= 2.0 * f64::EPSILON);
+    /// assert!((m[1][0] - 0.75f64.sqrt()).abs() <= 2.0 * f64::EPSILON);
     /// # Ok::<(), rot::rotation::RotationError>(())
     /// ```
     pub fn re_expressed(&self, world: &AxisMap, body: &AxisMap) -> Option<Rotation> {
@@ -167,17 +171,28 @@ impl Rotation {
         let columns = [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]
             .map(|e| product(product(a, e), b_conj));
         let q = self.wxyz();
-        let mapped: [f64; 4] = std::array::from_fn(|i| dot(columns.map(|c| f64::from(c[i])), q));
-        // ‖a‖²‖b‖² is 1, 2, 4, 8 or 16.
+        // ‖a‖²‖b‖² is 1, 2, 4, 8 or 16: the result is M q over 1, √2, 2, 2√2 or 4.
         let squares = |q: [i32; 4]| q.iter().map(|x| x * x).sum::<i32>();
-        let scale = match squares(a) * squares(b) {
-            1 => 1.0,
-            2 => FRAC_1_SQRT_2,
-            4 => 0.5,
-            8 => 0.5 * FRAC_1_SQRT_2,
-            _ => 0.25,
+        let (power, root) = match squares(a) * squares(b) {
+            1 => (1.0, false),
+            2 => (1.0, true),
+            4 => (0.5, false),
+            8 => (0.5, true),
+            _ => (0.25, false),
         };
-        Some(Rotation::from_unit(mapped.map(|c| c * scale)))
+        let mapped: [f64; 4] = std::array::from_fn(|i| {
+            let (hi, lo) = dot_dd(columns.map(|c| f64::from(c[i])), q);
+            if root {
+                // (hi + lo)·√½ rounded once: hi times the double of √½ exactly as p + e, then
+                // the small terms.
+                let p = hi * FRAC_1_SQRT_2;
+                let e = hi.mul_add(FRAC_1_SQRT_2, -p);
+                (p + (e + hi.mul_add(FRAC_1_SQRT_2_LO, lo * FRAC_1_SQRT_2))) * power
+            } else {
+                (hi + lo) * power
+            }
+        });
+        Some(Rotation::from_unit(mapped))
     }
 }
 
