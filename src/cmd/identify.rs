@@ -270,7 +270,12 @@ fn pairs(args: &IdentifyArgs, plan: &Plan) -> Result<Vec<Pair>, Error> {
             "--as goes with VALUES; a stream holds the known rotation of each pair in its own columns",
         ));
     }
-    let mut input = plan.open(Source::Stream, Holds::given(None))?;
+    // (Text opens as quaternions, to be refused below with what identify reads.)
+    let holds = Holds::Form {
+        given: None,
+        fallback: Some(Form::Quat(QuatOrder::ScalarFirst)),
+    };
+    let mut input = plan.open(Source::Stream, holds)?;
     if !matches!(input.format, Format::Csv | Format::Json) {
         return Err(Error::usage(format!(
             "rot identify reads pairs from CSV (the known rotation in its columns, the values in \

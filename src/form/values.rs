@@ -178,13 +178,15 @@ impl Form {
             Ok(exact(Rotation::from_euler(seq, angles))?)
         };
         // The rows of a 3×3 block whose rows start at `rows`.
-        let block = |[a, b, c]: [usize; 3]| {
+        // A 3×3 block whose rows start at `rows`; a passive matrix's is C = Rᵀ (a pose's is read as
+        // it is, and the pose inverted).
+        let block = |[a, b, c]: [usize; 3], passive: bool| {
             let m = [
                 [x(a), x(a + 1), x(a + 2)],
                 [x(b), x(b + 1), x(b + 2)],
                 [x(c), x(c + 1), x(c + 2)],
             ];
-            if options.passive {
+            if passive {
                 transposed(m)
             } else {
                 m
@@ -199,7 +201,7 @@ impl Form {
         let none = [0.0; 3];
         let (reading, t) = match self {
             Form::Matrix => (
-                Rotation::from_matrix(block([0, 3, 6]), options.tolerance)?,
+                Rotation::from_matrix(block([0, 3, 6], options.passive), options.tolerance)?,
                 none,
             ),
             Form::Quat(order) => (quat(0, *order)?, none),
@@ -229,7 +231,7 @@ impl Form {
                         values[12..].iter().map(|v| shortest(v.number)).collect(),
                     ));
                 }
-                let reading = Rotation::from_matrix(block([0, 4, 8]), options.tolerance)?;
+                let reading = Rotation::from_matrix(block([0, 4, 8], false), options.tolerance)?;
                 if options.passive {
                     // [C, c] maps world coordinates to the body's: the pose is its inverse.
                     let pose = Pose::new(reading.rotation, t).inverse();
