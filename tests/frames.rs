@@ -685,6 +685,77 @@ fn frame_options_say_what_is_wrong() {
     assert!(e.contains("give x, y and z once each"), "{e}");
 }
 
+#[test]
+fn angle_order_is_refused_where_names_say_the_order() {
+    let e = stderr(
+        &piped(
+            &["convert", "--to", "quat", "--angle-order", "xyz"],
+            "yaw,pitch,roll\n1,2,3\n",
+        )
+        .code(2),
+    );
+    assert!(
+        e.contains("name the values in the order of --angle-order with --columns"),
+        "{e}"
+    );
+    let e = stderr(
+        &piped(
+            &["convert", "--to", "ypr", "--angle-order", "xyz"],
+            "qw,qx,qy,qz\n1,0,0,0\n",
+        )
+        .code(2),
+    );
+    assert!(e.contains("would mislabel; write text (-o text)"), "{e}");
+    let e = stderr(
+        &piped(
+            &["convert", "--to", "quat", "--angle-order", "xyz"],
+            "{\"ypr\": [1, 2, 3]}\n",
+        )
+        .code(2),
+    );
+    assert!(e.contains("with --key"), "{e}");
+    // Named by the user, in the order of --angle-order: read as it says.
+    let by_axis = piped(
+        &[
+            "convert",
+            "--from",
+            "ypr",
+            "--columns",
+            "x,y,z",
+            "--angle-order",
+            "xyz",
+            "--to",
+            "quat",
+            "-d",
+            "-o",
+            "text",
+        ],
+        "x,y,z\n30,20,10\n",
+    )
+    .success();
+    let plain = ok(&[
+        "convert", "--from", "ypr", "--to", "quat", "-d", "10", "20", "30",
+    ]);
+    assert_eq!(stdout(&by_axis), plain);
+    let out = stdout(
+        &piped(
+            &[
+                "convert",
+                "--to",
+                "ypr",
+                "--angle-order",
+                "xyz",
+                "-d",
+                "-o",
+                "text",
+            ],
+            "qw,qx,qy,qz\n1,0,0,0\n",
+        )
+        .success(),
+    );
+    assert_eq!(out, "0 0 0\n");
+}
+
 /// Values made from a rotation in one reading, and the known rotation as a full quaternion.
 fn known_quat(args: &[&str], values: &[String]) -> String {
     let mut all = vec!["convert"];

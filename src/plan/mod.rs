@@ -169,7 +169,27 @@ impl Plan {
 
     /// Opens the input of `source`, whose records hold `holds`.
     pub fn open(&self, source: Source, holds: Holds) -> Result<Input, Error> {
-        self.read.open(source, holds)
+        let input = self.read.open(source, holds)?;
+        if let Some(form) = input.form {
+            self.check_angle_order([form])?;
+            let named = matches!(input.format, Format::Csv | Format::Json);
+            if named && form.sequence().is_some() && self.options.angle_order.is_some() {
+                if !self.read.orders_values() {
+                    return Err(Error::usage(format!(
+                        "--angle-order gives the axes of the values by their order, which the {} \
+                         input's names for {form} already say (in the sequence's order); name the \
+                         values in the order of --angle-order with {}, or drop --angle-order",
+                        input.format.name(),
+                        if input.format == Format::Csv {
+                            "--columns"
+                        } else {
+                            "--key"
+                        }
+                    )));
+                }
+            }
+        }
+        Ok(input)
     }
 
     /// Checks that no input was asked for, for a command of literals only.
@@ -214,10 +234,27 @@ impl Plan {
         default: Option<Output>,
     ) -> Result<(Vec<Output>, bool), Error> {
         let (outputs, all) = self.settle_outputs(to, input, default)?;
-        self.check_angle_order(outputs.iter().filter_map(|o| match o {
-            Output::Form(f) => Some(*f),
-            _ => None,
-        }))?;
+        let forms = || {
+            outputs.iter().filter_map(|o| match o {
+                Output::Form(f) => Some(*f),
+                _ => None,
+            })
+        };
+        self.check_angle_order(forms())?;
+        let format = self.write.named_format().unwrap_or(input);
+        let euler = forms().find(|f| f.sequence().is_some());
+        if let (Some(form), true, Some(order)) = (
+            euler,
+            matches!(format, Format::Csv | Format::Json),
+            self.options.angle_order,
+        ) {
+            return Err(Error::usage(format!(
+                "--angle-order {order} writes {form} by axis, which the {} names of {form}'s values \
+                 (in the sequence's order) would mislabel; write text (-o text), or without \
+                 --angle-order",
+                format.name()
+            )));
+        }
         Ok((outputs, all))
     }
 

@@ -119,6 +119,12 @@ impl ReadSpec {
         Ok(())
     }
 
+    /// Whether the order of the values read is the user's own (`--columns`, `--key`) rather than the
+    /// names of the form's values.
+    pub fn orders_values(&self) -> bool {
+        !self.columns.is_empty() || self.key.is_some() || !self.header
+    }
+
     /// Checks that no input was asked for, for a command of literals only.
     pub fn none(&self) -> Result<(), Error> {
         if self.file.is_some() {
