@@ -22,7 +22,6 @@ pub fn map_poses(
     op_error: f64,
     op: impl Fn(Pose) -> Pose,
 ) -> Result<(), Error> {
-    plan.check_angle_order([codec.from])?;
     let (mut writer, note) = plan.writer(Some(input), codec.items(), false)?;
     let mut run = plan.run(diag, note);
     run.notes
@@ -115,6 +114,15 @@ impl Codec {
             sign,
             previous: None,
         }
+    }
+
+    /// Refuses an `--angle-order` that neither the form read nor those written take.
+    pub fn check_angle_order_used(&self, plan: &Plan) -> Result<(), Error> {
+        let outputs = self.to.iter().filter_map(|o| match o {
+            Output::Form(f) => Some(*f),
+            _ => None,
+        });
+        plan.check_angle_order_used(&outputs.chain([self.from]).collect::<Vec<_>>())
     }
 
     /// The items the outputs are written as.

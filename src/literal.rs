@@ -3,7 +3,7 @@
 //! rotation or pose of the input stream.
 
 use crate::diag::{Error, Location, Warning};
-use crate::form::{angle_of, FormName, FormOptions, Role};
+use crate::form::{angle_of, AngleOrder, FormName, FormOptions, Role};
 use crate::rotation::{EulerSequence, Pose, Rotation};
 use crate::value::{parse_value, tokens, Value};
 
@@ -43,6 +43,8 @@ pub struct Names {
     pub seq: EulerSequence,
     /// `--scalar-last`.
     pub scalar_last: bool,
+    /// `--angle-order`, of `euler:` and `t-euler:`.
+    pub angle_order: Option<AngleOrder>,
 }
 
 /// Parses an operand: `-` or a literal, its names resolved by `names`; `options` give the default
@@ -88,7 +90,7 @@ fn parse_literal(
                 .map_err(|e| {
                     Error::Usage(format!("in '{whole}': {e}; a literal is {LITERAL_HELP}"))
                 })?
-                .resolve(names.seq, names.scalar_last),
+                .resolve_by(names.seq, names.scalar_last, names.angle_order),
         ),
     };
     let values = tokens(values)
@@ -152,10 +154,11 @@ pub fn literal_roles(text: &str, names: Names) -> Option<(Vec<Role>, &str)> {
         "rx" | "ry" | "rz" => vec![Role::Angle],
         "t" => vec![Role::Translation; 3],
         _ => {
-            let form = name
-                .parse::<FormName>()
-                .ok()?
-                .resolve(names.seq, names.scalar_last);
+            let form = name.parse::<FormName>().ok()?.resolve_by(
+                names.seq,
+                names.scalar_last,
+                names.angle_order,
+            );
             form.kind().row().values.iter().map(|v| v.role).collect()
         }
     };
@@ -170,6 +173,7 @@ mod tests {
     const NAMES: Names = Names {
         seq: EulerSequence::ZYX,
         scalar_last: false,
+        angle_order: None,
     };
 
     fn literal(text: &str) -> Literal {

@@ -33,7 +33,7 @@ fn cases() -> usize {
 
 fn all_forms() -> Vec<Form> {
     let mut forms = vec![Form::Matrix, QUAT, Form::AxisAngle, Form::Rotvec];
-    forms.extend(EulerSequence::all().map(Form::Euler));
+    forms.extend(EulerSequence::all().map(|s| Form::Euler(s, None)));
     forms
 }
 
@@ -43,13 +43,13 @@ fn kind(f: Form) -> &'static str {
         Form::Quat(_) => "quat",
         Form::AxisAngle => "axis-angle",
         Form::Rotvec => "rotvec",
-        Form::Euler(_) => "euler",
+        Form::Euler(.., None) => "euler",
         _ => unreachable!("the accuracy bar is measured on rotation forms"),
     }
 }
 
 fn is_euler(f: Form) -> bool {
-    matches!(f, Form::Euler(_))
+    matches!(f, Form::Euler(.., None))
 }
 
 /// Values of a form, with their unit.
@@ -169,7 +169,7 @@ fn check_ranges(form: Form, v: &[f64]) {
         }
         Form::AxisAngle => (0.0..=PI).contains(&v[3]),
         Form::Rotvec => (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt() <= PI * (1.0 + 2.0 * EPS),
-        Form::Euler(seq) => {
+        Form::Euler(seq, None) => {
             let middle = if seq.is_proper() {
                 (0.0..=PI).contains(&v[1])
             } else {
@@ -309,7 +309,7 @@ fn axis_aligned_turns() {
     for seq in EulerSequence::all() {
         let inputs: Vec<Input> = (0..125)
             .map(|n| Input {
-                form: Form::Euler(seq),
+                form: Form::Euler(seq, None),
                 values: vec![quarter[n / 25], quarter[n / 5 % 5], quarter[n % 5]],
                 degrees: true,
             })
@@ -353,7 +353,7 @@ fn gimbal_lock() {
                     }
                 };
                 Input {
-                    form: Form::Euler(seq),
+                    form: Form::Euler(seq, None),
                     values: vec![a1.to_degrees(), middle, a3.to_degrees()],
                     degrees: true,
                 }
@@ -365,7 +365,7 @@ fn gimbal_lock() {
                     (false, s) => (FRAC_PI_2 - delta) * if s { 1.0 } else { -1.0 },
                 };
                 Input {
-                    form: Form::Euler(seq),
+                    form: Form::Euler(seq, None),
                     values: vec![a1, middle, a3],
                     degrees: false,
                 }
@@ -420,7 +420,7 @@ fn mpmath_references() {
         let parts: Vec<&str> = line.split(" | ").collect();
         let head: Vec<&str> = parts[0].split(' ').collect();
         let form = match head[0] {
-            "euler" => Form::Euler(head[1].parse().unwrap()),
+            "euler" => Form::Euler(head[1].parse().unwrap(), None),
             name => name
                 .parse::<rot::form::FormName>()
                 .unwrap()
@@ -534,7 +534,7 @@ proptest! {
     #[test]
     fn any_euler_angles(seq in sequence(), a in prop::array::uniform3(-7.0f64..7.0), degrees: bool) {
         let values = a.iter().map(|x| if degrees { x * 100.0 } else { *x }).collect();
-        let input = Input { form: Form::Euler(seq), values, degrees };
+        let input = Input { form: Form::Euler(seq, None), values, degrees };
         prop_assert!(worst_of(&input).is_ok(), "{:?}", worst_of(&input));
     }
 
@@ -548,12 +548,12 @@ proptest! {
             (true, true) => PI - delta,
             (false, s) => (FRAC_PI_2 - delta) * if s { 1.0 } else { -1.0 },
         };
-        let input = Input { form: Form::Euler(seq), values: vec![a1, middle, a3], degrees: false };
+        let input = Input { form: Form::Euler(seq, None), values: vec![a1, middle, a3], degrees: false };
         prop_assert!(worst_of(&input).is_ok(), "{:?}", worst_of(&input));
         // And the rotation of these angles read back as Euler angles in the same sequence.
         let r = rotation_of(&input);
-        let out = write(Form::Euler(seq), &r);
-        let back = Input { form: Form::Euler(seq), values: out, degrees: false };
+        let out = write(Form::Euler(seq, None), &r);
+        let back = Input { form: Form::Euler(seq, None), values: out, degrees: false };
         prop_assert!(worst_of(&back).is_ok(), "{:?}", worst_of(&back));
     }
 

@@ -686,46 +686,77 @@ fn frame_options_say_what_is_wrong() {
 }
 
 #[test]
-fn angle_order_is_refused_where_names_say_the_order() {
-    let e = stderr(
-        &piped(
-            &["convert", "--to", "quat", "--angle-order", "xyz"],
-            "yaw,pitch,roll\n1,2,3\n",
-        )
-        .code(2),
+fn angle_order_is_for_euler_and_refused_where_names_say_the_order() {
+    let refused = |args: &[&str], input: &str| stderr(&piped(args, input).code(2));
+    // The names of CSV columns and JSON keys say the order.
+    let e = refused(
+        &[
+            "convert",
+            "--from",
+            "euler",
+            "--to",
+            "quat",
+            "--angle-order",
+            "xyz",
+        ],
+        "yaw,pitch,roll\n1,2,3\n",
     );
     assert!(
         e.contains("name the values in the order of --angle-order with --columns"),
         "{e}"
     );
-    let e = stderr(
-        &piped(
-            &["convert", "--to", "ypr", "--angle-order", "xyz"],
-            "qw,qx,qy,qz\n1,0,0,0\n",
-        )
-        .code(2),
-    );
-    assert!(e.contains("would mislabel; write text (-o text)"), "{e}");
-    let e = stderr(
-        &piped(
-            &["convert", "--to", "quat", "--angle-order", "xyz"],
-            "{\"ypr\": [1, 2, 3]}\n",
-        )
-        .code(2),
+    let e = refused(
+        &[
+            "convert",
+            "--from",
+            "euler",
+            "--to",
+            "quat",
+            "--angle-order",
+            "xyz",
+        ],
+        "{\"ypr\": [1, 2, 3]}\n",
     );
     assert!(e.contains("with --key"), "{e}");
-    // Named by the user, in the order of --angle-order: read as it says.
+    let e = refused(
+        &["convert", "--to", "euler", "--angle-order", "xyz"],
+        "qw,qx,qy,qz\n1,0,0,0\n",
+    );
+    assert!(e.contains("would mislabel; write text (-o text)"), "{e}");
+    // ypr, rpy and the sequences' names keep their own order: an --angle-order none takes is refused.
+    let e = refused(
+        &["convert", "--to", "quat", "--angle-order", "xyz"],
+        "yaw,pitch,roll\n1,2,3\n",
+    );
+    assert!(e.contains("is for the forms euler and t-euler (in --seq), which this run neither reads nor writes"), "{e}");
+    let e = stderr(
+        &run(&[
+            "convert",
+            "--from",
+            "ypr",
+            "--to",
+            "rpy",
+            "--angle-order",
+            "xyz",
+            "1",
+            "2",
+            "3",
+        ])
+        .code(2),
+    );
+    assert!(e.contains("neither reads nor writes"), "{e}");
+    // Named by the user, in the order of --angle-order: read as it says; ypr written in its own order.
     let by_axis = piped(
         &[
             "convert",
             "--from",
-            "ypr",
+            "euler",
             "--columns",
             "x,y,z",
             "--angle-order",
             "xyz",
             "--to",
-            "quat",
+            "ypr",
             "-d",
             "-o",
             "text",
@@ -733,16 +764,14 @@ fn angle_order_is_refused_where_names_say_the_order() {
         "x,y,z\n30,20,10\n",
     )
     .success();
-    let plain = ok(&[
-        "convert", "--from", "ypr", "--to", "quat", "-d", "10", "20", "30",
-    ]);
-    assert_eq!(stdout(&by_axis), plain);
+    let got = numbers(&stdout(&by_axis));
+    assert!(max_gap(&got, &[10.0, 20.0, 30.0]) <= 1e-13, "{got:?}");
     let out = stdout(
         &piped(
             &[
                 "convert",
                 "--to",
-                "ypr",
+                "euler",
                 "--angle-order",
                 "xyz",
                 "-d",
@@ -754,6 +783,19 @@ fn angle_order_is_refused_where_names_say_the_order() {
         .success(),
     );
     assert_eq!(out, "0 0 0\n");
+    // euler: literals take the order too.
+    let a = ok(&[
+        "compose",
+        "euler:10deg,20deg,30deg",
+        "--angle-order",
+        "xyz",
+        "--to",
+        "quat",
+    ]);
+    let b = ok(&[
+        "convert", "--from", "ypr", "-d", "--to", "quat", "30", "20", "10",
+    ]);
+    assert!(quat_gap(&numbers(&a), &numbers(&b)) <= 2.0 * EPS, "{a} {b}");
 }
 
 /// Values made from a rotation in one reading, and the known rotation as a full quaternion.
@@ -865,6 +907,10 @@ fn identify_finds_quaternion_orders_matrices_passive_values_and_inverses() {
     check(
         text(&flat(transpose(matrix(&m)))),
         "rot convert --from matrix --passive",
+    );
+    check(
+        text(&flat(transpose(matrix(&m)))),
+        "rot invert --from matrix",
     );
     let rotvec = numbers(&ok(&[
         "convert",

@@ -38,6 +38,7 @@ pub fn run(args: &CheckArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     let Some(from) = input.form else {
         return Ok(()); // an empty stream, which names no form
     };
+    plan.check_angle_order_used(&[from])?;
     let (seq, tolerance) = (plan.seq, plan.options.tolerance);
     let mut items = vec![VALID];
     match from.kind().row().checks {
@@ -46,7 +47,12 @@ pub fn run(args: &CheckArgs, diag: &mut Diagnostics) -> Result<(), Error> {
         Checks::None => {}
     }
     let first_report = items.len();
-    items.extend([Item::AXIS, Item::ANGLE, *Form::Euler(seq).item(), LOCK]);
+    items.extend([
+        Item::AXIS,
+        Item::ANGLE,
+        *Form::Euler(seq, None).item(),
+        LOCK,
+    ]);
     let width = items.iter().map(Item::len).sum();
     // (A report keeps what it is about, not the input's timestamps: no note of them dropped.)
     let (mut writer, _) = plan.writer(Some(&input), items, true)?;

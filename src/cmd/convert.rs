@@ -23,6 +23,7 @@ pub fn run(args: &ConvertArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     };
     let codec = Codec::new(from, to, plan.options, plan.sign);
     codec.check_rotation_only(from.is_pose(), args.to.rotation_only)?;
+    codec.check_angle_order_used(&plan)?;
     let frames = plan.frames;
     map_poses(&plan, &mut input, codec, diag, 0.0, |p| frames.pose(&p))
 }
@@ -50,7 +51,6 @@ fn everything(
         .read(&values, &plan.options)
         .map_err(|e| form_error(e, at))?;
     diag.warn_if(at, read.warning.take())?;
-    plan.check_angle_order([from, Form::Euler(plan.seq)])?;
     let pose = plan.frames.pose(&read.pose);
     let rotation = pose.rotation;
     let mut numbers = crate::format::NumberFormat::new(args.report.precision.map(usize::from));
@@ -95,21 +95,13 @@ fn everything(
         .chain((plan.seq != EulerSequence::ZYX).then_some(plan.seq))
     {
         let e = rotation.to_euler(seq, AngleUnit::Degrees);
-        let order = match plan.options.angle_order {
-            Some(order) if seq == plan.seq => format!(", {order}"),
-            _ => String::new(),
+        // The sequence of --seq by axis, where --angle-order says so.
+        let order = plan.angle_order.filter(|_| seq == plan.seq);
+        let ordered = |unit, angles| match order {
+            Some(order) => crate::form::by_axis(order, seq, angles, unit),
+            None => angles,
         };
-        let ordered = |unit, angles| {
-            let options = crate::form::FormOptions {
-                unit,
-                ..plan.options
-            };
-            if order.is_empty() {
-                angles
-            } else {
-                options.ordered(seq, angles)
-            }
-        };
+        let order = order.map_or(String::new(), |o| format!(", {o}"));
         out.push(line(
             &format!("euler {seq} (deg{order})"),
             &ordered(AngleUnit::Degrees, e.angles),

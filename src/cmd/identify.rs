@@ -24,10 +24,9 @@ type Key = (bool, bool, [(Axis, usize, bool); 3]);
 /// One way of reading the values.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Reading {
+    /// The form, an Euler form by axis (x, y, z) or in its sequence's order.
     form: Form,
     degrees: bool,
-    /// By axis (x, y, z) rather than in the sequence's order.
-    by_axis: bool,
     passive: bool,
     /// The values are of the inverse.
     inverse: bool,
@@ -58,7 +57,6 @@ impl Reading {
             },
             tolerance: f64::INFINITY,
             passive: self.passive,
-            angle_order: self.by_axis.then(AngleOrder::xyz),
             ..FormOptions::default()
         }
     }
@@ -78,8 +76,8 @@ impl Reading {
         if self.form.order() == Some(QuatOrder::ScalarLast) {
             s.push_str(" --scalar-last");
         }
-        if self.by_axis {
-            s.push_str(" --angle-order xyz");
+        if let Some(order) = self.form.angle_order() {
+            s.push_str(&format!(" --angle-order {order}"));
         }
         if self.passive {
             s.push_str(" --passive");
@@ -96,8 +94,8 @@ impl Reading {
     fn key(&self) -> Option<Key> {
         let seq = self.form.sequence()?;
         let places = self
-            .options()
-            .angle_order
+            .form
+            .angle_order()
             .map_or(Ok([(0, false), (1, false), (2, false)]), |o| o.places(seq));
         let places = places.ok()?;
         let axes = seq.axes();
@@ -138,7 +136,6 @@ fn readings(n: usize) -> Vec<Reading> {
     let plain = |form| Reading {
         form,
         degrees: false,
-        by_axis: false,
         passive: false,
         inverse: false,
     };
@@ -149,17 +146,24 @@ fn readings(n: usize) -> Vec<Reading> {
             if degrees && !angles {
                 continue;
             }
-            for by_axis in [false, true] {
-                let tait_bryan = form.sequence().is_some_and(|s| !s.is_proper());
-                if by_axis
-                    && (!tait_bryan
-                        || AngleOrder::xyz().is_sequence_order(form.sequence().expect("euler")))
-                {
-                    continue;
+            base.push(Reading {
+                degrees,
+                ..plain(form)
+            });
+            // By axis, where that is not the sequence's own order.
+            let xyz = AngleOrder::xyz();
+            let by_axis = match form {
+                Form::Euler(seq, _) if xyz.places(seq).is_ok() && !xyz.is_sequence_order(seq) => {
+                    Some(Form::Euler(seq, Some(xyz)))
                 }
+                Form::TEuler(seq, _) if xyz.places(seq).is_ok() && !xyz.is_sequence_order(seq) => {
+                    Some(Form::TEuler(seq, Some(xyz)))
+                }
+                _ => None,
+            };
+            if let Some(form) = by_axis {
                 base.push(Reading {
                     degrees,
-                    by_axis,
                     ..plain(form)
                 });
             }
@@ -233,6 +237,7 @@ fn pairs(args: &IdentifyArgs, plan: &Plan) -> Result<Vec<Pair>, Error> {
     let names = Names {
         seq: EulerSequence::ZYX,
         scalar_last: false,
+        angle_order: None,
     };
     let options = FormOptions {
         tolerance: f64::INFINITY,
@@ -448,6 +453,15 @@ pub fn run(args: &IdentifyArgs, diag: &mut Diagnostics) -> Result<(), Error> {
             .find(|l| l.0.key().is_some() && l.0.key() == reading.key())
         {
             Some(line) => line.2.push(*reading),
+            // A passive matrix is also the inverse of the active one.
+            None if reading.passive => {
+                let inverse = Reading {
+                    passive: false,
+                    inverse: true,
+                    ..*reading
+                };
+                lines.push((*reading, *f, vec![inverse]))
+            }
             None => lines.push((*reading, *f, Vec::new())),
         }
     }

@@ -35,7 +35,7 @@ fn expected() -> String {
             Kind::Euler => format!(
                 "ypr {}; rpy {}; another Euler sequence SEQ euler_SEQ_1,euler_SEQ_2,euler_SEQ_3",
                 columns(form),
-                columns(Form::Euler(EulerSequence::RPY))
+                columns(Form::Euler(EulerSequence::RPY, None))
             ),
             Kind::TEuler => "t-euler tx,ty,tz and an Euler form's".to_string(),
             _ => format!("{} {}", row.kind.name(), columns(form)),
@@ -199,15 +199,15 @@ mod tests {
         );
         assert_eq!(
             columns("yaw,pitch,roll"),
-            Ok(Form::Euler(EulerSequence::ZYX))
+            Ok(Form::Euler(EulerSequence::ZYX, None))
         );
         assert_eq!(
             columns("roll,pitch,yaw"),
-            Ok(Form::Euler(EulerSequence::RPY))
+            Ok(Form::Euler(EulerSequence::RPY, None))
         );
         assert_eq!(
             columns("euler_zxz_1,euler_zxz_2,euler_zxz_3"),
-            Ok(Form::Euler("zxz".parse().unwrap()))
+            Ok(Form::Euler("zxz".parse().unwrap(), None))
         );
         let pose34 = "r11,r12,r13,tx,r21,r22,r23,ty,r31,r32,r33,tz";
         assert_eq!(columns(pose34), Ok(Form::Pose34));

@@ -193,18 +193,18 @@ mod tests {
         );
         assert_eq!(item(Form::Tq(QuatOrder::ScalarLast)).key, "tq_xyzw");
         assert_eq!(
-            item(Form::Euler(EulerSequence::RPY)).columns,
+            item(Form::Euler(EulerSequence::RPY, None)).columns,
             ["roll", "pitch", "yaw"]
         );
-        assert_eq!(item(Form::Euler(EulerSequence::RPY)).key, "rpy");
-        assert_eq!(item(Form::Euler(EulerSequence::ZYX)).key, "ypr");
+        assert_eq!(item(Form::Euler(EulerSequence::RPY, None)).key, "rpy");
+        assert_eq!(item(Form::Euler(EulerSequence::ZYX, None)).key, "ypr");
         assert_eq!(
-            item(Form::Euler(zxz)).columns,
+            item(Form::Euler(zxz, None)).columns,
             ["euler_ZXZ_1", "euler_ZXZ_2", "euler_ZXZ_3"]
         );
-        assert_eq!(item(Form::Euler(zxz)).key, "euler_ZXZ");
-        assert_eq!(item(Form::TEuler(zxz)).key, "t_euler_ZXZ");
-        assert_eq!(item(Form::TEuler(EulerSequence::RPY)).key, "t_rpy");
-        assert_eq!(item(Form::Euler(zxz)).label, "euler ZXZ");
+        assert_eq!(item(Form::Euler(zxz, None)).key, "euler_ZXZ");
+        assert_eq!(item(Form::TEuler(zxz, None)).key, "t_euler_ZXZ");
+        assert_eq!(item(Form::TEuler(EulerSequence::RPY, None)).key, "t_rpy");
+        assert_eq!(item(Form::Euler(zxz, None)).label, "euler ZXZ");
     }
 }

@@ -11,7 +11,7 @@ mod values;
 
 pub use order::AngleOrder;
 pub use table::{Checks, Fixed, Kind, Role};
-pub use values::{angle_of, Defects, FormError, FormOptions, Read};
+pub use values::{angle_of, by_axis, Defects, FormError, FormOptions, Read};
 
 use crate::io::{Format, Item};
 use crate::rotation::{EulerSequence, ParseSequenceError};
@@ -38,16 +38,17 @@ pub enum Form {
     AxisAngle,
     /// θx θy θz = θ n.
     Rotvec,
-    /// Three angles in the order of the sequence.
-    Euler(EulerSequence),
+    /// Three angles in the order of the sequence, or by axis in an [`AngleOrder`] (the form `euler`
+    /// with `--angle-order`).
+    Euler(EulerSequence, Option<AngleOrder>),
     /// The 4×4 transform [R t; 0ᵀ 1], row-major; the last row must be 0 0 0 1.
     Pose,
     /// The first three rows of the transform, row-major, as KITTI odometry files hold them.
     Pose34,
     /// tx ty tz, then the quaternion in this order.
     Tq(QuatOrder),
-    /// tx ty tz, then Euler angles in the order of the sequence.
-    TEuler(EulerSequence),
+    /// tx ty tz, then Euler angles in the order of the sequence, or by axis.
+    TEuler(EulerSequence, Option<AngleOrder>),
 }
 
 impl Form {
@@ -73,11 +74,11 @@ impl Form {
                     Kind::Quat => Box::new(orders.into_iter().map(Form::Quat)),
                     Kind::AxisAngle => Box::new(std::iter::once(Form::AxisAngle)),
                     Kind::Rotvec => Box::new(std::iter::once(Form::Rotvec)),
-                    Kind::Euler => Box::new(EulerSequence::all().map(Form::Euler)),
+                    Kind::Euler => Box::new(EulerSequence::all().map(|s| Form::Euler(s, None))),
                     Kind::Pose => Box::new(std::iter::once(Form::Pose)),
                     Kind::Pose34 => Box::new(std::iter::once(Form::Pose34)),
                     Kind::Tq => Box::new(orders.into_iter().map(Form::Tq)),
-                    Kind::TEuler => Box::new(EulerSequence::all().map(Form::TEuler)),
+                    Kind::TEuler => Box::new(EulerSequence::all().map(|s| Form::TEuler(s, None))),
                 }
             })
     }
@@ -89,11 +90,11 @@ impl Form {
             Form::Quat(_) => Kind::Quat,
             Form::AxisAngle => Kind::AxisAngle,
             Form::Rotvec => Kind::Rotvec,
-            Form::Euler(_) => Kind::Euler,
+            Form::Euler(..) => Kind::Euler,
             Form::Pose => Kind::Pose,
             Form::Pose34 => Kind::Pose34,
             Form::Tq(_) => Kind::Tq,
-            Form::TEuler(_) => Kind::TEuler,
+            Form::TEuler(..) => Kind::TEuler,
         }
     }
 
@@ -104,17 +105,17 @@ impl Form {
             Form::Matrix
             | Form::AxisAngle
             | Form::Rotvec
-            | Form::Euler(_)
+            | Form::Euler(..)
             | Form::Pose
             | Form::Pose34
-            | Form::TEuler(_) => None,
+            | Form::TEuler(..) => None,
         }
     }
 
     /// The sequence of a form of Euler angles.
     pub fn sequence(&self) -> Option<EulerSequence> {
         match self {
-            Form::Euler(seq) | Form::TEuler(seq) => Some(*seq),
+            Form::Euler(seq, _) | Form::TEuler(seq, _) => Some(*seq),
             Form::Matrix
             | Form::Quat(_)
             | Form::AxisAngle
@@ -125,9 +126,22 @@ impl Form {
         }
     }
 
-    /// How the form is laid out in streams: its value names, CSV columns and JSON key.
+    /// How the form is laid out in streams: its value names, CSV columns and JSON key (those of
+    /// its sequence, whatever the angle order).
     pub fn item(&self) -> &'static Item {
-        layout::item(*self)
+        layout::item(match *self {
+            Form::Euler(seq, _) => Form::Euler(seq, None),
+            Form::TEuler(seq, _) => Form::TEuler(seq, None),
+            form => form,
+        })
+    }
+
+    /// The order of the values of an Euler form read by axis.
+    pub fn angle_order(&self) -> Option<AngleOrder> {
+        match self {
+            Form::Euler(_, order) | Form::TEuler(_, order) => *order,
+            _ => None,
+        }
     }
 
     /// How many values the form has.
@@ -147,10 +161,13 @@ impl Form {
         match self {
             Form::Quat(QuatOrder::ScalarLast) => "xyzw".to_string(),
             Form::Tq(QuatOrder::ScalarLast) => format!("{name} --scalar-last"),
-            Form::Euler(seq) if *seq == EulerSequence::ZYX => "ypr".to_string(),
-            Form::Euler(seq) if *seq == EulerSequence::RPY => "rpy".to_string(),
-            Form::Euler(seq) => seq.to_string(),
-            Form::TEuler(seq) => format!("{name} --seq {seq}"),
+            Form::Euler(seq, None) if *seq == EulerSequence::ZYX => "ypr".to_string(),
+            Form::Euler(seq, None) if *seq == EulerSequence::RPY => "rpy".to_string(),
+            Form::Euler(seq, None) => seq.to_string(),
+            Form::TEuler(seq, None) => format!("{name} --seq {seq}"),
+            Form::Euler(seq, Some(order)) | Form::TEuler(seq, Some(order)) => {
+                format!("{name} --seq {seq} --angle-order {order}")
+            }
             Form::Matrix
             | Form::Quat(QuatOrder::ScalarFirst)
             | Form::AxisAngle
@@ -237,25 +254,37 @@ pub struct FormName {
 impl FormName {
     /// The form this name stands for, with `seq` and `scalar_last` where the name leaves them open.
     pub fn resolve(self, seq: EulerSequence, scalar_last: bool) -> Form {
+        self.resolve_by(seq, scalar_last, None)
+    }
+
+    /// The form this name stands for, with `seq`, `scalar_last` and the angle order `by_axis` where
+    /// the name leaves them open (`euler` and `t-euler` take both the sequence and the order; `ypr`
+    /// and `ZXZ` say theirs).
+    pub fn resolve_by(
+        self,
+        seq: EulerSequence,
+        scalar_last: bool,
+        by_axis: Option<AngleOrder>,
+    ) -> Form {
         let order = match (self.fixed, scalar_last) {
             (Fixed::Order(o), _) => o,
             (_, true) => QuatOrder::ScalarLast,
             (_, false) => QuatOrder::ScalarFirst,
         };
-        let seq = match self.fixed {
-            Fixed::Sequence(s) => s,
-            _ => seq,
+        let (seq, by_axis) = match self.fixed {
+            Fixed::Sequence(s) => (s, None),
+            _ => (seq, by_axis),
         };
         match self.kind {
             Kind::Matrix => Form::Matrix,
             Kind::Quat => Form::Quat(order),
             Kind::AxisAngle => Form::AxisAngle,
             Kind::Rotvec => Form::Rotvec,
-            Kind::Euler => Form::Euler(seq),
+            Kind::Euler => Form::Euler(seq, by_axis),
             Kind::Pose => Form::Pose,
             Kind::Pose34 => Form::Pose34,
             Kind::Tq => Form::Tq(order),
-            Kind::TEuler => Form::TEuler(seq),
+            Kind::TEuler => Form::TEuler(seq, by_axis),
         }
     }
 
@@ -398,11 +427,11 @@ mod tests {
         assert_eq!(form("angle-axis"), Form::AxisAngle);
         assert_eq!(form("rotation-vector"), Form::Rotvec);
         assert_eq!(form("rotvector"), Form::Rotvec);
-        assert_eq!(form("euler"), Form::Euler(zxz));
-        assert_eq!(form("ypr"), Form::Euler(EulerSequence::ZYX));
-        assert_eq!(form("rpy"), Form::Euler(EulerSequence::RPY));
-        assert_eq!(form("xyz"), Form::Euler("xyz".parse().unwrap()));
-        assert_eq!(form("t-euler"), Form::TEuler(zxz));
+        assert_eq!(form("euler"), Form::Euler(zxz, None));
+        assert_eq!(form("ypr"), Form::Euler(EulerSequence::ZYX, None));
+        assert_eq!(form("rpy"), Form::Euler(EulerSequence::RPY, None));
+        assert_eq!(form("xyz"), Form::Euler("xyz".parse().unwrap(), None));
+        assert_eq!(form("t-euler"), Form::TEuler(zxz, None));
         assert!(matches!(
             "Xyz".parse::<FormName>(),
             Err(FormNameError::Sequence(_))

@@ -58,8 +58,10 @@ impl FromStr for AngleOrder {
 
 impl fmt::Display for AngleOrder {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        // Commas where a sign would make the letters hard to read: xyz, -y,z,-x.
+        let signed = self.slots.iter().any(|s| s.1);
         for (i, (axis, negated)) in self.slots.iter().enumerate() {
-            if i > 0 {
+            if i > 0 && signed {
                 f.write_str(",")?;
             }
             let letter = match axis {

@@ -25,8 +25,6 @@ pub struct FormOptions {
     /// Matrices (and the 3×3 blocks of poses) are frame transformations C = Rᵀ, and pose matrices
     /// the transformation of coordinates [C, −C t]: `--passive`.
     pub passive: bool,
-    /// The angle each value of an Euler form is, where not the sequence's order: `--angle-order`.
-    pub angle_order: Option<AngleOrder>,
 }
 
 impl Default for FormOptions {
@@ -37,7 +35,6 @@ impl Default for FormOptions {
             gimbal_tolerance: 1e-6,
             quat_sign: QuatSign::Positive,
             passive: false,
-            angle_order: None,
         }
     }
 }
@@ -164,8 +161,8 @@ impl Form {
             let [w, i, j, k] = quat_indices(order).map(|n| x(at + n));
             Rotation::from_quat([w, i, j, k], options.tolerance)
         };
-        let euler = |at: usize, seq| -> Result<Reading, FormError> {
-            let angles = match options.angle_order {
+        let euler = |at: usize, seq, order: Option<AngleOrder>| -> Result<Reading, FormError> {
+            let angles = match order {
                 None => [angle(at), angle(at + 1), angle(at + 2)],
                 Some(order) => order.places(seq)?.map(|(k, negated)| {
                     let a = angle(at + k);
@@ -223,7 +220,7 @@ impl Form {
                 };
                 (exact(r)?, none)
             }
-            Form::Euler(seq) => (euler(0, *seq)?, none),
+            Form::Euler(seq, order) => (euler(0, *seq, *order)?, none),
             Form::Pose | Form::Pose34 => {
                 let t = translation([3, 7, 11])?;
                 if *self == Form::Pose && [x(12), x(13), x(14), x(15)] != [0.0, 0.0, 0.0, 1.0] {
@@ -247,7 +244,7 @@ impl Form {
                 }
             }
             Form::Tq(order) => (quat(3, *order)?, translation([0, 1, 2])?),
-            Form::TEuler(seq) => (euler(3, *seq)?, translation([0, 1, 2])?),
+            Form::TEuler(seq, order) => (euler(3, *seq, *order)?, translation([0, 1, 2])?),
         };
         let warning = match reading.warning {
             Some(w) => Some(Warning::Rotation(w)),
@@ -323,9 +320,12 @@ impl Form {
                 out[i] = q[n];
             }
         };
-        let euler = |seq, out: &mut [f64]| {
+        let euler = |seq, order: Option<AngleOrder>, out: &mut [f64]| {
             let e = rotation.to_euler(seq, options.unit);
-            out.copy_from_slice(&options.ordered(seq, e.angles));
+            out.copy_from_slice(&match order {
+                Some(order) => by_axis(order, seq, e.angles, options.unit),
+                None => e.angles,
+            });
             e.warning(options.gimbal_tolerance, input_error)
         };
         match self {
@@ -343,7 +343,7 @@ impl Form {
                 out.copy_from_slice(&[x, y, z, angle]);
             }
             Form::Rotvec => out.copy_from_slice(&rotation.to_rotvec(options.unit)),
-            Form::Euler(seq) => return euler(*seq, out),
+            Form::Euler(seq, order) => return euler(*seq, *order, out),
             Form::Pose | Form::Pose34 => {
                 let pose = if options.passive {
                     pose.inverse()
@@ -363,9 +363,9 @@ impl Form {
                 out[..3].copy_from_slice(&pose.translation);
                 quat(*order, &mut out[3..]);
             }
-            Form::TEuler(seq) => {
+            Form::TEuler(seq, order) => {
                 out[..3].copy_from_slice(&pose.translation);
-                return euler(*seq, &mut out[3..]);
+                return euler(*seq, *order, &mut out[3..]);
             }
         }
         None
@@ -386,25 +386,30 @@ impl FormOptions {
             m
         }
     }
+}
 
-    /// Euler angles of `seq`, in its order, as they are written: in `--angle-order` where it is
-    /// given, an angle counted the other way negated (−0 as 0, and −π as π, so the ranges stay
-    /// (−π, π]). A sequence the order does not apply to was refused when the outputs were settled.
-    pub fn ordered(&self, seq: EulerSequence, angles: [f64; 3]) -> [f64; 3] {
-        let Some(Ok(places)) = self.angle_order.map(|o| o.places(seq)) else {
-            return angles;
+/// Euler angles of `seq`, in its order, as they are written by axis in `order`: an angle counted the
+/// other way negated (−0 as 0, and −π as π, so that the ranges stay (−π, π]). (A sequence the order
+/// does not apply to was refused when the plan was settled.)
+pub fn by_axis(
+    order: AngleOrder,
+    seq: EulerSequence,
+    angles: [f64; 3],
+    unit: AngleUnit,
+) -> [f64; 3] {
+    let Ok(places) = order.places(seq) else {
+        return angles;
+    };
+    let half_turn = crate::rotation::from_radians(std::f64::consts::PI, unit);
+    let mut out = [0.0; 3];
+    for (j, (k, negated)) in places.into_iter().enumerate() {
+        out[k] = match (negated, 0.0 - angles[j]) {
+            (false, _) => angles[j],
+            (true, x) if x == -half_turn => half_turn,
+            (true, x) => x,
         };
-        let half_turn = crate::rotation::from_radians(std::f64::consts::PI, self.unit);
-        let mut out = [0.0; 3];
-        for (j, (k, negated)) in places.into_iter().enumerate() {
-            out[k] = match (negated, 0.0 - angles[j]) {
-                (false, _) => angles[j],
-                (true, x) if x == -half_turn => half_turn,
-                (true, x) => x,
-            };
-        }
-        out
     }
+    out
 }
 
 #[cfg(test)]
@@ -465,7 +470,7 @@ mod tests {
     #[test]
     fn angles_past_a_turn_in_radians_are_warned_about() {
         let o = FormOptions::default();
-        let ypr = Form::Euler(EulerSequence::ZYX);
+        let ypr = Form::Euler(EulerSequence::ZYX, None);
         let r = ypr.read(&[90.0, 0.0, 0.0].map(Value::plain), &o).unwrap();
         assert_eq!(r.warning, Some(Warning::LargeAngle { value: 90.0 }));
         let r = ypr.read(&[6.0, -6.2, 0.0].map(Value::plain), &o).unwrap();

@@ -12,7 +12,7 @@ pub use write::WriteSpec;
 
 use crate::cli::{OnError, OutputArgs, ReportArgs, RotationArgs, SignPolicy, StreamArgs};
 use crate::diag::{Diagnostics, Error};
-use crate::form::{Form, FormName, FormOptions, Output, OutputName};
+use crate::form::{AngleOrder, Form, FormName, FormOptions, Output, OutputName};
 use crate::frame::Frames;
 use crate::io::{Format, Item, Writer};
 use crate::rotation::{AngleUnit, EulerSequence};
@@ -27,6 +27,8 @@ pub struct Plan {
     pub seq: EulerSequence,
     /// Whether `quat` and `tq` are x y z w.
     pub scalar_last: bool,
+    /// The order of the values of `euler` and `t-euler`, where by axis.
+    pub angle_order: Option<AngleOrder>,
     /// The sign of output quaternions.
     pub sign: SignPolicy,
     /// What a bad record does.
@@ -142,7 +144,15 @@ impl Plan {
                 gimbal_tolerance: output.gimbal_tolerance,
                 quat_sign: crate::rotation::QuatSign::Positive,
                 passive: rotations.passive,
-                angle_order: rotations.angle_order,
+            },
+            angle_order: match rotations.angle_order {
+                Some(order) => {
+                    order
+                        .places(rotations.seq)
+                        .map_err(|e| Error::usage(e.to_string()))?;
+                    Some(order)
+                }
+                None => None,
             },
             frames: Frames::new(rotations.world, rotations.body, rotations.axes)?,
             seq: rotations.seq,
@@ -156,7 +166,7 @@ impl Plan {
 
     /// The form a name stands for, with the run's `--seq` and `--scalar-last`.
     pub fn form(&self, name: FormName) -> Form {
-        name.resolve(self.seq, self.scalar_last)
+        name.resolve_by(self.seq, self.scalar_last, self.angle_order)
     }
 
     /// The run's handling of bad records and diagnostics, with the writer's note about the whole run.
@@ -170,23 +180,20 @@ impl Plan {
     /// Opens the input of `source`, whose records hold `holds`.
     pub fn open(&self, source: Source, holds: Holds) -> Result<Input, Error> {
         let input = self.read.open(source, holds)?;
-        if let Some(form) = input.form {
-            self.check_angle_order([form])?;
-            let named = matches!(input.format, Format::Csv | Format::Json);
-            if named && form.sequence().is_some() && self.options.angle_order.is_some() {
-                if !self.read.orders_values() {
-                    return Err(Error::usage(format!(
-                        "--angle-order gives the axes of the values by their order, which the {} \
-                         input's names for {form} already say (in the sequence's order); name the \
-                         values in the order of --angle-order with {}, or drop --angle-order",
-                        input.format.name(),
-                        if input.format == Format::Csv {
-                            "--columns"
-                        } else {
-                            "--key"
-                        }
-                    )));
-                }
+        let named = matches!(input.format, Format::Csv | Format::Json);
+        if let Some(form) = input.form.filter(|f| named && f.angle_order().is_some()) {
+            if !self.read.orders_values() {
+                return Err(Error::usage(format!(
+                    "--angle-order gives the axes of the values by their order, which the {} \
+                     input's names for {form} already say (in the sequence's order); name the \
+                     values in the order of --angle-order with {}, or drop --angle-order",
+                    input.format.name(),
+                    if input.format == Format::Csv {
+                        "--columns"
+                    } else {
+                        "--key"
+                    }
+                )));
             }
         }
         Ok(input)
@@ -211,18 +218,24 @@ impl Plan {
         crate::literal::Names {
             seq: self.seq,
             scalar_last: self.scalar_last,
+            angle_order: self.angle_order,
         }
     }
 
-    /// Refuses `--angle-order` for a form of Euler angles whose sequence turns about an axis twice.
-    pub fn check_angle_order(&self, forms: impl IntoIterator<Item = Form>) -> Result<(), Error> {
-        let Some(order) = self.options.angle_order else {
-            return Ok(());
-        };
-        for seq in forms.into_iter().filter_map(|f| f.sequence()) {
-            order.places(seq).map_err(|e| Error::usage(e.to_string()))?;
+    /// Refuses an `--angle-order` that none of `forms` (those a run reads and writes) takes: it is
+    /// for `euler` and `t-euler`, whose order `--seq` leaves open; `ypr`, `rpy` and the sequences'
+    /// names say their own.
+    pub fn check_angle_order_used(&self, forms: &[Form]) -> Result<(), Error> {
+        match self.angle_order {
+            Some(order) if forms.iter().all(|f| f.angle_order().is_none()) => {
+                Err(Error::usage(format!(
+                    "--angle-order {order} is for the forms euler and t-euler (in --seq), which \
+                     this run neither reads nor writes; ypr, rpy and the sequences' names (ZYX, \
+                     zxy) keep their own order: say --from euler or --to euler with --seq"
+                )))
+            }
+            _ => Ok(()),
         }
-        Ok(())
     }
 
     /// The outputs: a trajectory output's poses, else what `to` names, else a trajectory input's
@@ -234,20 +247,13 @@ impl Plan {
         default: Option<Output>,
     ) -> Result<(Vec<Output>, bool), Error> {
         let (outputs, all) = self.settle_outputs(to, input, default)?;
-        let forms = || {
-            outputs.iter().filter_map(|o| match o {
-                Output::Form(f) => Some(*f),
-                _ => None,
-            })
-        };
-        self.check_angle_order(forms())?;
         let format = self.write.named_format().unwrap_or(input);
-        let euler = forms().find(|f| f.sequence().is_some());
-        if let (Some(form), true, Some(order)) = (
-            euler,
-            matches!(format, Format::Csv | Format::Json),
-            self.options.angle_order,
-        ) {
+        let by_axis = outputs.iter().find_map(|o| match o {
+            Output::Form(f) => f.angle_order().map(|order| (*f, order)),
+            _ => None,
+        });
+        if let (Some((form, order)), true) = (by_axis, matches!(format, Format::Csv | Format::Json))
+        {
             return Err(Error::usage(format!(
                 "--angle-order {order} writes {form} by axis, which the {} names of {form}'s values \
                  (in the sequence's order) would mislabel; write text (-o text), or without \

@@ -88,7 +88,7 @@ pub fn exact(form: Form, v: &[f64], scalar_last: bool, degrees: bool) -> Mat {
             polar([[d[0], d[1], d[2]], [d[4], d[5], d[6]], [d[8], d[9], d[10]]])
         }
         Form::Tq(order) => exact(Form::Quat(order), &v[3..], scalar_last, degrees),
-        Form::TEuler(seq) => exact(Form::Euler(seq), &v[3..], scalar_last, degrees),
+        Form::TEuler(seq, order) => exact(Form::Euler(seq, order), &v[3..], scalar_last, degrees),
         Form::Quat(order) => {
             let q = if scalar_last || order == QuatOrder::ScalarLast {
                 [d[3], d[0], d[1], d[2]]
@@ -118,7 +118,11 @@ pub fn exact(form: Form, v: &[f64], scalar_last: bool, degrees: bool) -> Mat {
                 s * (d[2] / theta),
             ])
         }
-        Form::Euler(seq) => {
+        Form::Euler(seq, order) => {
+            assert!(
+                order.is_none(),
+                "the reference reads Euler angles in the sequence's order"
+            );
             let q: Vec<Quat> = (0..3)
                 .map(|i| axis_quat(axis_index(seq.axes()[i]), half_angle(d[i], degrees)))
                 .collect();
