@@ -153,7 +153,7 @@ zxy\t''
 zxz\t''
 zyx\t''
 zyz\t''"
-complete -c rot -n "__fish_rot_using_subcommand convert" -l angle-order -d 'Euler values by axis rather than in the sequence\'s order: x, y, z once each, in the order the values come, - before an angle counted the other way (xyz for Unity\'s x, y, z fields)' -r
+complete -c rot -n "__fish_rot_using_subcommand convert" -l angle-order -d 'The values of the forms euler and t-euler by axis rather than in --seq\'s order: x, y, z once each, in the order the values come, - before an angle counted the other way (xyz)' -r
 complete -c rot -n "__fish_rot_using_subcommand convert" -l tolerance -d 'Largest ‖RᵀR − I‖ of a matrix, and |‖q‖ − 1| of a quaternion, accepted without a warning' -r
 complete -c rot -n "__fish_rot_using_subcommand convert" -l world -d 'Re-express the reference frame: from one axis convention to another (enu:ned)' -r
 complete -c rot -n "__fish_rot_using_subcommand convert" -l body -d 'Re-express the moving frame: from one axis convention to another (flu:frd, opencv:opengl)' -r
@@ -317,7 +317,7 @@ zxy\t''
 zxz\t''
 zyx\t''
 zyz\t''"
-complete -c rot -n "__fish_rot_using_subcommand compose" -l angle-order -d 'Euler values by axis rather than in the sequence\'s order: x, y, z once each, in the order the values come, - before an angle counted the other way (xyz for Unity\'s x, y, z fields)' -r
+complete -c rot -n "__fish_rot_using_subcommand compose" -l angle-order -d 'The values of the forms euler and t-euler by axis rather than in --seq\'s order: x, y, z once each, in the order the values come, - before an angle counted the other way (xyz)' -r
 complete -c rot -n "__fish_rot_using_subcommand compose" -l tolerance -d 'Largest ‖RᵀR − I‖ of a matrix, and |‖q‖ − 1| of a quaternion, accepted without a warning' -r
 complete -c rot -n "__fish_rot_using_subcommand compose" -l world -d 'Re-express the reference frame: from one axis convention to another (enu:ned)' -r
 complete -c rot -n "__fish_rot_using_subcommand compose" -l body -d 'Re-express the moving frame: from one axis convention to another (flu:frd, opencv:opengl)' -r
@@ -481,7 +481,7 @@ zxy\t''
 zxz\t''
 zyx\t''
 zyz\t''"
-complete -c rot -n "__fish_rot_using_subcommand invert" -l angle-order -d 'Euler values by axis rather than in the sequence\'s order: x, y, z once each, in the order the values come, - before an angle counted the other way (xyz for Unity\'s x, y, z fields)' -r
+complete -c rot -n "__fish_rot_using_subcommand invert" -l angle-order -d 'The values of the forms euler and t-euler by axis rather than in --seq\'s order: x, y, z once each, in the order the values come, - before an angle counted the other way (xyz)' -r
 complete -c rot -n "__fish_rot_using_subcommand invert" -l tolerance -d 'Largest ‖RᵀR − I‖ of a matrix, and |‖q‖ − 1| of a quaternion, accepted without a warning' -r
 complete -c rot -n "__fish_rot_using_subcommand invert" -l world -d 'Re-express the reference frame: from one axis convention to another (enu:ned)' -r
 complete -c rot -n "__fish_rot_using_subcommand invert" -l body -d 'Re-express the moving frame: from one axis convention to another (flu:frd, opencv:opengl)' -r
@@ -552,7 +552,7 @@ zxy\t''
 zxz\t''
 zyx\t''
 zyz\t''"
-complete -c rot -n "__fish_rot_using_subcommand apply" -l angle-order -d 'Euler values by axis rather than in the sequence\'s order: x, y, z once each, in the order the values come, - before an angle counted the other way (xyz for Unity\'s x, y, z fields)' -r
+complete -c rot -n "__fish_rot_using_subcommand apply" -l angle-order -d 'The values of the forms euler and t-euler by axis rather than in --seq\'s order: x, y, z once each, in the order the values come, - before an angle counted the other way (xyz)' -r
 complete -c rot -n "__fish_rot_using_subcommand apply" -l tolerance -d 'Largest ‖RᵀR − I‖ of a matrix, and |‖q‖ − 1| of a quaternion, accepted without a warning' -r
 complete -c rot -n "__fish_rot_using_subcommand apply" -l world -d 'Re-express the reference frame: from one axis convention to another (enu:ned)' -r
 complete -c rot -n "__fish_rot_using_subcommand apply" -l body -d 'Re-express the moving frame: from one axis convention to another (flu:frd, opencv:opengl)' -r
@@ -664,7 +664,7 @@ zxy\t''
 zxz\t''
 zyx\t''
 zyz\t''"
-complete -c rot -n "__fish_rot_using_subcommand check" -l angle-order -d 'Euler values by axis rather than in the sequence\'s order: x, y, z once each, in the order the values come, - before an angle counted the other way (xyz for Unity\'s x, y, z fields)' -r
+complete -c rot -n "__fish_rot_using_subcommand check" -l angle-order -d 'The values of the forms euler and t-euler by axis rather than in --seq\'s order: x, y, z once each, in the order the values come, - before an angle counted the other way (xyz)' -r
 complete -c rot -n "__fish_rot_using_subcommand check" -l tolerance -d 'Largest ‖RᵀR − I‖ of a matrix, and |‖q‖ − 1| of a quaternion, accepted without a warning' -r
 complete -c rot -n "__fish_rot_using_subcommand check" -l world -d 'Re-express the reference frame: from one axis convention to another (enu:ned)' -r
 complete -c rot -n "__fish_rot_using_subcommand check" -l body -d 'Re-express the moving frame: from one axis convention to another (flu:frd, opencv:opengl)' -r
@@ -778,7 +778,7 @@ zxy\t''
 zxz\t''
 zyx\t''
 zyz\t''"
-complete -c rot -n "__fish_rot_using_subcommand diff" -l angle-order -d 'Euler values by axis rather than in the sequence\'s order: x, y, z once each, in the order the values come, - before an angle counted the other way (xyz for Unity\'s x, y, z fields)' -r
+complete -c rot -n "__fish_rot_using_subcommand diff" -l angle-order -d 'The values of the forms euler and t-euler by axis rather than in --seq\'s order: x, y, z once each, in the order the values come, - before an angle counted the other way (xyz)' -r
 complete -c rot -n "__fish_rot_using_subcommand diff" -l tolerance -d 'Largest ‖RᵀR − I‖ of a matrix, and |‖q‖ − 1| of a quaternion, accepted without a warning' -r
 complete -c rot -n "__fish_rot_using_subcommand diff" -l world -d 'Re-express the reference frame: from one axis convention to another (enu:ned)' -r
 complete -c rot -n "__fish_rot_using_subcommand diff" -l body -d 'Re-express the moving frame: from one axis convention to another (flu:frd, opencv:opengl)' -r

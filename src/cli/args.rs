@@ -67,19 +67,9 @@ names are also forms of their own (--from ZYX --to xyz).")]
     #[arg(long, short = 'd')]
     pub degrees: bool,
 
-    /// Euler values by axis rather than in the sequence's order: x, y, z once each, in the order the
-    /// values come, - before an angle counted the other way (xyz for Unity's x, y, z fields)
-    #[arg(
-        long,
-        value_name = "AXES",
-        allow_hyphen_values = true,
-        long_help = "Euler values by axis \
-rather than in the sequence's order: the letters x, y and z once each, in the order the values come, \
-with - before an angle that is counted the other way. Unity's inspector shows x, y, z of the sequence \
-zxy: --seq zxy --angle-order xyz; Unreal's FRotator(pitch, yaw, roll) is --seq ZYX --angle-order=-y,z,-x \
-(pitch and roll counted the other way). For sequences of three different axes; on input and output \
-alike."
-    )]
+    /// The values of the forms euler and t-euler by axis rather than in --seq's order: x, y, z once
+    /// each, in the order the values come, - before an angle counted the other way (xyz)
+    #[arg(long, value_name = "AXES", allow_hyphen_values = true, long_help = ANGLE_ORDER_HELP)]
     pub angle_order: Option<AngleOrder>,
 
     /// Matrices are frame transformations C = Rᵀ (passive, as DCMs), and pose matrices the
@@ -103,6 +93,15 @@ alike."
     #[arg(long, value_name = "FROM:TO", help_heading = "Frames", conflicts_with_all = ["world", "body"])]
     pub axes: Option<Change>,
 }
+
+/// The long help of `--angle-order`, with the engines' recipes.
+const ANGLE_ORDER_HELP: &str = "The values of the forms euler and t-euler (and of euler: literals) \
+by axis rather than in the order of --seq: the letters x, y and z once each, in the order the values \
+come, with - before an angle that is counted the other way. Unity's inspector shows x, y, z of the \
+sequence zxy: --from euler --seq zxy --angle-order xyz; Unreal's FRotator(pitch, yaw, roll) is --from \
+euler --seq ZYX --angle-order=-y,z,-x (pitch and roll counted the other way). For sequences of three \
+different axes. The forms ypr, rpy and the sequences' names (--to ZYX) keep their own order, so that \
+one run can read by axis and write in order.";
 
 /// The long help of `--world`, which says what the conventions are.
 const FRAMES_HELP: &str = "Re-express the reference frame: the rotations and poses read are in the \
