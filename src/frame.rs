@@ -195,20 +195,11 @@ impl fmt::Display for Change {
     }
 }
 
-/// The changes of axes of a run: of the reference frame and of the moving frame.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// The changes of axes of a run: of the reference frame and of the moving frame (none where both
+/// are left as they are, so that a run without them pays one branch a record).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Frames {
-    world: AxisMap,
-    body: AxisMap,
-}
-
-impl Default for Frames {
-    fn default() -> Frames {
-        Frames {
-            world: AxisMap::IDENTITY,
-            body: AxisMap::IDENTITY,
-        }
-    }
+    maps: Option<(AxisMap, AxisMap)>,
 }
 
 impl Frames {
@@ -240,31 +231,27 @@ impl Frames {
             )));
         }
         let map = |c: Option<Change>| c.map_or(AxisMap::IDENTITY, |c| c.map());
+        let maps = (map(world), map(body));
         Ok(Frames {
-            world: map(world),
-            body: map(body),
+            maps: (maps != (AxisMap::IDENTITY, AxisMap::IDENTITY)).then_some(maps),
         })
-    }
-
-    /// Whether the frames are left as they are.
-    pub fn is_identity(&self) -> bool {
-        self.world == AxisMap::IDENTITY && self.body == AxisMap::IDENTITY
     }
 
     /// A pose (or rotation) of the body in the world, re-expressed: S_w T S_bᵀ.
     #[inline]
     pub fn pose(&self, pose: &Pose) -> Pose {
-        if self.is_identity() {
-            return *pose;
+        match &self.maps {
+            None => *pose,
+            Some((world, body)) => pose
+                .re_expressed(world, body)
+                .expect("the handedness of both maps was checked"),
         }
-        pose.re_expressed(&self.world, &self.body)
-            .expect("the handedness of both maps was checked")
     }
 
     /// A point or vector given in the body frame's old axes, in the world frame's new axes once the
     /// pose has moved it: S_w applied to the result.
     pub fn world_point(&self, v: [f64; 3]) -> [f64; 3] {
-        self.world.apply(v)
+        self.maps.map_or(v, |(world, _)| world.apply(v))
     }
 }
 

@@ -25,6 +25,11 @@ Streams say what they are where they can: JSON starts with { or [, a CSV header 
 a TUM or EuRoC file has its header; the form read is then found from the column names, the JSON keys or \
 the trajectory format, and --from and -i are needed only where the input does not say.
 
+Frames: --world, --body and --axes re-express rotations and poses between axis conventions (FLU, \
+NED, or a preset: ros, opencv, opengl, unity, unreal, enu, ned, ...); --passive reads matrices as frame \
+transformations C = Rᵀ; --angle-order gives Euler values by axis, as engines show them; rot identify \
+finds which convention numbers are in.
+
 Warnings (gimbal lock, a non-orthogonal matrix, a non-unit quaternion) and errors go to stderr. \
 Exit status: 0 success (warnings allowed), 1 bad input, 2 bad usage.";
 

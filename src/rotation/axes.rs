@@ -21,7 +21,7 @@ const FRAC_1_SQRT_2_LO: f64 = -4.833646656726457e-17;
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct AxisMap {
     /// For each new axis, the old axis it is (0, 1, 2) and whether it points the other way.
-    rows: [(usize, bool); 3],
+    rows: [(u8, bool); 3],
 }
 
 impl AxisMap {
@@ -49,14 +49,16 @@ impl AxisMap {
                 return None;
             }
         }
-        Some(AxisMap { rows })
+        Some(AxisMap {
+            rows: rows.map(|(axis, reversed)| (axis as u8, reversed)),
+        })
     }
 
     /// The matrix S, row-major.
     pub fn matrix(&self) -> [[i8; 3]; 3] {
         let mut m = [[0; 3]; 3];
         for (i, (axis, reversed)) in self.rows.iter().enumerate() {
-            m[i][*axis] = if *reversed { -1 } else { 1 };
+            m[i][usize::from(*axis)] = if *reversed { -1 } else { 1 };
         }
         m
     }
@@ -72,7 +74,7 @@ impl AxisMap {
     pub fn inverse(&self) -> AxisMap {
         let mut rows = [(0, false); 3];
         for (i, (axis, reversed)) in self.rows.iter().enumerate() {
-            rows[*axis] = (i, *reversed);
+            rows[usize::from(*axis)] = (i as u8, *reversed);
         }
         AxisMap { rows }
     }
@@ -81,7 +83,7 @@ impl AxisMap {
     pub fn after(&self, first: &AxisMap) -> AxisMap {
         AxisMap {
             rows: self.rows.map(|(axis, reversed)| {
-                let (old, r) = first.rows[axis];
+                let (old, r) = first.rows[usize::from(axis)];
                 (old, reversed != r)
             }),
         }
@@ -89,8 +91,14 @@ impl AxisMap {
 
     /// S v, exactly.
     pub fn apply(&self, v: [f64; 3]) -> [f64; 3] {
-        self.rows
-            .map(|(axis, reversed)| if reversed { -v[axis] } else { v[axis] })
+        self.rows.map(|(axis, reversed)| {
+            let x = v[usize::from(axis)];
+            if reversed {
+                -x
+            } else {
+                x
+            }
+        })
     }
 
     /// The quaternion of the rotation det(S)·S, scaled so that its components are 0 or ±1 (the 24
