@@ -128,6 +128,62 @@ fn presets_map_axes_as_written_out_by_hand() {
     }
 }
 
+/// Each preset's axes, written out from its letters: row i is the direction of its axis i in the
+/// reference of its kind (FLU for bodies, ENU for worlds).
+const PRESETS: &[(&str, bool, M3)] = &[
+    ("ros", false, [[1., 0., 0.], [0., 1., 0.], [0., 0., 1.]]),
+    ("flu", false, [[1., 0., 0.], [0., 1., 0.], [0., 0., 1.]]),
+    ("frd", false, [[1., 0., 0.], [0., -1., 0.], [0., 0., -1.]]),
+    (
+        "opencv",
+        false,
+        [[0., -1., 0.], [0., 0., -1.], [1., 0., 0.]],
+    ),
+    (
+        "ros-optical",
+        false,
+        [[0., -1., 0.], [0., 0., -1.], [1., 0., 0.]],
+    ),
+    (
+        "opengl",
+        false,
+        [[0., -1., 0.], [0., 0., 1.], [-1., 0., 0.]],
+    ),
+    ("unity", false, [[0., -1., 0.], [0., 0., 1.], [1., 0., 0.]]),
+    ("unreal", false, [[1., 0., 0.], [0., -1., 0.], [0., 0., 1.]]),
+    ("enu", true, [[1., 0., 0.], [0., 1., 0.], [0., 0., 1.]]),
+    ("ned", true, [[0., 1., 0.], [1., 0., 0.], [0., 0., -1.]]),
+];
+
+/// Every pair of presets of one kind maps coordinates by S = D_B D_Aᵀ; pairs of two kinds are
+/// refused.
+#[test]
+fn every_pair_of_presets_maps_by_its_definition() {
+    let basis = "1 0 0\n0 1 0\n0 0 1\n";
+    for (a, world_a, da) in PRESETS {
+        for (b, world_b, db) in PRESETS {
+            let change = format!("{a}:{b}");
+            let args = ["apply", "--axes", &change, "rz:0"];
+            if world_a != world_b {
+                let e = stderr(&piped(&args, basis).code(2));
+                assert!(e.contains("share no directions"), "{change}: {e}");
+                continue;
+            }
+            let s = product(*db, transpose(*da));
+            let out = stdout(&piped(&args, basis).success());
+            let columns: Vec<Vec<f64>> = out.lines().map(numbers).collect();
+            for j in 0..3 {
+                assert_eq!(
+                    columns[j],
+                    [s[0][j], s[1][j], s[2][j]],
+                    "{change}, e{}",
+                    j + 1
+                );
+            }
+        }
+    }
+}
+
 #[test]
 fn rotations_and_poses_become_s_r_s_transposed() {
     let mut rng = Rng::new(13);
