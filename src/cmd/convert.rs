@@ -98,7 +98,7 @@ fn everything(
         // The sequence of --seq by axis, where --angle-order says so.
         let order = plan.angle_order.filter(|_| seq == plan.seq);
         let ordered = |unit, angles| match order {
-            Some(order) => crate::form::by_axis(order, seq, angles, unit),
+            Some(order) => order.written(seq, angles, unit),
             None => angles,
         };
         let order = order.map_or(String::new(), |o| format!(", {o}"));

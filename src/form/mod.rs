@@ -11,7 +11,7 @@ mod values;
 
 pub use order::AngleOrder;
 pub use table::{Checks, Fixed, Kind, Role};
-pub use values::{angle_of, by_axis, Defects, FormError, FormOptions, Read};
+pub use values::{angle_of, Defects, FormError, FormOptions, Read};
 
 use crate::io::{Format, Item};
 use crate::rotation::{EulerSequence, ParseSequenceError};

@@ -2,7 +2,7 @@
 //! applied, as engines' inspectors show them (Unity's x, y, z fields; Unreal's FRotator(pitch, yaw,
 //! roll)), each angle with its sense where an engine counts it the other way.
 
-use crate::rotation::{Axis, EulerSequence};
+use crate::rotation::{from_radians, AngleUnit, Axis, EulerSequence};
 use std::fmt;
 use std::str::FromStr;
 
@@ -108,6 +108,25 @@ impl AngleOrder {
         self.places(seq)
             .is_ok_and(|p| p == [(0, false), (1, false), (2, false)])
     }
+
+    /// Euler angles of `seq`, in its order, as they are written by axis: an angle counted the other
+    /// way negated (−0 as 0, and −π as π, so that the ranges stay (−π, π]). (A sequence the order
+    /// does not apply to was refused when the plan was settled: its angles are left as they are.)
+    pub fn written(&self, seq: EulerSequence, angles: [f64; 3], unit: AngleUnit) -> [f64; 3] {
+        let Ok(places) = self.places(seq) else {
+            return angles;
+        };
+        let half_turn = from_radians(std::f64::consts::PI, unit);
+        let mut out = [0.0; 3];
+        for (j, (k, negated)) in places.into_iter().enumerate() {
+            out[k] = match (negated, 0.0 - angles[j]) {
+                (false, _) => angles[j],
+                (true, x) if x == -half_turn => half_turn,
+                (true, x) => x,
+            };
+        }
+        out
+    }
 }
 
 #[cfg(test)]
@@ -131,6 +150,16 @@ mod tests {
         assert!(!unity.is_sequence_order(zxy));
         let zxz: EulerSequence = "ZXZ".parse().unwrap();
         assert_eq!(unity.places(zxz), Err(ProperSequence(zxz)));
+        // Written by axis: ZYX angles (yaw 1, pitch 2, roll 3) as Unreal's pitch, yaw, roll.
+        let d = AngleUnit::Degrees;
+        assert_eq!(
+            unreal.written(EulerSequence::ZYX, [10.0, 20.0, 30.0], d),
+            [-20.0, 10.0, -30.0]
+        );
+        assert_eq!(
+            unreal.written(EulerSequence::ZYX, [180.0, 0.0, -180.0], d),
+            [0.0, 180.0, 180.0]
+        );
         for bad in ["xy", "xyzx", "xxz", "x-", "abc", "--xyz"] {
             assert!(bad.parse::<AngleOrder>().is_err(), "{bad}");
         }

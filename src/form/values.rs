@@ -5,8 +5,7 @@ use super::{Checks, Form, QuatOrder, Role};
 use crate::diag::{ErrorKind, Warning};
 use crate::format::shortest;
 use crate::rotation::{
-    matrix_defects, quat_norm, Angle, AngleUnit, EulerSequence, Pose, QuatSign, Reading, Rotation,
-    RotationError,
+    matrix_defects, quat_norm, Angle, AngleUnit, Pose, QuatSign, Reading, Rotation, RotationError,
 };
 use crate::value::Value;
 use std::f64::consts::TAU;
@@ -323,7 +322,7 @@ impl Form {
         let euler = |seq, order: Option<AngleOrder>, out: &mut [f64]| {
             let e = rotation.to_euler(seq, options.unit);
             out.copy_from_slice(&match order {
-                Some(order) => by_axis(order, seq, e.angles, options.unit),
+                Some(order) => order.written(seq, e.angles, options.unit),
                 None => e.angles,
             });
             e.warning(options.gimbal_tolerance, input_error)
@@ -386,30 +385,6 @@ impl FormOptions {
             m
         }
     }
-}
-
-/// Euler angles of `seq`, in its order, as they are written by axis in `order`: an angle counted the
-/// other way negated (−0 as 0, and −π as π, so that the ranges stay (−π, π]). (A sequence the order
-/// does not apply to was refused when the plan was settled.)
-pub fn by_axis(
-    order: AngleOrder,
-    seq: EulerSequence,
-    angles: [f64; 3],
-    unit: AngleUnit,
-) -> [f64; 3] {
-    let Ok(places) = order.places(seq) else {
-        return angles;
-    };
-    let half_turn = crate::rotation::from_radians(std::f64::consts::PI, unit);
-    let mut out = [0.0; 3];
-    for (j, (k, negated)) in places.into_iter().enumerate() {
-        out[k] = match (negated, 0.0 - angles[j]) {
-            (false, _) => angles[j],
-            (true, x) if x == -half_turn => half_turn,
-            (true, x) => x,
-        };
-    }
-    out
 }
 
 #[cfg(test)]
