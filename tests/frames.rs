@@ -1051,6 +1051,61 @@ fn identify_fails_when_nothing_fits_and_on_bad_input() {
     assert!(e.contains("column name"), "{e}");
 }
 
+/// Passive and by-axis values are the active ones moved, to the bit: a passive matrix is the
+/// transpose, a passive pose matrix the inverse pose, Euler angles by axis the sequence's angles
+/// placed and negated; and each reads back as the rotation it was written from.
+#[test]
+fn passive_and_by_axis_values_are_the_others_moved_to_the_bit() {
+    let mut rng = Rng::new(31);
+    for _ in 0..16 {
+        let q = rng.quaternion();
+        let tq = format!(
+            "{},{},{},{}",
+            rng.range(-9.0, 9.0),
+            rng.range(-9.0, 9.0),
+            rng.range(-9.0, 9.0),
+            q.map(|c| c.to_string()).join(",")
+        );
+        let get = |args: &[&str]| {
+            numbers(&ok(
+                &[&["convert", "--from", "tq"], args, &[tq.as_str()]].concat()
+            ))
+        };
+        let active = get(&["--to", "matrix", "--rotation-only"]);
+        let passive = get(&["--to", "matrix", "--rotation-only", "--passive"]);
+        assert_eq!(passive, flat(transpose(matrix(&active))));
+        let inverse = numbers(&ok(&["invert", "--from", "tq", "--to", "pose34", &tq]));
+        assert_eq!(get(&["--to", "pose34", "--passive"]), inverse);
+        let seq = get(&["--to", "euler", "--seq", "zxy", "--rotation-only"]);
+        let by_axis = get(&[
+            "--to",
+            "euler",
+            "--seq",
+            "zxy",
+            "--angle-order=-y,z,-x",
+            "--rotation-only",
+        ]);
+        // zxy's angles are about z, x, y; by axis -y,z,-x: −y, z, −x.
+        assert_eq!(by_axis, [0.0 - seq[2], seq[0], 0.0 - seq[1]]);
+        // Read back with the same options: the same rotation.
+        let text: Vec<String> = by_axis.iter().map(f64::to_string).collect();
+        let mut args = vec![
+            "convert",
+            "--from",
+            "euler",
+            "--seq",
+            "zxy",
+            "--angle-order=-y,z,-x",
+            "--to",
+            "quat",
+        ];
+        args.extend(text.iter().map(String::as_str));
+        let back = numbers(&ok(&args));
+        let want = get(&["--to", "quat", "--rotation-only"]);
+        assert!(quat_gap(&back, &want) <= 4.0 * EPS, "{back:?} {want:?}");
+    }
+}
+
 mod properties {
     use proptest::prelude::*;
     use rot::frame::{Change, Frames};

@@ -4,7 +4,7 @@
 
 use rot::cli::OnError;
 use rot::diag::{Diagnostics, Error};
-use rot::form::{Form, FormOptions};
+use rot::form::{AngleOrder, Form, FormOptions};
 use rot::io::sink::Sink;
 use rot::io::{Format, Layout, Reader, Writer};
 use rot::rotation::AngleUnit;
@@ -13,9 +13,18 @@ use std::cell::RefCell;
 use std::io::Write;
 use std::rc::Rc;
 
-/// Every form: both quaternion orders, the 24 Euler sequences and the pose forms included.
+/// Every form: both quaternion orders, the 24 Euler sequences (the Tait-Bryan ones also by axis, as
+/// Unreal's pitch, yaw, roll) and the pose forms included.
 pub fn forms() -> Vec<Form> {
-    Form::all().collect()
+    let order: AngleOrder = "-y,z,-x".parse().expect("an angle order");
+    let by_axis = Form::all().filter_map(move |f| match f {
+        Form::Euler(seq, None) if order.places(seq).is_ok() => Some(Form::Euler(seq, Some(order))),
+        Form::TEuler(seq, None) if order.places(seq).is_ok() => {
+            Some(Form::TEuler(seq, Some(order)))
+        }
+        _ => None,
+    });
+    Form::all().chain(by_axis).collect()
 }
 
 /// The trajectory format the byte `b` picks, with the form of its poses.
@@ -41,6 +50,7 @@ pub fn options(flags: u8) -> FormOptions {
         } else {
             AngleUnit::Radians
         },
+        passive: flags & 2 == 2,
         ..FormOptions::default()
     }
 }
@@ -69,11 +79,20 @@ pub fn check_records(mut reader: Reader, from: Form, options: &FormOptions) -> u
             };
             let again = to.read(&back, &loose).expect("output reads back");
             let (angle, _) = read.pose.rotation.angle_to(&again.pose.rotation);
-            if to.is_pose() {
+            // A translation is written as it is, but for a passive pose matrix, which holds −C t:
+            // read back, t = −Cᵀ(−C t) is t to rounding.
+            let passive = options.passive && matches!(to, Form::Pose | Form::Pose34);
+            if to.is_pose() && !passive {
                 assert_eq!(
                     again.pose.translation, read.pose.translation,
                     "{to}: {out:?}"
                 );
+            } else if to.is_pose() {
+                let t = read.pose.translation;
+                let scale = t.iter().fold(f64::MIN_POSITIVE, |m, x| m.max(x.abs()));
+                for (a, b) in again.pose.translation.iter().zip(t) {
+                    assert!((a - b).abs() <= 8.0 * f64::EPSILON * scale, "{to}: {out:?}");
+                }
             }
             assert!(
                 angle <= 32.0 * f64::EPSILON,

@@ -28,6 +28,7 @@ fuzz_target!(|data: &[u8]| {
         let names = Names {
             seq,
             scalar_last: seq != EulerSequence::ZYX,
+            angle_order: (seq == EulerSequence::ZYX).then(rot::form::AngleOrder::xyz),
         };
         if let Ok(Operand::Literal(l)) = parse_operand(&text, names, &FormOptions::default()) {
             let q = l.pose.rotation.to_quat(QuatSign::Keep);
