@@ -827,7 +827,7 @@ _rot() {
             return 0
             ;;
         rot__subcmd__identify)
-            opts="-q -i -o -h --as --tolerance --precision --strict --quiet --input --output --format --file --out --columns --key --no-header --delimiter --stamp-unit --keep-input --on-error --help"
+            opts="-f -d -q -i -o -h --as --tolerance --from --degrees --world --body --axes --precision --strict --quiet --input --output --format --file --out --columns --key --no-header --delimiter --stamp-unit --keep-input --on-error --help"
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
                 return 0
@@ -838,6 +838,26 @@ _rot() {
                     return 0
                     ;;
                 --tolerance)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --from)
+                    COMPREPLY=($(compgen -W "matrix mat dcm quat quaternion q wxyz xyzw axis-angle aa rotvec rv euler ypr rpy pose transform pose34 kitti tq t-euler XYX XYZ XZX XZY YXY YXZ YZX YZY ZXY ZXZ ZYX ZYZ xyx xyz xzx xzy yxy yxz yzx yzy zxy zxz zyx zyz" -- "${cur}"))
+                    return 0
+                    ;;
+                -f)
+                    COMPREPLY=($(compgen -W "matrix mat dcm quat quaternion q wxyz xyzw axis-angle aa rotvec rv euler ypr rpy pose transform pose34 kitti tq t-euler XYX XYZ XZX XZY YXY YXZ YZX YZY ZXY ZXZ ZYX ZYZ xyx xyz xzx xzy yxy yxz yzx yzy zxy zxz zyx zyz" -- "${cur}"))
+                    return 0
+                    ;;
+                --world)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --body)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --axes)
                     COMPREPLY=($(compgen -f "${cur}"))
                     return 0
                     ;;

@@ -878,8 +878,9 @@ fn identified(values: &[String], known: &str) -> Vec<Vec<String>> {
     ok_or_note(&args)
         .lines()
         .map(|l| {
-            let reading = l.split_once(' ').unwrap().1.trim();
+            let reading = l.split_once(" rad ").unwrap().1.trim();
             let reading = reading.split("  (translation").next().unwrap();
+            let reading = reading.split("  (and ").next().unwrap();
             reading.split("  = ").map(String::from).collect()
         })
         .collect()
@@ -1023,7 +1024,7 @@ fn identify_fails_when_nothing_fits_and_on_bad_input() {
     let a = run(&["identify", "30", "20", "10", "--as", "quat:0.5,0.5,0.5,0.5"]).code(1);
     let e = stderr(&a);
     assert!(
-        e.contains("no reading of the 3 values gives the known rotation; the nearest:"),
+        e.contains("no reading of the 3 values gives the known rotation within 0.2 rad (what the digits given allow; --tolerance widens it); the nearest:"),
         "{e}"
     );
     // Four decimals fit to about 1e-4; --tolerance widens it.
@@ -1104,6 +1105,130 @@ fn passive_and_by_axis_values_are_the_others_moved_to_the_bit() {
         let want = get(&["--to", "quat", "--rotation-only"]);
         assert!(quat_gap(&back, &want) <= 4.0 * EPS, "{back:?} {want:?}");
     }
+}
+
+#[test]
+fn identify_finds_signed_orders_colmap_order_degrees_and_frames() {
+    // Unreal's FRotator(10, 20, 30): pitch and roll counted the other way.
+    let known = known_quat(
+        &[
+            "--from",
+            "euler",
+            "--seq",
+            "ZYX",
+            "--angle-order=-y,z,-x",
+            "-d",
+        ],
+        &["10".into(), "20".into(), "30".into()],
+    );
+    let values: Vec<String> = ["10", "20", "30"].map(String::from).to_vec();
+    let lines = identified(&values, &known);
+    assert_eq!(lines.len(), 1, "{lines:?}");
+    assert!(
+        lines[0]
+            .iter()
+            .any(|r| r.contains("--angle-order=-y,z,-x -d")),
+        "{lines:?}"
+    );
+    // COLMAP's QW QX QY QZ TX TY TZ of a world-to-camera pose.
+    let colmap = ["0.7071068", "0", "0.7071068", "0", "1", "2", "3"]
+        .map(String::from)
+        .to_vec();
+    let out = stdout(
+        &run(&[
+            &["identify"],
+            &colmap.iter().map(String::as_str).collect::<Vec<_>>()[..],
+            &[
+                "--as",
+                "tq:3,-2,-1,0.7071067811865476,0,-0.7071067811865476,0",
+            ],
+        ]
+        .concat())
+        .success(),
+    );
+    assert!(
+        out.contains("rot invert --from tq (the values are the quaternion, then the translation"),
+        "{out}"
+    );
+    // A stream's known angles in degrees (-d), named by --from and --columns.
+    let csv = "a,b,c,k1,k2,k3\n30,20,10,10,20,30\n";
+    let out = stdout(
+        &piped(
+            &["identify", "-d", "--from", "ypr", "--columns", "k1,k2,k3"],
+            csv,
+        )
+        .success(),
+    );
+    assert!(
+        out.contains("rot convert --from euler --seq xyz -d"),
+        "{out}"
+    );
+    // Unity values, known as a ROS rotation: --axes unity:ros re-expresses each reading.
+    let ros = ok(&[
+        "convert",
+        "--from",
+        "euler",
+        "--seq",
+        "zxy",
+        "--angle-order",
+        "xyz",
+        "-d",
+        "--axes",
+        "unity:ros",
+        "--to",
+        "xyzw",
+        "30",
+        "20",
+        "10",
+    ]);
+    let known = format!(
+        "xyzw:{}",
+        numbers(&ros)
+            .iter()
+            .map(f64::to_string)
+            .collect::<Vec<_>>()
+            .join(",")
+    );
+    let out = stdout(
+        &run(&[
+            "identify",
+            "30",
+            "20",
+            "10",
+            "--axes",
+            "unity:ros",
+            "--as",
+            &known,
+        ])
+        .success(),
+    );
+    assert!(out.contains("--seq zxy --angle-order xyz -d"), "{out}");
+}
+
+/// `invert` re-expresses the pose it writes: COLMAP's world-to-camera pose becomes camera-to-world
+/// with the camera's axes changed by --body (S_w T⁻¹ S_bᵀ).
+#[test]
+fn invert_re_expresses_the_inverse() {
+    let csv = "image_id,qw,qx,qy,qz,tx,ty,tz,name\n1,0.7071067811865476,0,0.7071067811865476,0,1,2,3,a.jpg\n";
+    let out = stdout(
+        &piped(
+            &[
+                "invert",
+                "--body",
+                "opencv:opengl",
+                "--to",
+                "pose34",
+                "-o",
+                "text",
+            ],
+            csv,
+        )
+        .success(),
+    );
+    let m = numbers(&out);
+    // Camera-to-world: R = Ry(−90°), centre (3, −2, −1); OpenGL's camera axes: columns 2 and 3 negated.
+    let want = [0., 0., 1., 3., 0., -1., 0., -2., 1., 0., 0., -1.];
+    assert!(max_gap(&m, &want) <= 4.0 * EPS, "{m:?}");
 }
 
 mod properties {

@@ -81,6 +81,15 @@ names are also forms of their own (--from ZYX --to xyz).")]
     #[arg(long, value_name = "TOL", default_value = "1e-5", value_parser = parse_tolerance, help_heading = "Validation")]
     pub tolerance: f64,
 
+    #[command(flatten)]
+    pub frames: FrameArgs,
+}
+
+/// `--world`, `--body` and `--axes`: the changes of axes of the rotations a command writes (or
+/// reports on). Every command that reads rotations has them.
+#[derive(Args, Debug, Default)]
+#[command(next_help_heading = "Frames")]
+pub struct FrameArgs {
     /// Re-express the reference frame: from one axis convention to another (enu:ned)
     #[arg(long, value_name = "FROM:TO", help_heading = "Frames", long_help = FRAMES_HELP)]
     pub world: Option<Change>,
@@ -280,7 +289,7 @@ fn parse_tolerance(s: &str) -> Result<f64, String> {
 /// A value parser that parses with `parse` and offers `names` to shell completions; it accepts more
 /// than it offers (any case, `_` for `-`, hidden spellings).
 #[derive(Clone)]
-struct Names<T> {
+pub(super) struct Names<T> {
     names: fn() -> Vec<String>,
     parse: fn(&str) -> Result<T, FormNameError>,
 }
@@ -307,7 +316,7 @@ fn sequences() -> impl Iterator<Item = String> {
     EulerSequence::all().map(|s| s.to_string())
 }
 
-fn form_names() -> Names<FormName> {
+pub(super) fn form_names() -> Names<FormName> {
     Names {
         names: || {
             listed_names()

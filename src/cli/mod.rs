@@ -4,10 +4,12 @@
 mod args;
 
 pub use args::{
-    FromArg, OnError, OutputArgs, ReportArgs, RotationArgs, SignPolicy, StreamArgs, ToArgs,
+    FrameArgs, FromArg, OnError, OutputArgs, ReportArgs, RotationArgs, SignPolicy, StreamArgs,
+    ToArgs,
 };
 
 use crate::form::layout::forms_help;
+use crate::form::FormName;
 use clap::{Args, Parser, Subcommand};
 use std::ffi::OsString;
 
@@ -365,6 +367,17 @@ pub struct IdentifyArgs {
     /// quanta of the least precise number given: 2e-4 for four decimals]
     #[arg(long, value_name = "ANGLE")]
     pub tolerance: Option<String>,
+
+    /// The form of the known rotation in a stream [default: the one its CSV columns or JSON keys
+    /// name]
+    #[arg(long, short = 'f', value_name = "FORM", value_parser = args::form_names(), hide_possible_values = true)]
+    pub from: Option<FormName>,
+
+    /// The known rotation's angles (--as, and a stream's) are in degrees where they carry no unit
+    #[arg(long, short = 'd')]
+    pub degrees: bool,
+    #[command(flatten)]
+    pub frames: FrameArgs,
     #[command(flatten)]
     pub report: ReportArgs,
     #[command(flatten)]

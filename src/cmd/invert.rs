@@ -22,8 +22,10 @@ pub fn run(args: &InvertArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     let codec = Codec::new(from, to, plan.options, plan.sign);
     codec.check_rotation_only(from.is_pose(), args.to.rotation_only)?;
     codec.check_angle_order_used(&plan)?;
+    // The frames are those of the inverse, the pose written: a world-to-camera pose read (COLMAP's)
+    // is written camera-to-world with the camera's axes changed by --body.
     let frames = plan.frames;
     map_poses(&plan, &mut input, codec, diag, 0.0, |p| {
-        frames.pose(&p).inverse()
+        frames.pose(&p.inverse())
     })
 }

@@ -81,6 +81,28 @@ impl fmt::Display for AngleOrder {
 pub struct ProperSequence(pub EulerSequence);
 
 impl AngleOrder {
+    /// Every order: the six orders of the axes, each angle counted either way.
+    pub fn all() -> impl Iterator<Item = AngleOrder> {
+        let perms = [
+            [Axis::X, Axis::Y, Axis::Z],
+            [Axis::X, Axis::Z, Axis::Y],
+            [Axis::Y, Axis::X, Axis::Z],
+            [Axis::Y, Axis::Z, Axis::X],
+            [Axis::Z, Axis::X, Axis::Y],
+            [Axis::Z, Axis::Y, Axis::X],
+        ];
+        perms.into_iter().flat_map(|axes| {
+            (0..8).map(move |signs| AngleOrder {
+                slots: std::array::from_fn(|i| (axes[i], signs & (1 << i) != 0)),
+            })
+        })
+    }
+
+    /// How many of the angles are counted the other way.
+    pub fn negations(&self) -> usize {
+        self.slots.iter().filter(|s| s.1).count()
+    }
+
     /// The angles in axis order x, y, z, unsigned.
     pub fn xyz() -> AngleOrder {
         AngleOrder {
@@ -160,6 +182,8 @@ mod tests {
             unreal.written(EulerSequence::ZYX, [180.0, 0.0, -180.0], d),
             [0.0, 180.0, 180.0]
         );
+        assert_eq!(AngleOrder::all().count(), 48);
+        assert_eq!(unreal.negations(), 2);
         for bad in ["xy", "xyzx", "xxz", "x-", "abc", "--xyz"] {
             assert!(bad.parse::<AngleOrder>().is_err(), "{bad}");
         }

@@ -154,7 +154,7 @@ impl Plan {
                 }
                 None => None,
             },
-            frames: Frames::new(rotations.world, rotations.body, rotations.axes)?,
+            frames: rotations.frames.settle()?,
             seq: rotations.seq,
             scalar_last: rotations.scalar_last,
             sign: output.quat_sign,

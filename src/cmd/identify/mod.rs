@@ -12,6 +12,7 @@ use crate::cli::IdentifyArgs;
 use crate::diag::{Diagnostics, Error, Location};
 use crate::form::{AngleOrder, Form, FormOptions, QuatOrder, Role};
 use crate::format::short;
+use crate::frame::Frames;
 use crate::plan::Plan;
 use crate::rotation::{AngleUnit, Axis};
 use crate::value::parse_value;
@@ -25,12 +26,15 @@ type Key = (bool, bool, [(Axis, usize, bool); 3]);
 /// One way of reading the values.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Reading {
-    /// The form, an Euler form by axis (x, y, z) or in its sequence's order.
+    /// The form, an Euler form by axis or in its sequence's order.
     form: Form,
     degrees: bool,
     passive: bool,
     /// The values are of the inverse.
     inverse: bool,
+    /// The values of a `tq` are the quaternion first, then the translation (COLMAP's QW QX QY QZ TX
+    /// TY TZ), which no form of rot's is.
+    quat_first: bool,
 }
 
 impl Reading {
@@ -45,6 +49,13 @@ impl Reading {
             passive: self.passive,
             ..FormOptions::default()
         }
+    }
+
+    /// How far the reading is from the plainest ones, to spell a reading the plainest way it has:
+    /// an order by axis, each angle counted the other way, an inverse.
+    fn complexity(&self) -> usize {
+        let order = self.form.angle_order().map_or(0, |o| 1 + o.negations());
+        order + usize::from(self.inverse) + usize::from(self.quat_first)
     }
 
     /// The command that reads the values so.
@@ -63,7 +74,9 @@ impl Reading {
             s.push_str(" --scalar-last");
         }
         if let Some(order) = self.form.angle_order() {
-            s.push_str(&format!(" --angle-order {order}"));
+            // = before an order that starts with a sign, which would read as an option.
+            let eq = if order.negations() > 0 { "=" } else { " " };
+            s.push_str(&format!(" --angle-order{eq}{order}"));
         }
         if self.passive {
             s.push_str(" --passive");
@@ -71,12 +84,16 @@ impl Reading {
         if self.degrees {
             s.push_str(" -d");
         }
+        if self.quat_first {
+            s.push_str(" (the values are the quaternion, then the translation, as COLMAP's QW QX QY QZ TX TY TZ: give the translation first)");
+        }
         s
     }
 
     /// What makes two readings one: an Euler reading is the product of its three turns, each about
-    /// an axis by one of the values (negated in an inverse), so intrinsic ABC and extrinsic cba by
-    /// axis are the same reading. Other readings are their own.
+    /// an axis by one of the values, negated or not (an inverse reverses the product and negates
+    /// every turn), so that intrinsic ABC and extrinsic cba by the same axes are one reading, and
+    /// the inverse of one is another by axis. Other readings are their own.
     fn key(&self) -> Option<Key> {
         let seq = self.form.sequence()?;
         let places = self
@@ -105,60 +122,77 @@ impl Reading {
     fn tolerance(&self, pair: &Pair) -> (f64, f64) {
         let roles = self.form.kind().row().values;
         let (mut rotation, mut translation) = pair.known_quanta;
-        for (spec, q) in roles.iter().zip(&pair.quanta) {
+        for (spec, q) in roles.iter().zip(self.values(&pair.quanta)) {
             match spec.role {
-                Role::Translation => translation = translation.max(*q),
+                Role::Translation => translation = translation.max(q),
                 Role::Angle if self.degrees => rotation = rotation.max(q * PI / 180.0),
-                Role::Angle | Role::Number => rotation = rotation.max(*q),
+                Role::Angle | Role::Number => rotation = rotation.max(q),
                 Role::LastRow => {}
             }
         }
         (2.0 * rotation + 1e-12, 2.0 * translation + 1e-9)
     }
+
+    /// The values in the order of the form (a quaternion given first moved after the translation).
+    fn values<T: Copy>(&self, values: &[T]) -> Vec<T> {
+        if self.quat_first {
+            [&values[4..], &values[..4]].concat()
+        } else {
+            values.to_vec()
+        }
+    }
 }
 
-/// Every reading of `n` values.
+/// Every reading of `n` values, the plainest spellings first.
 fn readings(n: usize) -> Vec<Reading> {
     let plain = |form| Reading {
         form,
         degrees: false,
         passive: false,
         inverse: false,
+        quat_first: false,
     };
     let mut base = Vec::new();
     for form in Form::all().filter(|f| f.value_count() == n) {
-        let angles = form.kind().has_angles();
         for degrees in [false, true] {
-            if degrees && !angles {
+            if degrees && !form.kind().has_angles() {
                 continue;
             }
             base.push(Reading {
                 degrees,
                 ..plain(form)
             });
-            // By axis, where that is not the sequence's own order.
-            let xyz = AngleOrder::xyz();
-            let by_axis = match form {
-                Form::Euler(seq, _) if xyz.places(seq).is_ok() && !xyz.is_sequence_order(seq) => {
-                    Some(Form::Euler(seq, Some(xyz)))
+            // By axis, in every order, each angle counted either way, where that is not the
+            // sequence's own order.
+            let by_axis = AngleOrder::all().filter_map(|order| match form {
+                Form::Euler(seq, _) if order.places(seq).is_ok() => {
+                    Some(Form::Euler(seq, Some(order)))
                 }
-                Form::TEuler(seq, _) if xyz.places(seq).is_ok() && !xyz.is_sequence_order(seq) => {
-                    Some(Form::TEuler(seq, Some(xyz)))
+                Form::TEuler(seq, _) if order.places(seq).is_ok() => {
+                    Some(Form::TEuler(seq, Some(order)))
                 }
                 _ => None,
-            };
-            if let Some(form) = by_axis {
-                base.push(Reading {
-                    degrees,
-                    ..plain(form)
-                });
+            });
+            for form in by_axis {
+                let order = form.angle_order().expect("by axis");
+                if !order.is_sequence_order(form.sequence().expect("euler")) {
+                    base.push(Reading {
+                        degrees,
+                        ..plain(form)
+                    });
+                }
             }
         }
-        if matches!(form, Form::Matrix | Form::Pose | Form::Pose34) {
-            base.push(Reading {
+        match form {
+            Form::Matrix | Form::Pose | Form::Pose34 => base.push(Reading {
                 passive: true,
                 ..plain(form)
-            });
+            }),
+            Form::Tq(_) => base.push(Reading {
+                quat_first: true,
+                ..plain(form)
+            }),
+            _ => {}
         }
     }
     // The inverse of each, but of matrices, whose inverse is the passive reading.
@@ -171,6 +205,7 @@ fn readings(n: usize) -> Vec<Reading> {
         })
         .collect();
     base.extend(inverses);
+    base.sort_by_key(Reading::complexity);
     base
 }
 
@@ -183,7 +218,7 @@ struct Fit {
     fits: bool,
 }
 
-fn fit(reading: &Reading, pairs: &[Pair]) -> Option<Fit> {
+fn fit(reading: &Reading, pairs: &[Pair], frames: &Frames) -> Option<Fit> {
     let options = reading.options();
     let mut result = Fit {
         rotation: 0.0,
@@ -191,12 +226,16 @@ fn fit(reading: &Reading, pairs: &[Pair]) -> Option<Fit> {
         fits: true,
     };
     for pair in pairs {
-        let pose = reading.form.read(&pair.values, &options).ok()?.pose;
-        let pose = if reading.inverse {
+        let pose = reading
+            .form
+            .read(&reading.values(&pair.values), &options)
+            .ok()?
+            .pose;
+        let pose = frames.pose(&if reading.inverse {
             pose.inverse()
         } else {
             pose
-        };
+        });
         let (angle, _) = pose.rotation.angle_to(&pair.known.rotation);
         let (rotation_tol, translation_tol) = reading.tolerance(pair);
         result.rotation = result.rotation.max(angle);
@@ -222,6 +261,7 @@ pub fn run(args: &IdentifyArgs, diag: &mut Diagnostics) -> Result<(), Error> {
         &args.report,
         &args.stream,
     )?;
+    let frames = args.frames.settle()?;
     let mut pairs = pairs(args, &plan)?;
     if pairs.is_empty() {
         return Err(Error::usage("no pairs to identify: the input is empty"));
@@ -254,19 +294,19 @@ pub fn run(args: &IdentifyArgs, diag: &mut Diagnostics) -> Result<(), Error> {
             pair.known_quanta = (radians / 2.0, radians / 2.0);
         }
     }
-    let mut fits: Vec<(Reading, Fit)> = candidates
-        .iter()
-        .filter_map(|r| fit(r, &pairs).map(|f| (*r, f)))
-        .collect();
-    fits.sort_by(|a, b| a.1.rotation.total_cmp(&b.1.rotation));
-    // One line per reading; the same reading under other spellings follows it after "=".
-    let mut lines: Vec<(Reading, Fit, Vec<Reading>)> = Vec::new();
-    for (reading, f) in fits.iter().filter(|(_, f)| f.fits) {
-        match lines
+    // The readings grouped into those that are one (the plainest spelling first), each group with
+    // its fit; then the groups by their residual.
+    let mut groups: Vec<(Reading, Fit, Vec<Reading>)> = Vec::new();
+    for reading in &candidates {
+        let Some(f) = fit(reading, &pairs, &frames) else {
+            continue;
+        };
+        let key = reading.key();
+        match groups
             .iter_mut()
-            .find(|l| l.0.key().is_some() && l.0.key() == reading.key())
+            .find(|g| key.is_some() && g.0.key() == key)
         {
-            Some(line) => line.2.push(*reading),
+            Some(group) => group.2.push(*reading),
             // A passive matrix is also the inverse of the active one.
             None if reading.passive => {
                 let inverse = Reading {
@@ -274,47 +314,66 @@ pub fn run(args: &IdentifyArgs, diag: &mut Diagnostics) -> Result<(), Error> {
                     inverse: true,
                     ..*reading
                 };
-                lines.push((*reading, *f, vec![inverse]))
+                groups.push((*reading, f, vec![inverse]))
             }
-            None => lines.push((*reading, *f, Vec::new())),
+            None => groups.push((*reading, f, Vec::new())),
         }
     }
-    if lines.is_empty() {
-        let nearest: Vec<String> = fits
+    groups.sort_by(|a, b| a.1.rotation.total_cmp(&b.1.rotation));
+    let (fitting, rest): (Vec<_>, Vec<_>) = groups.into_iter().partition(|g| g.1.fits);
+    if fitting.is_empty() {
+        let nearest: Vec<String> = rest
             .iter()
             .take(3)
-            .map(|(r, f)| format!("{} ({} rad)", r.command(), short(f.rotation)))
+            .map(|(r, f, _)| format!("{} ({} rad)", r.command(), short(f.rotation)))
             .collect();
+        let allowed = candidates[0].tolerance(&pairs[0]).0;
         return Err(Error::input(
             Location::Arguments,
             format!(
-                "no reading of the {n} values gives the known rotation{}; the nearest: {}",
+                "no reading of the {n} values gives the known rotation{} within {} rad{}; the \
+                 nearest: {}",
                 if pairs.len() > 1 {
                     " for every pair"
                 } else {
                     ""
+                },
+                short(allowed),
+                if args.tolerance.is_some() {
+                    " (--tolerance)"
+                } else {
+                    " (what the digits given allow; --tolerance widens it)"
                 },
                 nearest.join(", ")
             ),
         ));
     }
     let mut out = String::new();
-    for (reading, f, same) in &lines {
-        out.push_str(&format!("{:<10} {}", short(f.rotation), reading.command()));
+    for (reading, f, same) in &fitting {
+        out.push_str(&format!(
+            "{:<14} {}",
+            format!("{} rad", short(f.rotation)),
+            reading.command()
+        ));
         if let Some(t) = f.translation {
             out.push_str(&format!("  (translation off by {})", short(t)));
         }
-        for other in same {
+        for other in same.iter().take(SPELLINGS) {
             out.push_str(&format!("  = {}", other.command()));
+        }
+        if same.len() > SPELLINGS {
+            let more = same.len() - SPELLINGS;
+            let s = if more == 1 { "" } else { "s" };
+            out.push_str(&format!("  (and {more} more spelling{s})"));
         }
         out.push('\n');
     }
     write_stdout(out.as_bytes())?;
-    if lines.len() > 1 {
+    if fitting.len() > 1 {
         diag.note(&format!(
             "{} readings fit {}: {} cannot tell them apart (a rotation about one axis, or by a \
              small angle, fits many); {}",
-            lines.len(),
+            fitting.len(),
             if pairs.len() == 1 {
                 "the pair".to_string()
             } else {
@@ -327,19 +386,54 @@ pub fn run(args: &IdentifyArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     Ok(())
 }
 
+/// How many other spellings of one reading a line shows.
+const SPELLINGS: usize = 1;
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
     fn readings_by_count() {
-        // 24 sequences × 2 units, 12 Tait-Bryan sequences by axis (but xyz and XYZ, in that order
-        // already) × 2 units, rotation vectors × 2 units; and each inverted.
-        assert_eq!(readings(3).len(), 2 * (48 + 2 * 10 + 2));
+        // 24 sequences × 2 units; the 12 Tait-Bryan ones by axis in 48 orders but their own × 2
+        // units; rotation vectors × 2 units; and each inverted.
+        assert_eq!(readings(3).len(), 2 * (48 + 12 * 47 * 2 + 2));
         // Quaternions in two orders, axis-angle × 2 units; inverted.
         assert_eq!(readings(4).len(), 2 * 4);
         // A matrix, active and passive (the inverse).
         assert_eq!(readings(9).len(), 2);
+        // tq in two orders, each also with the quaternion first; inverted.
+        assert_eq!(readings(7).len(), 2 * 4);
         assert!(readings(5).is_empty());
+    }
+
+    #[test]
+    fn readings_that_are_one() {
+        let euler = |seq: &str, order: Option<&str>, inverse| Reading {
+            form: Form::Euler(seq.parse().unwrap(), order.map(|o| o.parse().unwrap())),
+            degrees: true,
+            passive: false,
+            inverse,
+            quat_first: false,
+        };
+        // Intrinsic XYZ is extrinsic zyx by axis.
+        assert_eq!(
+            euler("XYZ", None, false).key(),
+            euler("zyx", Some("xyz"), false).key()
+        );
+        // The inverse of ZYX is XYZ by axis, each angle the other way.
+        assert_eq!(
+            euler("ZYX", None, true).key(),
+            euler("XYZ", Some("-z,-y,-x"), false).key()
+        );
+        assert_ne!(
+            euler("ZYX", None, false).key(),
+            euler("XYZ", None, false).key()
+        );
+        // The plainest spelling comes first.
+        assert!(
+            euler("ZYX", None, true).complexity()
+                < euler("XYZ", Some("-z,-y,-x"), false).complexity()
+        );
     }
 }

@@ -7,7 +7,7 @@ use crate::form::{Form, FormOptions, QuatOrder, Role};
 use crate::io::{Fields, Format, Source as Layout};
 use crate::literal::{literal_roles, parse_operand, Names, Operand};
 use crate::plan::{Holds, Plan, Source};
-use crate::rotation::{EulerSequence, Pose};
+use crate::rotation::{AngleUnit, EulerSequence, Pose};
 use crate::value::{parse_field, parse_value, tokens, Value};
 use std::f64::consts::PI;
 
@@ -47,14 +47,16 @@ fn quantum(token: &str) -> f64 {
 
 /// The quanta of a known value's rotation (radians) and translation, from its numbers as written and
 /// their roles.
-fn known_quanta(texts: &[&str], roles: &[Role]) -> (f64, f64) {
+fn known_quanta(texts: &[&str], roles: &[Role], degrees: bool) -> (f64, f64) {
     let (mut rotation, mut translation) = (0.0f64, 0.0f64);
     for (text, role) in texts.iter().zip(roles) {
         let q = quantum(text);
-        let degrees = text.ends_with("deg") || text.ends_with('°');
+        let in_degrees = text.ends_with("deg")
+            || text.ends_with('°')
+            || (degrees && *role == Role::Angle && !text.ends_with("rad"));
         match role {
             Role::Translation => translation = translation.max(q),
-            _ if degrees => rotation = rotation.max(q * PI / 180.0),
+            _ if in_degrees => rotation = rotation.max(q * PI / 180.0),
             _ => rotation = rotation.max(q),
         }
     }
@@ -79,6 +81,11 @@ pub fn pairs(args: &IdentifyArgs, plan: &Plan) -> Result<Vec<Pair>, Error> {
     };
     let options = FormOptions {
         tolerance: f64::INFINITY,
+        unit: if args.degrees {
+            AngleUnit::Degrees
+        } else {
+            AngleUnit::Radians
+        },
         ..FormOptions::default()
     };
     if !args.values.is_empty() {
@@ -104,7 +111,7 @@ pub fn pairs(args: &IdentifyArgs, plan: &Plan) -> Result<Vec<Pair>, Error> {
             values,
             known: literal.pose,
             known_is_pose: literal.is_pose,
-            known_quanta: known_quanta(&known_texts, &roles),
+            known_quanta: known_quanta(&known_texts, &roles, args.degrees),
             at: Location::Arguments,
         }]);
     }
@@ -115,7 +122,7 @@ pub fn pairs(args: &IdentifyArgs, plan: &Plan) -> Result<Vec<Pair>, Error> {
     }
     // (Text opens as quaternions, to be refused below with what identify reads.)
     let holds = Holds::Form {
-        given: None,
+        given: args.from.map(|n| n.resolve(EulerSequence::ZYX, false)),
         fallback: Some(Form::Quat(QuatOrder::ScalarFirst)),
     };
     let mut input = plan.open(Source::Stream, holds)?;
@@ -191,7 +198,7 @@ pub fn pairs(args: &IdentifyArgs, plan: &Plan) -> Result<Vec<Pair>, Error> {
             values,
             known: read.pose,
             known_is_pose: form.is_pose(),
-            known_quanta: known_quanta(&known_texts, &roles),
+            known_quanta: known_quanta(&known_texts, &roles, args.degrees),
             at,
         });
     }
