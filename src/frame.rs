@@ -9,7 +9,7 @@
 //! kind is S = D_B D_Aᵀ.
 
 use crate::diag::Error;
-use crate::rotation::{AxisMap, Pose};
+use crate::rotation::{AxisMap, Pose, Reexpression};
 use crate::suggest::closest;
 use std::fmt;
 use std::str::FromStr;
@@ -204,9 +204,9 @@ impl crate::cli::FrameArgs {
 
 /// The changes of axes of a run: of the reference frame and of the moving frame (none where both
 /// are left as they are, so that a run without them pays one branch a record).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Frames {
-    maps: Option<(AxisMap, AxisMap)>,
+    change: Option<Reexpression>,
 }
 
 impl Frames {
@@ -238,27 +238,30 @@ impl Frames {
             )));
         }
         let map = |c: Option<Change>| c.map_or(AxisMap::IDENTITY, |c| c.map());
-        let maps = (map(world), map(body));
+        let (world, body) = (map(world), map(body));
+        if (world, body) == (AxisMap::IDENTITY, AxisMap::IDENTITY) {
+            return Ok(Frames::default());
+        }
         Ok(Frames {
-            maps: (maps != (AxisMap::IDENTITY, AxisMap::IDENTITY)).then_some(maps),
+            change: Some(
+                Reexpression::new(world, body).expect("the handedness of both maps was checked"),
+            ),
         })
     }
 
     /// A pose (or rotation) of the body in the world, re-expressed: S_w T S_bᵀ.
     #[inline]
     pub fn pose(&self, pose: &Pose) -> Pose {
-        match &self.maps {
+        match &self.change {
             None => *pose,
-            Some((world, body)) => pose
-                .re_expressed(world, body)
-                .expect("the handedness of both maps was checked"),
+            Some(change) => change.pose(pose),
         }
     }
 
     /// A point or vector given in the body frame's old axes, in the world frame's new axes once the
     /// pose has moved it: S_w applied to the result.
     pub fn world_point(&self, v: [f64; 3]) -> [f64; 3] {
-        self.maps.map_or(v, |(world, _)| world.apply(v))
+        self.change.map_or(v, |c| c.world(v))
     }
 }
 

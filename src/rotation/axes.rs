@@ -5,11 +5,11 @@
 //! Signed permutations move numbers without arithmetic, so a translation or a vector is mapped
 //! exactly. A rotation's quaternion is mapped by one integer 4×4 matrix (the product of the left and
 //! right multiplications by the two maps' quaternions, scaled to small integers), each component a
-//! compensated dot product scaled by a power of two or by √½ in double-double and rounded once.
+//! compensated sum of exact products, scaled by a power of two or by √½ in double-double and rounded
+//! once.
 //! A change of handedness (det S = −1) is allowed where both frames change it, so that the result is
 //! still a rotation.
 
-use super::ops::dot_dd;
 use super::{Pose, Rotation};
 use std::f64::consts::FRAC_1_SQRT_2;
 
@@ -140,6 +140,21 @@ impl AxisMap {
     }
 }
 
+/// Σ cᵢ·qᵢ for small integers cᵢ, whose products are exact, as the sum and what rounding it left out
+/// (TwoSum at each step).
+#[inline]
+fn integer_dot(c: [f64; 4], q: [f64; 4]) -> (f64, f64) {
+    let (mut sum, mut err) = (0.0f64, 0.0f64);
+    for k in 0..4 {
+        let p = c[k] * q[k];
+        let s = sum + p;
+        let z = s - sum;
+        err += (sum - (s - z)) + (p - z);
+        sum = s;
+    }
+    (sum, err)
+}
+
 /// The Hamilton product of integer quaternions.
 fn product([w1, x1, y1, z1]: [i32; 4], [w2, x2, y2, z2]: [i32; 4]) -> [i32; 4] {
     [
@@ -150,35 +165,49 @@ fn product([w1, x1, y1, z1]: [i32; 4], [w2, x2, y2, z2]: [i32; 4]) -> [i32; 4] {
     ]
 }
 
-impl Rotation {
-    /// The rotation re-expressed in other axes: S_w R S_bᵀ, where `world` maps the axes of the
-    /// reference frame and `body` those of the moving frame. None where the two maps differ in
-    /// handedness, which would make a reflection of the rotation.
-    ///
-    /// ```
-    /// use rot::rotation::{Angle, AxisMap, QuatSign, Rotation};
-    ///
-    /// // A yaw of 30° about up (ENU, FLU) is a yaw of −30° about down (NED, FRD).
-    /// let enu_ned = AxisMap::new([(1, false), (0, false), (2, true)]).unwrap();
-    /// let flu_frd = AxisMap::new([(0, false), (1, true), (2, true)]).unwrap();
-    /// let yaw = Rotation::from_axis_angle([0.0, 0.0, 1.0], Angle::degrees(30.0))?;
-    /// let ned = yaw.re_expressed(&enu_ned, &flu_frd).unwrap();
-    /// let m = ned.to_matrix();
-    /// // The body's forward axis, north-east at 60° from north: (cos 60°, sin 60°, 0) in NED.
-    /// assert!((m[0][0] - 0.5).abs() <= 2.0 * f64::EPSILON);
-    /// assert!((m[1][0] - 0.75f64.sqrt()).abs() <= 2.0 * f64::EPSILON);
-    /// # Ok::<(), rot::rotation::RotationError>(())
-    /// ```
-    pub fn re_expressed(&self, world: &AxisMap, body: &AxisMap) -> Option<Rotation> {
+/// A change of the axes of both frames, settled once: R ↦ S_w R S_bᵀ and T ↦ S_w T S_bᵀ, the
+/// quaternion map an integer 4×4 matrix and its scale.
+///
+/// ```
+/// use rot::rotation::{Angle, AxisMap, Reexpression, Rotation};
+///
+/// // A yaw of 30° about up (ENU, FLU) is a heading of 60° about down (NED, FRD).
+/// let enu_ned = AxisMap::new([(1, false), (0, false), (2, true)]).unwrap();
+/// let flu_frd = AxisMap::new([(0, false), (1, true), (2, true)]).unwrap();
+/// let change = Reexpression::new(enu_ned, flu_frd).unwrap();
+/// let yaw = Rotation::from_axis_angle([0.0, 0.0, 1.0], Angle::degrees(30.0))?;
+/// let m = change.rotation(&yaw).to_matrix();
+/// // The body's forward axis, at 60° from north: (cos 60°, sin 60°, 0) in NED.
+/// assert!((m[0][0] - 0.5).abs() <= 2.0 * f64::EPSILON);
+/// assert!((m[1][0] - 0.75f64.sqrt()).abs() <= 2.0 * f64::EPSILON);
+/// // Maps of different handedness would make a reflection.
+/// let mirror = AxisMap::new([(0, false), (1, true), (2, false)]).unwrap();
+/// assert!(Reexpression::new(mirror, AxisMap::IDENTITY).is_none());
+/// # Ok::<(), rot::rotation::RotationError>(())
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Reexpression {
+    world: AxisMap,
+    /// Row i: the coefficients of component i of a ⊗ q ⊗ b*, for the integer quaternions a, b of
+    /// the two maps' rotations.
+    rows: [[f64; 4]; 4],
+    /// The scale of the result: a power of two, times √½ where `root`.
+    power: f64,
+    root: bool,
+}
+
+impl Reexpression {
+    /// The change S_w · S_bᵀ of `world` and `body`; none where the two differ in handedness.
+    pub fn new(world: AxisMap, body: AxisMap) -> Option<Reexpression> {
         if world.det() != body.det() {
             return None;
         }
         let (a, b) = (world.quaternion(), body.quaternion());
         let b_conj = [b[0], -b[1], -b[2], -b[3]];
-        // The rows of the integer matrix q ↦ a ⊗ q ⊗ b*: the images of the unit quaternions.
+        // The images of the unit quaternions are the columns of the map.
         let columns = [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]
             .map(|e| product(product(a, e), b_conj));
-        let q = self.wxyz();
+        let rows = std::array::from_fn(|i| columns.map(|c| f64::from(c[i])));
         // ‖a‖²‖b‖² is 1, 2, 4, 8 or 16: the result is M q over 1, √2, 2, 2√2 or 4.
         let squares = |q: [i32; 4]| q.iter().map(|x| x * x).sum::<i32>();
         let (power, root) = match squares(a) * squares(b) {
@@ -188,30 +217,43 @@ impl Rotation {
             8 => (0.5, true),
             _ => (0.25, false),
         };
+        Some(Reexpression {
+            world,
+            rows,
+            power,
+            root,
+        })
+    }
+
+    /// S_w R S_bᵀ: each quaternion component a compensated dot product, scaled in double-double
+    /// and rounded once.
+    #[inline]
+    pub fn rotation(&self, r: &Rotation) -> Rotation {
+        let q = r.wxyz();
         let mapped: [f64; 4] = std::array::from_fn(|i| {
-            let (hi, lo) = dot_dd(columns.map(|c| f64::from(c[i])), q);
-            if root {
-                // (hi + lo)·√½ rounded once: hi times the double of √½ exactly as p + e, then
-                // the small terms.
+            let (hi, lo) = integer_dot(self.rows[i], q);
+            if self.root {
+                // (hi + lo)·√½ rounded once: hi times the double of √½ exactly as p + e, then the
+                // small terms.
                 let p = hi * FRAC_1_SQRT_2;
                 let e = hi.mul_add(FRAC_1_SQRT_2, -p);
-                (p + (e + hi.mul_add(FRAC_1_SQRT_2_LO, lo * FRAC_1_SQRT_2))) * power
+                (p + (e + hi.mul_add(FRAC_1_SQRT_2_LO, lo * FRAC_1_SQRT_2))) * self.power
             } else {
-                (hi + lo) * power
+                (hi + lo) * self.power
             }
         });
-        Some(Rotation::from_unit(mapped))
+        Rotation::from_unit(mapped)
     }
-}
 
-impl Pose {
-    /// The pose re-expressed in other axes, S_w T S_bᵀ = [S_w R S_bᵀ, S_w t] (see
-    /// [`Rotation::re_expressed`]); none where the two maps differ in handedness.
-    pub fn re_expressed(&self, world: &AxisMap, body: &AxisMap) -> Option<Pose> {
-        Some(Pose::new(
-            self.rotation.re_expressed(world, body)?,
-            world.apply(self.translation),
-        ))
+    /// S_w T S_bᵀ = [S_w R S_bᵀ, S_w t].
+    #[inline]
+    pub fn pose(&self, p: &Pose) -> Pose {
+        Pose::new(self.rotation(&p.rotation), self.world.apply(p.translation))
+    }
+
+    /// S_w v: a vector in the new axes of the reference frame.
+    pub fn world(&self, v: [f64; 3]) -> [f64; 3] {
+        self.world.apply(v)
     }
 }
 
@@ -276,12 +318,12 @@ mod tests {
         let maps = all_maps();
         for w in &maps {
             for b in &maps {
-                let mapped = r.re_expressed(w, b);
-                if w.det() != b.det() {
-                    assert!(mapped.is_none());
+                let Some(change) = Reexpression::new(*w, *b) else {
+                    assert_ne!(w.det(), b.det());
                     continue;
-                }
-                let m = mapped.unwrap().to_matrix();
+                };
+                let mapped = change.rotation(&r);
+                let m = mapped.to_matrix();
                 let expected = matrix_product(
                     matrix_product(as_f64(w.matrix()), r.to_matrix()),
                     transpose(as_f64(b.matrix())),
@@ -293,7 +335,7 @@ mod tests {
                 }
                 if w == b {
                     let q = r.to_quat(QuatSign::Keep);
-                    let p = mapped.unwrap().to_quat(QuatSign::Keep);
+                    let p = mapped.to_quat(QuatSign::Keep);
                     let sorted = |x: [f64; 4]| {
                         let mut v = x[1..].iter().map(|c| c.abs()).collect::<Vec<_>>();
                         v.sort_by(f64::total_cmp);

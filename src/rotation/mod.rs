@@ -21,7 +21,7 @@ mod quat;
 mod rotvec;
 
 pub use angle::{from_radians, Angle, AngleUnit};
-pub use axes::AxisMap;
+pub use axes::{AxisMap, Reexpression};
 pub use euler::{Axis, EulerAngles, EulerSequence, ParseSequenceError};
 pub use matrix::matrix_defects;
 pub use ops::hat;

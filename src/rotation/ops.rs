@@ -10,12 +10,6 @@ use super::{normalized, quaternion_matrix, Rotation};
 
 /// Σ aᵢ·bᵢ, rounded about once (Ogita–Rump–Oishi Dot2).
 pub(super) fn dot<const N: usize>(a: [f64; N], b: [f64; N]) -> f64 {
-    let (sum, err) = dot_dd(a, b);
-    sum + err
-}
-
-/// Σ aᵢ·bᵢ as the sum of its rounded value and what rounding left out (Dot2 before its last add).
-pub(super) fn dot_dd<const N: usize>(a: [f64; N], b: [f64; N]) -> (f64, f64) {
     let (mut sum, mut err) = (0.0f64, 0.0f64);
     for i in 0..N {
         let p = a[i] * b[i];
@@ -25,7 +19,7 @@ pub(super) fn dot_dd<const N: usize>(a: [f64; N], b: [f64; N]) -> (f64, f64) {
         err += ((sum - (s - z)) + (p - z)) + e;
         sum = s;
     }
-    (sum, err)
+    sum + err
 }
 
 /// The Hamilton product a ⊗ b of quaternions [w, x, y, z]. The terms are summed in pairs (w·v with
