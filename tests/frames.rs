@@ -623,6 +623,26 @@ fn frame_options_work_on_trajectories() {
     let a = run(&["diff", "-", "rz:0", "--file", file, "--axes", "unity:ros"]).success();
     assert_eq!(stdout(&a).lines().count(), 20);
     assert!(stderr(&a).contains("timestamps of the TUM input are dropped"));
+    // A KITTI file written passive holds the inverse poses ([C, −C t]), as rot invert writes them.
+    let passive = run(&["convert", "--file", file, "-o", "kitti", "--passive"]).success();
+    let inverse = run(&["invert", "--file", file, "-o", "kitti"]).success();
+    assert_eq!(stdout(&passive), stdout(&inverse));
+    // And with an angle order, t-euler text by axis.
+    let by_axis = ok(&[
+        "convert",
+        "--file",
+        file,
+        "--to",
+        "t-euler",
+        "--seq",
+        "zxy",
+        "--angle-order",
+        "xyz",
+        "-o",
+        "text",
+        "-q",
+    ]);
+    assert_eq!(by_axis.lines().count(), 20);
     // --axes A:B then --axes B:A gives the file back.
     let there = dir.join("there.tum");
     std::fs::write(
