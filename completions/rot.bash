@@ -16,6 +16,9 @@ _rot() {
             ",$1")
                 cmd="rot"
                 ;;
+            rot,ape)
+                cmd="rot__subcmd__ape"
+                ;;
             rot,apply)
                 cmd="rot__subcmd__apply"
                 ;;
@@ -42,6 +45,9 @@ _rot() {
                 ;;
             rot,invert)
                 cmd="rot__subcmd__invert"
+                ;;
+            rot__subcmd__help,ape)
+                cmd="rot__subcmd__help__subcmd__ape"
                 ;;
             rot__subcmd__help,apply)
                 cmd="rot__subcmd__help__subcmd__apply"
@@ -77,13 +83,91 @@ _rot() {
 
     case "${cmd}" in
         rot)
-            opts="-h -V --generate --help --version convert compose invert apply check diff hat identify help"
+            opts="-h -V --generate --help --version convert compose invert apply check diff hat identify ape help"
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 1 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
                 return 0
             fi
             case "${prev}" in
                 --generate)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                *)
+                    COMPREPLY=()
+                    ;;
+            esac
+            COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+            return 0
+            ;;
+        rot__subcmd__ape)
+            opts="-r -d -i -a -s -o -q -h --relation --degrees --input --stamp-unit --max-dt --offset --by-index --align --align-first --max-rmse --max-mean --max --output --out --precision --strict --quiet --help"
+            if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
+                COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+                return 0
+            fi
+            case "${prev}" in
+                --relation)
+                    COMPREPLY=($(compgen -W "trans angle full rot" -- "${cur}"))
+                    return 0
+                    ;;
+                -r)
+                    COMPREPLY=($(compgen -W "trans angle full rot" -- "${cur}"))
+                    return 0
+                    ;;
+                --input)
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
+                    return 0
+                    ;;
+                -i)
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
+                    return 0
+                    ;;
+                --stamp-unit)
+                    COMPREPLY=($(compgen -W "s ns" -- "${cur}"))
+                    return 0
+                    ;;
+                --max-dt)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --offset)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --align)
+                    COMPREPLY=($(compgen -W "none se3 sim3 origin" -- "${cur}"))
+                    return 0
+                    ;;
+                --align-first)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --max-rmse)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --max-mean)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --max)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --output)
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
+                    return 0
+                    ;;
+                -o)
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
+                    return 0
+                    ;;
+                --out)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --precision)
                     COMPREPLY=($(compgen -f "${cur}"))
                     return 0
                     ;;
@@ -687,8 +771,22 @@ _rot() {
             return 0
             ;;
         rot__subcmd__help)
-            opts="convert compose invert apply check diff hat identify help"
+            opts="convert compose invert apply check diff hat identify ape help"
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
+                COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+                return 0
+            fi
+            case "${prev}" in
+                *)
+                    COMPREPLY=()
+                    ;;
+            esac
+            COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+            return 0
+            ;;
+        rot__subcmd__help__subcmd__ape)
+            opts=""
+            if [[ ${cur} == -* || ${COMP_CWORD} -eq 3 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
                 return 0
             fi

@@ -63,4 +63,6 @@ pub mod stream;
 #[doc(hidden)]
 pub mod suggest;
 #[doc(hidden)]
+pub mod traj;
+#[doc(hidden)]
 pub mod value;

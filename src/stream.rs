@@ -168,20 +168,21 @@ pub fn map(
     run.end(Some(output), result)
 }
 
-/// Many records in, one result: `fold` takes each record's values into `state`, which is returned
-/// for the command to write. A bad record stops the run or is left out (`skip` and `pass` alike: there
-/// is no record of its own to pass).
+/// Many records in, one result: `fold` takes each record's values (and the record, for its
+/// timestamp) into `state`, which is returned for the command to write. A bad record stops the run or
+/// is left out (`skip` and `pass` alike: there is no record of its own to pass).
 pub fn reduce<S>(
     run: &mut Run,
     input: &mut Reader,
     mut state: S,
-    mut fold: impl FnMut(&mut S, &[Value], Location, &mut Diagnostics) -> Result<(), Error>,
+    mut fold: impl FnMut(&mut S, &[Value], &Record, Location, &mut Diagnostics) -> Result<(), Error>,
 ) -> Result<S, Error> {
     let mut values = Vec::with_capacity(16);
     let mut each = || -> Result<(), Error> {
         while let Some(at) = run.advance(input, false, &mut ())? {
             let read = run.read(input, &mut values, at);
-            if let Err(e) = read.and_then(|()| fold(&mut state, &values, at, run.diag)) {
+            let record = input.record();
+            if let Err(e) = read.and_then(|()| fold(&mut state, &values, &record, at, run.diag)) {
                 run.bad(e)?;
             }
         }
@@ -338,20 +339,25 @@ mod tests {
     fn reduce_folds_every_good_record() {
         let mut diag = Diagnostics::silent();
         let mut run = Run::new(&mut diag, OnError::Skip);
-        let sum = reduce(&mut run, &mut reader(INPUT), [0.0; 3], |sum, v, at, _| {
-            let mut d = [0.0; 3];
-            double(v, at, &mut d)?;
-            for (s, x) in sum.iter_mut().zip(d) {
-                *s += x;
-            }
-            Ok(())
-        })
+        let sum = reduce(
+            &mut run,
+            &mut reader(INPUT),
+            [0.0; 3],
+            |sum, v, _, at, _| {
+                let mut d = [0.0; 3];
+                double(v, at, &mut d)?;
+                for (s, x) in sum.iter_mut().zip(d) {
+                    *s += x;
+                }
+                Ok(())
+            },
+        )
         .unwrap();
         assert_eq!(sum, [10.0, 14.0, 18.0]);
         assert_eq!(diag.record_errors(), 1);
         let mut diag = Diagnostics::silent();
         let mut run = Run::new(&mut diag, OnError::Fail);
-        let e = reduce(&mut run, &mut reader(INPUT), 0, |_, v, at, _| {
+        let e = reduce(&mut run, &mut reader(INPUT), 0, |_, v, _, at, _| {
             double(v, at, &mut [0.0; 3])
         })
         .unwrap_err();

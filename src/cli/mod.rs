@@ -4,8 +4,8 @@
 mod args;
 
 pub use args::{
-    FrameArgs, FromArg, OnError, OutputArgs, ReportArgs, RotationArgs, SignPolicy, StreamArgs,
-    ToArgs,
+    Align, CompareArgs, FrameArgs, FromArg, OnError, OutputArgs, ReportArgs, RotationArgs,
+    SignPolicy, StreamArgs, ToArgs,
 };
 
 use crate::form::layout::forms_help;
@@ -94,6 +94,13 @@ Examples:
 const HAT_EXAMPLES: &str = "\
 Examples:
   rot hat 1 2 3";
+
+const APE_EXAMPLES: &str = "\
+Examples:
+  rot ape groundtruth.txt estimate.txt -a
+  rot ape gt.csv est.tum -i euroc,tum --align sim3 -o json
+  rot ape gt.txt est.txt --relation angle -d --max-rmse 2
+  rot ape KITTI_00_gt.txt KITTI_00_ORB.txt -i kitti --align sim3";
 
 const IDENTIFY_EXAMPLES: &str = "\
 Examples:
@@ -191,6 +198,18 @@ pub enum Command {
     /// readings that fit every pair. Exit status 1 when nothing fits.
     #[command(after_help = IDENTIFY_EXAMPLES)]
     Identify(IdentifyArgs),
+
+    /// The absolute pose error of an estimated trajectory against a reference, as evo_ape
+    ///
+    /// GT and EST are trajectory files (TUM, KITTI, EuRoC, or CSV or JSON of poses; - for standard
+    /// input), paired by nearest timestamp within --max-dt (by index without timestamps, or with
+    /// --by-index), EST aligned to GT as --align says. The error of each pair is --relation: the
+    /// distance between the positions (trans), the angle of GT⁻¹·EST (angle), ‖E − I‖ of E =
+    /// EST⁻¹·GT (full) or of its rotation (rot). Written: the statistics pairs, rmse, mean, median,
+    /// std, min, max, sse, as key=value text, -o json or -o csv; --max-rmse, --max-mean and --max
+    /// make it a check (exit 1).
+    #[command(after_help = APE_EXAMPLES)]
+    Ape(ApeArgs),
 }
 
 impl Command {
@@ -205,6 +224,7 @@ impl Command {
             Command::Diff(a) => &a.report,
             Command::Hat(a) => &a.report,
             Command::Identify(a) => &a.report,
+            Command::Ape(a) => &a.report,
         }
     }
 }
@@ -382,6 +402,72 @@ pub struct IdentifyArgs {
     pub report: ReportArgs,
     #[command(flatten)]
     pub stream: StreamArgs,
+}
+
+/// `rot ape`.
+#[derive(Args, Debug)]
+pub struct ApeArgs {
+    /// The reference (ground truth) and the estimate, files or - (standard input, for one of them)
+    #[arg(value_name = "FILE", num_args = 2, required = true)]
+    pub files: Vec<std::path::PathBuf>,
+
+    /// The error of each pair: trans (metres), angle (radians, or degrees with -d), full or rot
+    /// (evo's matrix norms)
+    #[arg(
+        long,
+        short = 'r',
+        value_name = "RELATION",
+        value_enum,
+        default_value = "trans"
+    )]
+    pub relation: Relation,
+
+    /// Angles in degrees: of --relation angle, and of --max and the other limits
+    #[arg(long, short = 'd')]
+    pub degrees: bool,
+    #[command(flatten)]
+    pub compare: CompareArgs,
+
+    /// Exit with status 1 when the rmse exceeds this
+    #[arg(long, value_name = "X", help_heading = "Checks", value_parser = args::parse_limit)]
+    pub max_rmse: Option<f64>,
+
+    /// Exit with status 1 when the mean exceeds this
+    #[arg(long, value_name = "X", help_heading = "Checks", value_parser = args::parse_limit)]
+    pub max_mean: Option<f64>,
+
+    /// Exit with status 1 when the largest error exceeds this
+    #[arg(long, value_name = "X", help_heading = "Checks", value_parser = args::parse_limit)]
+    pub max: Option<f64>,
+
+    /// Output format of the statistics: text (key=value), json or csv
+    #[arg(
+        long = "output",
+        short = 'o',
+        value_name = "FORMAT",
+        value_enum,
+        help_heading = "Output"
+    )]
+    pub output: Option<crate::io::Format>,
+
+    /// Write to this file rather than standard output
+    #[arg(long, value_name = "PATH", help_heading = "Output")]
+    pub out: Option<std::path::PathBuf>,
+    #[command(flatten)]
+    pub report: ReportArgs,
+}
+
+/// The error of a pair of poses, as evo's pose relations.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Relation {
+    /// The distance between the positions (evo's translation_part)
+    Trans,
+    /// The angle of the rotation between them (evo's rotation_angle_rad, _deg with -d)
+    Angle,
+    /// ‖E − I‖_F of the relative pose E (evo's full_transformation)
+    Full,
+    /// ‖R_E − I‖_F of its rotation (evo's rotation_part)
+    Rot,
 }
 
 /// Reports a command line that does not parse as every error of `rot` is reported (`rot: error: ...`

@@ -16,6 +16,7 @@ pub const GENERATED: &[(&str, &str)] = &[
     ("man-diff", "man/rot-diff.1"),
     ("man-hat", "man/rot-hat.1"),
     ("man-identify", "man/rot-identify.1"),
+    ("man-ape", "man/rot-ape.1"),
     ("complete-bash", "completions/rot.bash"),
     ("complete-zsh", "completions/_rot"),
     ("complete-fish", "completions/rot.fish"),

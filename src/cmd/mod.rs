@@ -1,5 +1,6 @@
 //! The commands: one module each, all reporting through one [`Diagnostics`].
 
+mod ape;
 mod apply;
 mod check;
 mod compose;
@@ -45,6 +46,7 @@ fn run_command(command: &Command) -> u8 {
         Command::Diff(args) => diff::run(args, &mut diag),
         Command::Hat(args) => hat::run(args, &mut diag),
         Command::Identify(args) => identify::run(args, &mut diag),
+        Command::Ape(args) => ape::run(args, &mut diag),
     };
     finish(result, &diag)
 }

@@ -85,6 +85,30 @@ impl ReadSpec {
         Ok(spec)
     }
 
+    /// How one of two files of poses is opened (`rot ape GT EST`): `file` (`-` for standard input), in
+    /// `format` or the one it says, TUM and EuRoC timestamps in `stamp_unit` where given.
+    pub fn of_file(
+        file: PathBuf,
+        format: Option<Format>,
+        stamp_unit: Option<StampUnit>,
+        scalar_last: bool,
+    ) -> Result<ReadSpec, Error> {
+        let spec = ReadSpec {
+            file: Some(file),
+            format,
+            columns: Vec::new(),
+            key: None,
+            header: true,
+            delimiter: None,
+            stamp_unit,
+            scalar_last,
+        };
+        if let Some(format) = format {
+            spec.options_of(format)?;
+        }
+        Ok(spec)
+    }
+
     /// Refuses the options of other formats than `format`: known before anything is read where `-i`
     /// names the format, else once the stream says what it is.
     fn options_of(&self, format: Format) -> Result<(), Error> {

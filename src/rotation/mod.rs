@@ -19,6 +19,7 @@ mod ops;
 mod pose;
 mod quat;
 mod rotvec;
+mod umeyama;
 
 pub use angle::{from_radians, Angle, AngleUnit};
 pub use axes::{AxisMap, Reexpression};
@@ -27,6 +28,7 @@ pub use matrix::matrix_defects;
 pub use ops::hat;
 pub use pose::Pose;
 pub use quat::{quat_norm, QuatSign};
+pub use umeyama::{umeyama, AlignError, Similarity};
 
 use crate::format::{short, shortest};
 use nalgebra::{Quaternion, UnitQuaternion};

@@ -1,0 +1,323 @@
+//! Comparing trajectories: `rot ape` against evo's own numbers (tests/fixtures/evo/make.py runs evo
+//! 1.38 and keeps its statistics in expected.jsonl), and every option, message and exit status.
+
+mod common;
+
+use common::cli::{numbers, piped, run, stderr, stdout, tempdir};
+use common::Rng;
+use std::path::{Path, PathBuf};
+
+fn fixtures() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/evo")
+}
+
+/// Runs `rot ARGS` in the fixtures' directory.
+fn rot_in(dir: &Path, args: &[&str]) -> assert_cmd::assert::Assert {
+    let mut cmd = assert_cmd::Command::new(env!("CARGO_BIN_EXE_rot"));
+    cmd.current_dir(dir).args(args).write_stdin("");
+    cmd.assert()
+}
+
+/// The statistics of a JSON line.
+fn stats(json: &str) -> serde_json::Map<String, serde_json::Value> {
+    match serde_json::from_str(json.trim()).unwrap() {
+        serde_json::Value::Object(m) => m,
+        other => panic!("{other}"),
+    }
+}
+
+fn number(v: &serde_json::Value) -> f64 {
+    v.to_string().parse().unwrap()
+}
+
+#[test]
+fn ape_agrees_with_evo() {
+    let expected = std::fs::read_to_string(fixtures().join("expected.jsonl")).unwrap();
+    let mut cases = 0;
+    for line in expected.lines() {
+        let case = stats(line);
+        let args: Vec<String> = case["args"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|a| a.as_str().unwrap().to_string())
+            .collect();
+        let mut all: Vec<&str> = args.iter().map(String::as_str).collect();
+        all.extend(["-o", "json", "-q"]);
+        let out = stdout(&rot_in(&fixtures(), &all).success());
+        let got = stats(&out);
+        let want = case["stats"].as_object().unwrap();
+        for (key, value) in want {
+            let (g, w) = (number(&got[key]), number(value));
+            if key == "pairs" {
+                assert_eq!(g, w, "{args:?}: pairs");
+            } else if w.abs() > 1e-6 {
+                assert!(
+                    (g - w).abs() <= 1e-9 * w.abs(),
+                    "{args:?}: {key} {g} (evo {w})"
+                );
+            } else {
+                // evo's own rounding at a pose made exact by the alignment (1e-10).
+                assert!((g - w).abs() <= 1e-9, "{args:?}: {key} {g} (evo {w})");
+            }
+        }
+        cases += 1;
+    }
+    assert!(cases >= 30, "{cases} cases");
+}
+
+#[test]
+fn statistics_as_text_csv_and_json() {
+    let dir = fixtures();
+    let text = stdout(&rot_in(&dir, &["ape", "gt.tum", "est.txt", "-a", "-q"]).success());
+    let keys: Vec<&str> = text
+        .split_whitespace()
+        .map(|kv| kv.split_once('=').unwrap().0)
+        .collect();
+    assert_eq!(
+        keys,
+        ["pairs", "rmse", "mean", "median", "std", "min", "max", "sse"]
+    );
+    let csv =
+        stdout(&rot_in(&dir, &["ape", "gt.tum", "est.txt", "-a", "-q", "-o", "csv"]).success());
+    let mut lines = csv.lines();
+    assert_eq!(lines.next(), Some("pairs,rmse,mean,median,std,min,max,sse"));
+    assert_eq!(lines.next().unwrap().split(',').count(), 8);
+    // -a is --align se3; -a -s is --align sim3.
+    let se3 =
+        stdout(&rot_in(&dir, &["ape", "gt.tum", "est.txt", "--align", "se3", "-q"]).success());
+    assert_eq!(se3, text);
+    let sim3 = stdout(&rot_in(&dir, &["ape", "gt.tum", "est.txt", "-as", "-q"]).success());
+    let long =
+        stdout(&rot_in(&dir, &["ape", "gt.tum", "est.txt", "--align", "sim3", "-q"]).success());
+    assert_eq!(sim3, long);
+}
+
+#[test]
+fn limits_make_a_check() {
+    let dir = fixtures();
+    let a = rot_in(
+        &dir,
+        &["ape", "gt.tum", "est.txt", "-as", "-q", "--max-rmse", "1"],
+    )
+    .success();
+    assert!(stdout(&a).starts_with("pairs=520 "));
+    for (flag, what) in [
+        ("--max-rmse", "the rmse"),
+        ("--max-mean", "the mean"),
+        ("--max", "the largest error"),
+    ] {
+        let a = rot_in(
+            &dir,
+            &["ape", "gt.tum", "est.txt", "-as", "-q", flag, "0.001"],
+        )
+        .code(1);
+        let e = stderr(&a);
+        assert!(
+            e.contains(&format!("{what}, ")) && e.contains(&format!("exceeds {flag} 0.001")),
+            "{e}"
+        );
+        // The statistics are written all the same.
+        assert!(stdout(&a).starts_with("pairs=520 "));
+    }
+    // Limits of angles in the unit of the errors.
+    rot_in(
+        &dir,
+        &[
+            "ape", "gt.tum", "est.txt", "-as", "-q", "-r", "angle", "-d", "--max", "5",
+        ],
+    )
+    .success();
+    rot_in(
+        &dir,
+        &[
+            "ape", "gt.tum", "est.txt", "-as", "-q", "-r", "angle", "--max", "0.01",
+        ],
+    )
+    .code(1);
+}
+
+/// A TUM file of poses at the given times, all at the origin but for a step along x.
+fn tum(dir: &Path, name: &str, stamps: &[&str]) -> String {
+    let mut text = String::new();
+    for (i, s) in stamps.iter().enumerate() {
+        text.push_str(&format!("{s} {} 0 0 0 0 0 1\n", i as f64 * 0.1));
+    }
+    let path = dir.join(name);
+    std::fs::write(&path, text).unwrap();
+    path.to_str().unwrap().to_string()
+}
+
+#[test]
+fn pairing_by_time_and_by_index_and_its_messages() {
+    let dir = tempdir();
+    let gt = tum(&dir, "gt.txt", &["1.00", "1.10", "1.20", "1.30", "1.40"]);
+    let est = tum(&dir, "est.txt", &["1.005", "1.203", "1.40"]);
+    let out = stdout(&run(&["ape", &gt, &est, "-q"]).success());
+    assert!(out.starts_with("pairs=3 "), "{out}");
+    // --offset moves EST's timestamps; --max-dt narrows the pairing.
+    let out = stdout(&run(&["ape", &gt, &est, "-q", "--max-dt", "0.004"]).success());
+    assert!(out.starts_with("pairs=2 "), "{out}");
+    let a = run(&["ape", &gt, &est, "--offset", "0.5"]).code(1);
+    assert!(stderr(&a).contains("no poses of"), "{}", stderr(&a));
+    assert!(stderr(&a).contains("--stamp-unit"), "{}", stderr(&a));
+    // Fewer than half paired: a warning (an error under --strict).
+    let few = tum(&dir, "few.txt", &["1.0", "5.0", "6.0", "7.0"]);
+    let a = run(&["ape", &gt, &few]).success();
+    assert!(
+        stderr(&a).contains("only 1 of the 4 poses of the shorter trajectory paired"),
+        "{}",
+        stderr(&a)
+    );
+    run(&["ape", &gt, &few, "--strict"]).code(1);
+    // By index: the first n of each, with a note of what is left out.
+    let a = run(&["ape", &gt, &est, "--by-index"]).success();
+    assert!(stdout(&a).starts_with("pairs=3 "));
+    assert!(
+        stderr(&a).contains("the last 2 of the longer are left out"),
+        "{}",
+        stderr(&a)
+    );
+    // Identical timestamps pair, and a file with duplicates or out of order still pairs as evo does.
+    let same = tum(&dir, "same.txt", &["1.00", "1.10", "1.20", "1.30", "1.40"]);
+    let out = stdout(&run(&["ape", &gt, &same, "-q"]).success());
+    assert!(out.starts_with("pairs=5 rmse=0 "), "{out}");
+    let shuffled = tum(
+        &dir,
+        "shuffled.txt",
+        &["1.20", "1.00", "1.40", "1.10", "1.10"],
+    );
+    let a = run(&["ape", &gt, &shuffled]).success();
+    assert!(stdout(&a).starts_with("pairs=5 "), "{}", stdout(&a));
+    assert!(
+        stderr(&a).contains("not after the one before it"),
+        "{}",
+        stderr(&a)
+    );
+}
+
+#[test]
+fn formats_files_and_bad_inputs() {
+    let dir = tempdir();
+    let gt = tum(&dir, "gt.txt", &["1.0", "1.1", "1.2"]);
+    // One of them on standard input.
+    let text = std::fs::read_to_string(&gt).unwrap();
+    let a = piped(&["ape", &gt, "-", "-i", "tum"], &text).success();
+    assert!(stdout(&a).starts_with("pairs=3 rmse=0 "), "{}", stdout(&a));
+    let e = stderr(&run(&["ape", "-", "-"]).code(2));
+    assert!(e.contains("cannot both be standard input"), "{e}");
+    let e = stderr(&run(&["ape", &gt, &gt, "-i", "tum,tum,tum"]).code(2));
+    assert!(
+        e.contains("-i takes one format for both trajectories, or two"),
+        "{e}"
+    );
+    // An empty file; a file of one pose (which cannot be aligned, but compared).
+    let empty = dir.join("empty.txt");
+    std::fs::write(&empty, "").unwrap();
+    let e = stderr(&run(&["ape", &gt, empty.to_str().unwrap(), "-i", "tum"]).code(1));
+    assert!(e.contains("has no poses to compare"), "{e}");
+    let one = tum(&dir, "one.txt", &["1.1"]);
+    let out = stdout(&run(&["ape", &gt, &one, "-q"]).success());
+    assert!(out.starts_with("pairs=1 "), "{out}");
+    let e = stderr(&run(&["ape", &gt, &one, "-a", "-q"]).code(1));
+    assert!(e.contains("cannot align the trajectories"), "{e}");
+    // Rotations are not poses.
+    let rotations = dir.join("q.csv");
+    std::fs::write(&rotations, "qw,qx,qy,qz\n1,0,0,0\n").unwrap();
+    let e = stderr(&run(&["ape", &gt, rotations.to_str().unwrap()]).code(2));
+    assert!(e.contains("holds rotations (quat), not poses"), "{e}");
+    // CSV and JSON trajectories, with timestamps, as GT or EST.
+    let csv = dir.join("est.csv");
+    std::fs::write(&csv, "timestamp,tx,ty,tz,qx,qy,qz,qw\n1.0,0,0,0,0,0,0,1\n1.1,0.1,0,0,0,0,0,1\n1.2,0.2,0,0,0,0,0,1\n").unwrap();
+    let out = stdout(&run(&["ape", &gt, csv.to_str().unwrap(), "-q"]).success());
+    assert!(out.starts_with("pairs=3 rmse=0 "), "{out}");
+    let json = dir.join("gt.json");
+    std::fs::write(&json, "{\"timestamp\": 1.0, \"tq_xyzw\": [0, 0, 0, 0, 0, 0, 1]}\n{\"timestamp\": 1.1, \"tq_xyzw\": [0.1, 0, 0, 0, 0, 0, 1]}\n").unwrap();
+    let out = stdout(&run(&["ape", json.to_str().unwrap(), csv.to_str().unwrap(), "-q"]).success());
+    assert!(out.starts_with("pairs=2 rmse=0 "), "{out}");
+}
+
+/// Writes poses as a TUM file.
+fn write_tum(path: &Path, poses: &[([f64; 3], [f64; 4])]) {
+    let mut text = String::new();
+    for (i, (t, [w, x, y, z])) in poses.iter().enumerate() {
+        text.push_str(&format!(
+            "{} {} {} {} {x} {y} {z} {w}\n",
+            100.0 + i as f64 * 0.05,
+            t[0],
+            t[1],
+            t[2]
+        ));
+    }
+    std::fs::write(path, text).unwrap();
+}
+
+/// A trajectory aligned to a copy of itself moved by a known similarity: the alignment undoes it and
+/// the APE is 0 to rounding (a few ulp of the sizes).
+#[test]
+fn aligning_a_moved_copy_gives_no_error() {
+    let dir = tempdir();
+    let mut rng = Rng::new(77);
+    for case in 0..6 {
+        let n = 20 + case * 7;
+        let poses: Vec<([f64; 3], [f64; 4])> = (0..n)
+            .map(|_| {
+                (
+                    [
+                        rng.range(-5.0, 5.0),
+                        rng.range(-5.0, 5.0),
+                        rng.range(-2.0, 2.0),
+                    ],
+                    rng.quaternion(),
+                )
+            })
+            .collect();
+        let gt = dir.join(format!("gt{case}.txt"));
+        write_tum(&gt, &poses);
+        // The copy, moved by the similarity: scale c, rotation q, translation t.
+        let c = rng.range(0.2, 5.0);
+        let q = rng.quaternion();
+        let shift = [
+            rng.range(-9.0, 9.0),
+            rng.range(-9.0, 9.0),
+            rng.range(-9.0, 9.0),
+        ];
+        let lit = format!(
+            "tq:{},{},{},{}",
+            shift[0],
+            shift[1],
+            shift[2],
+            q.map(|v| v.to_string()).join(",")
+        );
+        let moved: Vec<([f64; 3], [f64; 4])> = poses
+            .iter()
+            .map(|(t, r)| {
+                let scaled = format!(
+                    "tq:{},{},{},{}",
+                    t[0] * c,
+                    t[1] * c,
+                    t[2] * c,
+                    r.map(|v| v.to_string()).join(",")
+                );
+                let out = numbers(&stdout(
+                    &run(&["compose", &lit, &scaled, "--to", "tq"]).success(),
+                ));
+                ([out[0], out[1], out[2]], [out[3], out[4], out[5], out[6]])
+            })
+            .collect();
+        let est = dir.join(format!("est{case}.txt"));
+        write_tum(&est, &moved);
+        let (g, e) = (gt.to_str().unwrap(), est.to_str().unwrap());
+        let out = stdout(&run(&["ape", g, e, "--align", "sim3", "-o", "json", "-q"]).success());
+        let s = stats(&out);
+        let size = 9.0 * c + 10.0;
+        assert!(number(&s["max"]) <= 64.0 * f64::EPSILON * size, "{out}");
+        let out = stdout(
+            &run(&[
+                "ape", g, e, "--align", "sim3", "-r", "angle", "-o", "json", "-q",
+            ])
+            .success(),
+        );
+        assert!(number(&stats(&out)["max"]) <= 1e-14, "{out}");
+    }
+}
