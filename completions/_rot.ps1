@@ -35,6 +35,7 @@ Register-ArgumentCompleter -Native -CommandName 'rot' -ScriptBlock {
             [CompletionResult]::new('hat', 'hat', [CompletionResultType]::ParameterValue, 'The skew matrix v^ of a vector (v^ u = v × u), row-major')
             [CompletionResult]::new('identify', 'identify', [CompletionResultType]::ParameterValue, 'Which convention are these numbers in? The readings that give the rotation they are known to be')
             [CompletionResult]::new('ape', 'ape', [CompletionResultType]::ParameterValue, 'The absolute pose error of an estimated trajectory against a reference, as evo_ape')
+            [CompletionResult]::new('rpe', 'rpe', [CompletionResultType]::ParameterValue, 'The relative pose error of an estimated trajectory against a reference, as evo_rpe')
             [CompletionResult]::new('help', 'help', [CompletionResultType]::ParameterValue, 'Print this message or the help of the given subcommand(s)')
             break
         }
@@ -349,6 +350,38 @@ Register-ArgumentCompleter -Native -CommandName 'rot' -ScriptBlock {
             [CompletionResult]::new('--help', '--help', [CompletionResultType]::ParameterName, 'Print help (see more with ''--help'')')
             break
         }
+        'rot;rpe' {
+            [CompletionResult]::new('-r', '-r', [CompletionResultType]::ParameterName, 'The error of each pair: trans (metres), angle (radians, or degrees with -d), full or rot (evo''s matrix norms)')
+            [CompletionResult]::new('--relation', '--relation', [CompletionResultType]::ParameterName, 'The error of each pair: trans (metres), angle (radians, or degrees with -d), full or rot (evo''s matrix norms)')
+            [CompletionResult]::new('-i', '-i', [CompletionResultType]::ParameterName, 'The formats of GT and EST: one for both, or one each (-i euroc,tum) [default: what each file says: its header, its first bytes, its extension]')
+            [CompletionResult]::new('--input', '--input', [CompletionResultType]::ParameterName, 'The formats of GT and EST: one for both, or one each (-i euroc,tum) [default: what each file says: its header, its first bytes, its extension]')
+            [CompletionResult]::new('--stamp-unit', '--stamp-unit', [CompletionResultType]::ParameterName, 'The unit of TUM or EuRoC timestamps, where a file does not hold its format''s')
+            [CompletionResult]::new('--max-dt', '--max-dt', [CompletionResultType]::ParameterName, 'Pair each pose with the one of the other trajectory nearest in time, within this many seconds (as evo)')
+            [CompletionResult]::new('--offset', '--offset', [CompletionResultType]::ParameterName, 'Seconds added to EST''s timestamps before they are paired')
+            [CompletionResult]::new('--align', '--align', [CompletionResultType]::ParameterName, 'Align EST to GT before comparing: se3 (rotation and translation, Umeyama), sim3 (and scale), origin (the first poses made one), none')
+            [CompletionResult]::new('--align-first', '--align-first', [CompletionResultType]::ParameterName, 'Align with only the first N pairs')
+            [CompletionResult]::new('--max-rmse', '--max-rmse', [CompletionResultType]::ParameterName, 'Exit with status 1 when the rmse exceeds this')
+            [CompletionResult]::new('--max-mean', '--max-mean', [CompletionResultType]::ParameterName, 'Exit with status 1 when the mean exceeds this')
+            [CompletionResult]::new('--max', '--max', [CompletionResultType]::ParameterName, 'Exit with status 1 when the largest error exceeds this')
+            [CompletionResult]::new('-o', '-o', [CompletionResultType]::ParameterName, 'Output format of the statistics: text (key=value), json or csv')
+            [CompletionResult]::new('--output', '--output', [CompletionResultType]::ParameterName, 'Output format of the statistics: text (key=value), json or csv')
+            [CompletionResult]::new('--out', '--out', [CompletionResultType]::ParameterName, 'Write to this file rather than standard output')
+            [CompletionResult]::new('--precision', '--precision', [CompletionResultType]::ParameterName, 'Round output to N decimals, for people (default: shortest exact round-trip)')
+            [CompletionResult]::new('--delta', '--delta', [CompletionResultType]::ParameterName, 'The step between the poses of a relative motion, in --delta-unit')
+            [CompletionResult]::new('--delta-unit', '--delta-unit', [CompletionResultType]::ParameterName, 'The unit of --delta: frames (poses), m (path length), rad or deg (accumulated rotation)')
+            [CompletionResult]::new('-d', '-d', [CompletionResultType]::ParameterName, 'Angles in degrees: of --relation angle, and of --max and the other limits')
+            [CompletionResult]::new('--degrees', '--degrees', [CompletionResultType]::ParameterName, 'Angles in degrees: of --relation angle, and of --max and the other limits')
+            [CompletionResult]::new('--by-index', '--by-index', [CompletionResultType]::ParameterName, 'Pair the poses by their place in the files rather than by time (as files without timestamps are: KITTI)')
+            [CompletionResult]::new('-a', '-a', [CompletionResultType]::ParameterName, 'The same as --align se3 (evo''s -a); with -s, --align sim3')
+            [CompletionResult]::new('-s', '-s', [CompletionResultType]::ParameterName, 'With -a: correct the scale too, --align sim3 (evo''s -s)')
+            [CompletionResult]::new('--strict', '--strict', [CompletionResultType]::ParameterName, 'Turn every warning into an error (exit 1)')
+            [CompletionResult]::new('-q', '-q', [CompletionResultType]::ParameterName, 'Do not print warnings')
+            [CompletionResult]::new('--quiet', '--quiet', [CompletionResultType]::ParameterName, 'Do not print warnings')
+            [CompletionResult]::new('--all-pairs', '--all-pairs', [CompletionResultType]::ParameterName, 'Every pair of poses --delta apart, not only consecutive steps')
+            [CompletionResult]::new('-h', '-h', [CompletionResultType]::ParameterName, 'Print help (see more with ''--help'')')
+            [CompletionResult]::new('--help', '--help', [CompletionResultType]::ParameterName, 'Print help (see more with ''--help'')')
+            break
+        }
         'rot;help' {
             [CompletionResult]::new('convert', 'convert', [CompletionResultType]::ParameterValue, 'Convert rotations from one form to others')
             [CompletionResult]::new('compose', 'compose', [CompletionResultType]::ParameterValue, 'Compose rotations or poses: the product L1·L2·…·Ln, Ln acting first on a vector')
@@ -359,6 +392,7 @@ Register-ArgumentCompleter -Native -CommandName 'rot' -ScriptBlock {
             [CompletionResult]::new('hat', 'hat', [CompletionResultType]::ParameterValue, 'The skew matrix v^ of a vector (v^ u = v × u), row-major')
             [CompletionResult]::new('identify', 'identify', [CompletionResultType]::ParameterValue, 'Which convention are these numbers in? The readings that give the rotation they are known to be')
             [CompletionResult]::new('ape', 'ape', [CompletionResultType]::ParameterValue, 'The absolute pose error of an estimated trajectory against a reference, as evo_ape')
+            [CompletionResult]::new('rpe', 'rpe', [CompletionResultType]::ParameterValue, 'The relative pose error of an estimated trajectory against a reference, as evo_rpe')
             [CompletionResult]::new('help', 'help', [CompletionResultType]::ParameterValue, 'Print this message or the help of the given subcommand(s)')
             break
         }
@@ -387,6 +421,9 @@ Register-ArgumentCompleter -Native -CommandName 'rot' -ScriptBlock {
             break
         }
         'rot;help;ape' {
+            break
+        }
+        'rot;help;rpe' {
             break
         }
         'rot;help;help' {

@@ -46,6 +46,9 @@ _rot() {
             rot,invert)
                 cmd="rot__subcmd__invert"
                 ;;
+            rot,rpe)
+                cmd="rot__subcmd__rpe"
+                ;;
             rot__subcmd__help,ape)
                 cmd="rot__subcmd__help__subcmd__ape"
                 ;;
@@ -76,6 +79,9 @@ _rot() {
             rot__subcmd__help,invert)
                 cmd="rot__subcmd__help__subcmd__invert"
                 ;;
+            rot__subcmd__help,rpe)
+                cmd="rot__subcmd__help__subcmd__rpe"
+                ;;
             *)
                 ;;
         esac
@@ -83,7 +89,7 @@ _rot() {
 
     case "${cmd}" in
         rot)
-            opts="-h -V --generate --help --version convert compose invert apply check diff hat identify ape help"
+            opts="-h -V --generate --help --version convert compose invert apply check diff hat identify ape rpe help"
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 1 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
                 return 0
@@ -771,7 +777,7 @@ _rot() {
             return 0
             ;;
         rot__subcmd__help)
-            opts="convert compose invert apply check diff hat identify ape help"
+            opts="convert compose invert apply check diff hat identify ape rpe help"
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
                 return 0
@@ -911,6 +917,20 @@ _rot() {
             return 0
             ;;
         rot__subcmd__help__subcmd__invert)
+            opts=""
+            if [[ ${cur} == -* || ${COMP_CWORD} -eq 3 ]] ; then
+                COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+                return 0
+            fi
+            case "${prev}" in
+                *)
+                    COMPREPLY=()
+                    ;;
+            esac
+            COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+            return 0
+            ;;
+        rot__subcmd__help__subcmd__rpe)
             opts=""
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 3 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
@@ -1123,6 +1143,92 @@ _rot() {
                     ;;
                 --on-error)
                     COMPREPLY=($(compgen -W "fail skip pass" -- "${cur}"))
+                    return 0
+                    ;;
+                *)
+                    COMPREPLY=()
+                    ;;
+            esac
+            COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+            return 0
+            ;;
+        rot__subcmd__rpe)
+            opts="-r -d -i -a -s -o -q -h --relation --degrees --input --stamp-unit --max-dt --offset --by-index --align --align-first --max-rmse --max-mean --max --output --out --precision --strict --quiet --delta --delta-unit --all-pairs --help"
+            if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
+                COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+                return 0
+            fi
+            case "${prev}" in
+                --relation)
+                    COMPREPLY=($(compgen -W "trans angle full rot" -- "${cur}"))
+                    return 0
+                    ;;
+                -r)
+                    COMPREPLY=($(compgen -W "trans angle full rot" -- "${cur}"))
+                    return 0
+                    ;;
+                --input)
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
+                    return 0
+                    ;;
+                -i)
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
+                    return 0
+                    ;;
+                --stamp-unit)
+                    COMPREPLY=($(compgen -W "s ns" -- "${cur}"))
+                    return 0
+                    ;;
+                --max-dt)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --offset)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --align)
+                    COMPREPLY=($(compgen -W "none se3 sim3 origin" -- "${cur}"))
+                    return 0
+                    ;;
+                --align-first)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --max-rmse)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --max-mean)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --max)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --output)
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
+                    return 0
+                    ;;
+                -o)
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
+                    return 0
+                    ;;
+                --out)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --precision)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --delta)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --delta-unit)
+                    COMPREPLY=($(compgen -W "frames m rad deg" -- "${cur}"))
                     return 0
                     ;;
                 *)

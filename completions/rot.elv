@@ -32,6 +32,7 @@ set edit:completion:arg-completer[rot] = {|@words|
             cand hat 'The skew matrix v^ of a vector (v^ u = v × u), row-major'
             cand identify 'Which convention are these numbers in? The readings that give the rotation they are known to be'
             cand ape 'The absolute pose error of an estimated trajectory against a reference, as evo_ape'
+            cand rpe 'The relative pose error of an estimated trajectory against a reference, as evo_rpe'
             cand help 'Print this message or the help of the given subcommand(s)'
         }
         &'rot;convert'= {
@@ -336,6 +337,37 @@ set edit:completion:arg-completer[rot] = {|@words|
             cand -h 'Print help (see more with ''--help'')'
             cand --help 'Print help (see more with ''--help'')'
         }
+        &'rot;rpe'= {
+            cand -r 'The error of each pair: trans (metres), angle (radians, or degrees with -d), full or rot (evo''s matrix norms)'
+            cand --relation 'The error of each pair: trans (metres), angle (radians, or degrees with -d), full or rot (evo''s matrix norms)'
+            cand -i 'The formats of GT and EST: one for both, or one each (-i euroc,tum) [default: what each file says: its header, its first bytes, its extension]'
+            cand --input 'The formats of GT and EST: one for both, or one each (-i euroc,tum) [default: what each file says: its header, its first bytes, its extension]'
+            cand --stamp-unit 'The unit of TUM or EuRoC timestamps, where a file does not hold its format''s'
+            cand --max-dt 'Pair each pose with the one of the other trajectory nearest in time, within this many seconds (as evo)'
+            cand --offset 'Seconds added to EST''s timestamps before they are paired'
+            cand --align 'Align EST to GT before comparing: se3 (rotation and translation, Umeyama), sim3 (and scale), origin (the first poses made one), none'
+            cand --align-first 'Align with only the first N pairs'
+            cand --max-rmse 'Exit with status 1 when the rmse exceeds this'
+            cand --max-mean 'Exit with status 1 when the mean exceeds this'
+            cand --max 'Exit with status 1 when the largest error exceeds this'
+            cand -o 'Output format of the statistics: text (key=value), json or csv'
+            cand --output 'Output format of the statistics: text (key=value), json or csv'
+            cand --out 'Write to this file rather than standard output'
+            cand --precision 'Round output to N decimals, for people (default: shortest exact round-trip)'
+            cand --delta 'The step between the poses of a relative motion, in --delta-unit'
+            cand --delta-unit 'The unit of --delta: frames (poses), m (path length), rad or deg (accumulated rotation)'
+            cand -d 'Angles in degrees: of --relation angle, and of --max and the other limits'
+            cand --degrees 'Angles in degrees: of --relation angle, and of --max and the other limits'
+            cand --by-index 'Pair the poses by their place in the files rather than by time (as files without timestamps are: KITTI)'
+            cand -a 'The same as --align se3 (evo''s -a); with -s, --align sim3'
+            cand -s 'With -a: correct the scale too, --align sim3 (evo''s -s)'
+            cand --strict 'Turn every warning into an error (exit 1)'
+            cand -q 'Do not print warnings'
+            cand --quiet 'Do not print warnings'
+            cand --all-pairs 'Every pair of poses --delta apart, not only consecutive steps'
+            cand -h 'Print help (see more with ''--help'')'
+            cand --help 'Print help (see more with ''--help'')'
+        }
         &'rot;help'= {
             cand convert 'Convert rotations from one form to others'
             cand compose 'Compose rotations or poses: the product L1·L2·…·Ln, Ln acting first on a vector'
@@ -346,6 +378,7 @@ set edit:completion:arg-completer[rot] = {|@words|
             cand hat 'The skew matrix v^ of a vector (v^ u = v × u), row-major'
             cand identify 'Which convention are these numbers in? The readings that give the rotation they are known to be'
             cand ape 'The absolute pose error of an estimated trajectory against a reference, as evo_ape'
+            cand rpe 'The relative pose error of an estimated trajectory against a reference, as evo_rpe'
             cand help 'Print this message or the help of the given subcommand(s)'
         }
         &'rot;help;convert'= {
@@ -365,6 +398,8 @@ set edit:completion:arg-completer[rot] = {|@words|
         &'rot;help;identify'= {
         }
         &'rot;help;ape'= {
+        }
+        &'rot;help;rpe'= {
         }
         &'rot;help;help'= {
         }

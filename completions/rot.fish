@@ -36,6 +36,7 @@ complete -c rot -n "__fish_rot_needs_command" -f -a "diff" -d 'The angle between
 complete -c rot -n "__fish_rot_needs_command" -f -a "hat" -d 'The skew matrix v^ of a vector (v^ u = v × u), row-major'
 complete -c rot -n "__fish_rot_needs_command" -f -a "identify" -d 'Which convention are these numbers in? The readings that give the rotation they are known to be'
 complete -c rot -n "__fish_rot_needs_command" -f -a "ape" -d 'The absolute pose error of an estimated trajectory against a reference, as evo_ape'
+complete -c rot -n "__fish_rot_needs_command" -f -a "rpe" -d 'The relative pose error of an estimated trajectory against a reference, as evo_rpe'
 complete -c rot -n "__fish_rot_needs_command" -f -a "help" -d 'Print this message or the help of the given subcommand(s)'
 complete -c rot -n "__fish_rot_using_subcommand convert" -s f -l from -d 'The form of the input (forms below) [default: the form the input names: CSV columns, JSON keys, a trajectory format; for text, quat where - is an operand]' -r -f -a "matrix\t''
 mat\t''
@@ -977,13 +978,57 @@ complete -c rot -n "__fish_rot_using_subcommand ape" -s s -d 'With -a: correct t
 complete -c rot -n "__fish_rot_using_subcommand ape" -l strict -d 'Turn every warning into an error (exit 1)'
 complete -c rot -n "__fish_rot_using_subcommand ape" -s q -l quiet -d 'Do not print warnings'
 complete -c rot -n "__fish_rot_using_subcommand ape" -s h -l help -d 'Print help (see more with \'--help\')'
-complete -c rot -n "__fish_rot_using_subcommand help; and not __fish_seen_subcommand_from convert compose invert apply check diff hat identify ape help" -f -a "convert" -d 'Convert rotations from one form to others'
-complete -c rot -n "__fish_rot_using_subcommand help; and not __fish_seen_subcommand_from convert compose invert apply check diff hat identify ape help" -f -a "compose" -d 'Compose rotations or poses: the product L1·L2·…·Ln, Ln acting first on a vector'
-complete -c rot -n "__fish_rot_using_subcommand help; and not __fish_seen_subcommand_from convert compose invert apply check diff hat identify ape help" -f -a "invert" -d 'Invert rotations (Rᵀ, the conjugate quaternion) or poses ([Rᵀ −Rᵀt; 0 0 0 1])'
-complete -c rot -n "__fish_rot_using_subcommand help; and not __fish_seen_subcommand_from convert compose invert apply check diff hat identify ape help" -f -a "apply" -d 'Turn vectors by a rotation, R v, or move points by a pose, R p + t'
-complete -c rot -n "__fish_rot_using_subcommand help; and not __fish_seen_subcommand_from convert compose invert apply check diff hat identify ape help" -f -a "check" -d 'Report what the input is: orthogonality and det, norm, axis, angle, Euler angles, and a verdict'
-complete -c rot -n "__fish_rot_using_subcommand help; and not __fish_seen_subcommand_from convert compose invert apply check diff hat identify ape help" -f -a "diff" -d 'The angle between two rotations, the axis of A⁻¹B, and for poses the distance'
-complete -c rot -n "__fish_rot_using_subcommand help; and not __fish_seen_subcommand_from convert compose invert apply check diff hat identify ape help" -f -a "hat" -d 'The skew matrix v^ of a vector (v^ u = v × u), row-major'
-complete -c rot -n "__fish_rot_using_subcommand help; and not __fish_seen_subcommand_from convert compose invert apply check diff hat identify ape help" -f -a "identify" -d 'Which convention are these numbers in? The readings that give the rotation they are known to be'
-complete -c rot -n "__fish_rot_using_subcommand help; and not __fish_seen_subcommand_from convert compose invert apply check diff hat identify ape help" -f -a "ape" -d 'The absolute pose error of an estimated trajectory against a reference, as evo_ape'
-complete -c rot -n "__fish_rot_using_subcommand help; and not __fish_seen_subcommand_from convert compose invert apply check diff hat identify ape help" -f -a "help" -d 'Print this message or the help of the given subcommand(s)'
+complete -c rot -n "__fish_rot_using_subcommand rpe" -s r -l relation -d 'The error of each pair: trans (metres), angle (radians, or degrees with -d), full or rot (evo\'s matrix norms)' -r -f -a "trans\t'The distance between the positions (evo\'s translation_part)'
+angle\t'The angle of the rotation between them (evo\'s rotation_angle_rad, _deg with -d)'
+full\t'‖E − I‖_F of the relative pose E (evo\'s full_transformation)'
+rot\t'‖R_E − I‖_F of its rotation (evo\'s rotation_part)'"
+complete -c rot -n "__fish_rot_using_subcommand rpe" -s i -l input -d 'The formats of GT and EST: one for both, or one each (-i euroc,tum) [default: what each file says: its header, its first bytes, its extension]' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
+csv\t'CSV with a header naming the columns'
+json\t'JSON: objects one after another (JSON Lines, or pretty-printed), or one top-level array of them'
+tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
+kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
+euroc\t'EuRoC (ASL) CSV: timestamp in ns, p x y z, q w x y z'"
+complete -c rot -n "__fish_rot_using_subcommand rpe" -l stamp-unit -d 'The unit of TUM or EuRoC timestamps, where a file does not hold its format\'s' -r -f -a "s\t'Seconds, a decimal (TUM)'
+ns\t'Nanoseconds, an integer (EuRoC)'"
+complete -c rot -n "__fish_rot_using_subcommand rpe" -l max-dt -d 'Pair each pose with the one of the other trajectory nearest in time, within this many seconds (as evo)' -r
+complete -c rot -n "__fish_rot_using_subcommand rpe" -l offset -d 'Seconds added to EST\'s timestamps before they are paired' -r
+complete -c rot -n "__fish_rot_using_subcommand rpe" -l align -d 'Align EST to GT before comparing: se3 (rotation and translation, Umeyama), sim3 (and scale), origin (the first poses made one), none' -r -f -a "none\t'Not at all'
+se3\t'By the rotation and translation that best map EST\'s positions onto GT\'s (Umeyama)'
+sim3\t'And by a scale (Umeyama)'
+origin\t'By the motion that takes EST\'s first pose to GT\'s'"
+complete -c rot -n "__fish_rot_using_subcommand rpe" -l align-first -d 'Align with only the first N pairs' -r
+complete -c rot -n "__fish_rot_using_subcommand rpe" -l max-rmse -d 'Exit with status 1 when the rmse exceeds this' -r
+complete -c rot -n "__fish_rot_using_subcommand rpe" -l max-mean -d 'Exit with status 1 when the mean exceeds this' -r
+complete -c rot -n "__fish_rot_using_subcommand rpe" -l max -d 'Exit with status 1 when the largest error exceeds this' -r
+complete -c rot -n "__fish_rot_using_subcommand rpe" -s o -l output -d 'Output format of the statistics: text (key=value), json or csv' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
+csv\t'CSV with a header naming the columns'
+json\t'JSON: objects one after another (JSON Lines, or pretty-printed), or one top-level array of them'
+tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
+kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
+euroc\t'EuRoC (ASL) CSV: timestamp in ns, p x y z, q w x y z'"
+complete -c rot -n "__fish_rot_using_subcommand rpe" -l out -d 'Write to this file rather than standard output' -r -F
+complete -c rot -n "__fish_rot_using_subcommand rpe" -l precision -d 'Round output to N decimals, for people (default: shortest exact round-trip)' -r
+complete -c rot -n "__fish_rot_using_subcommand rpe" -l delta -d 'The step between the poses of a relative motion, in --delta-unit' -r
+complete -c rot -n "__fish_rot_using_subcommand rpe" -l delta-unit -d 'The unit of --delta: frames (poses), m (path length), rad or deg (accumulated rotation)' -r -f -a "frames\t'A number of poses'
+m\t'Metres of path'
+rad\t'Radians of rotation along the path'
+deg\t'Degrees of rotation along the path'"
+complete -c rot -n "__fish_rot_using_subcommand rpe" -s d -l degrees -d 'Angles in degrees: of --relation angle, and of --max and the other limits'
+complete -c rot -n "__fish_rot_using_subcommand rpe" -l by-index -d 'Pair the poses by their place in the files rather than by time (as files without timestamps are: KITTI)'
+complete -c rot -n "__fish_rot_using_subcommand rpe" -s a -d 'The same as --align se3 (evo\'s -a); with -s, --align sim3'
+complete -c rot -n "__fish_rot_using_subcommand rpe" -s s -d 'With -a: correct the scale too, --align sim3 (evo\'s -s)'
+complete -c rot -n "__fish_rot_using_subcommand rpe" -l strict -d 'Turn every warning into an error (exit 1)'
+complete -c rot -n "__fish_rot_using_subcommand rpe" -s q -l quiet -d 'Do not print warnings'
+complete -c rot -n "__fish_rot_using_subcommand rpe" -l all-pairs -d 'Every pair of poses --delta apart, not only consecutive steps'
+complete -c rot -n "__fish_rot_using_subcommand rpe" -s h -l help -d 'Print help (see more with \'--help\')'
+complete -c rot -n "__fish_rot_using_subcommand help; and not __fish_seen_subcommand_from convert compose invert apply check diff hat identify ape rpe help" -f -a "convert" -d 'Convert rotations from one form to others'
+complete -c rot -n "__fish_rot_using_subcommand help; and not __fish_seen_subcommand_from convert compose invert apply check diff hat identify ape rpe help" -f -a "compose" -d 'Compose rotations or poses: the product L1·L2·…·Ln, Ln acting first on a vector'
+complete -c rot -n "__fish_rot_using_subcommand help; and not __fish_seen_subcommand_from convert compose invert apply check diff hat identify ape rpe help" -f -a "invert" -d 'Invert rotations (Rᵀ, the conjugate quaternion) or poses ([Rᵀ −Rᵀt; 0 0 0 1])'
+complete -c rot -n "__fish_rot_using_subcommand help; and not __fish_seen_subcommand_from convert compose invert apply check diff hat identify ape rpe help" -f -a "apply" -d 'Turn vectors by a rotation, R v, or move points by a pose, R p + t'
+complete -c rot -n "__fish_rot_using_subcommand help; and not __fish_seen_subcommand_from convert compose invert apply check diff hat identify ape rpe help" -f -a "check" -d 'Report what the input is: orthogonality and det, norm, axis, angle, Euler angles, and a verdict'
+complete -c rot -n "__fish_rot_using_subcommand help; and not __fish_seen_subcommand_from convert compose invert apply check diff hat identify ape rpe help" -f -a "diff" -d 'The angle between two rotations, the axis of A⁻¹B, and for poses the distance'
+complete -c rot -n "__fish_rot_using_subcommand help; and not __fish_seen_subcommand_from convert compose invert apply check diff hat identify ape rpe help" -f -a "hat" -d 'The skew matrix v^ of a vector (v^ u = v × u), row-major'
+complete -c rot -n "__fish_rot_using_subcommand help; and not __fish_seen_subcommand_from convert compose invert apply check diff hat identify ape rpe help" -f -a "identify" -d 'Which convention are these numbers in? The readings that give the rotation they are known to be'
+complete -c rot -n "__fish_rot_using_subcommand help; and not __fish_seen_subcommand_from convert compose invert apply check diff hat identify ape rpe help" -f -a "ape" -d 'The absolute pose error of an estimated trajectory against a reference, as evo_ape'
+complete -c rot -n "__fish_rot_using_subcommand help; and not __fish_seen_subcommand_from convert compose invert apply check diff hat identify ape rpe help" -f -a "rpe" -d 'The relative pose error of an estimated trajectory against a reference, as evo_rpe'
+complete -c rot -n "__fish_rot_using_subcommand help; and not __fish_seen_subcommand_from convert compose invert apply check diff hat identify ape rpe help" -f -a "help" -d 'Print this message or the help of the given subcommand(s)'

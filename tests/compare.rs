@@ -1,5 +1,6 @@
-//! Comparing trajectories: `rot ape` against evo's own numbers (tests/fixtures/evo/make.py runs evo
-//! 1.38 and keeps its statistics in expected.jsonl), and every option, message and exit status.
+//! Comparing trajectories: `rot ape` and `rot rpe` against evo's own numbers
+//! (tests/fixtures/evo/make.py runs evo 1.38 and keeps its statistics in expected.jsonl), and every
+//! option, message and exit status.
 
 mod common;
 
@@ -31,7 +32,7 @@ fn number(v: &serde_json::Value) -> f64 {
 }
 
 #[test]
-fn ape_agrees_with_evo() {
+fn ape_and_rpe_agree_with_evo() {
     let expected = std::fs::read_to_string(fixtures().join("expected.jsonl")).unwrap();
     let mut cases = 0;
     for line in expected.lines() {
@@ -63,7 +64,7 @@ fn ape_agrees_with_evo() {
         }
         cases += 1;
     }
-    assert!(cases >= 30, "{cases} cases");
+    assert!(cases >= 40, "{cases} cases");
 }
 
 #[test]
@@ -320,4 +321,92 @@ fn aligning_a_moved_copy_gives_no_error() {
         );
         assert!(number(&stats(&out)["max"]) <= 1e-14, "{out}");
     }
+}
+
+#[test]
+fn rpe_steps_and_their_messages() {
+    let dir = fixtures();
+    // A trajectory against itself: no relative error, whatever the step.
+    for step in [["--delta", "1"], ["--delta", "7"]] {
+        let out = stdout(
+            &rot_in(
+                &dir,
+                &[&["rpe", "gt.tum", "gt.tum", "-o", "json", "-q"][..], &step].concat(),
+            )
+            .success(),
+        );
+        assert_eq!(number(&stats(&out)["max"]), 0.0, "{out}");
+    }
+    let out = stdout(
+        &rot_in(
+            &dir,
+            &[
+                "rpe",
+                "gt.tum",
+                "gt.tum",
+                "--delta",
+                "0.5",
+                "--delta-unit",
+                "m",
+                "--all-pairs",
+                "-r",
+                "angle",
+                "-o",
+                "json",
+                "-q",
+            ],
+        )
+        .success(),
+    );
+    assert_eq!(number(&stats(&out)["max"]), 0.0, "{out}");
+    let e = stderr(&rot_in(&dir, &["rpe", "gt.tum", "est.txt", "--delta", "1.5"]).code(2));
+    assert!(
+        e.contains("--delta in frames is a whole number of poses"),
+        "{e}"
+    );
+    let e = stderr(
+        &rot_in(
+            &dir,
+            &[
+                "rpe",
+                "gt.tum",
+                "est.txt",
+                "--delta",
+                "200",
+                "--delta-unit",
+                "deg",
+            ],
+        )
+        .code(2),
+    );
+    assert!(
+        e.contains("--delta in deg is an angle from 0 to 180"),
+        "{e}"
+    );
+    let e = stderr(
+        &rot_in(
+            &dir,
+            &[
+                "rpe",
+                "gt.tum",
+                "est.txt",
+                "--delta",
+                "1000",
+                "--delta-unit",
+                "m",
+                "-q",
+            ],
+        )
+        .code(1),
+    );
+    assert!(
+        e.contains("finds no pair of poses among the 520 paired"),
+        "{e}"
+    );
+    // Limits work as for ape.
+    rot_in(
+        &dir,
+        &["rpe", "gt.tum", "est.txt", "-q", "--max-rmse", "0.0001"],
+    )
+    .code(1);
 }

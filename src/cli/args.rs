@@ -259,87 +259,12 @@ impl Default for StreamArgs {
     }
 }
 
-/// How two trajectories are read, paired and aligned: `rot ape`.
-#[derive(Args, Debug)]
-#[command(next_help_heading = "Trajectories")]
-pub struct CompareArgs {
-    /// The formats of GT and EST: one for both, or one each (-i euroc,tum) [default: what each file
-    /// says: its header, its first bytes, its extension]
-    #[arg(
-        long = "input",
-        short = 'i',
-        value_name = "FORMAT",
-        value_enum,
-        value_delimiter = ','
-    )]
-    pub input: Vec<Format>,
-
-    /// The unit of TUM or EuRoC timestamps, where a file does not hold its format's
-    #[arg(long, value_name = "UNIT", value_enum)]
-    pub stamp_unit: Option<StampUnit>,
-
-    /// Pair each pose with the one of the other trajectory nearest in time, within this many
-    /// seconds (as evo)
-    #[arg(long, value_name = "SECONDS", default_value = "0.01", value_parser = parse_tolerance)]
-    pub max_dt: f64,
-
-    /// Seconds added to EST's timestamps before they are paired
-    #[arg(long, value_name = "SECONDS", default_value = "0", value_parser = parse_number)]
-    pub offset: f64,
-
-    /// Pair the poses by their place in the files rather than by time (as files without timestamps
-    /// are: KITTI)
-    #[arg(long)]
-    pub by_index: bool,
-
-    /// Align EST to GT before comparing: se3 (rotation and translation, Umeyama), sim3 (and scale),
-    /// origin (the first poses made one), none
-    #[arg(long, value_name = "HOW", value_enum, default_value = "none")]
-    pub align: Align,
-
-    /// The same as --align se3 (evo's -a); with -s, --align sim3
-    #[arg(short = 'a', conflicts_with = "align")]
-    pub se3: bool,
-
-    /// With -a: correct the scale too, --align sim3 (evo's -s)
-    #[arg(short = 's', requires = "se3")]
-    pub correct_scale: bool,
-
-    /// Align with only the first N pairs
-    #[arg(long, value_name = "N")]
-    pub align_first: Option<usize>,
-}
-
-/// How an estimate is aligned to the reference.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
-pub enum Align {
-    /// Not at all
-    None,
-    /// By the rotation and translation that best map EST's positions onto GT's (Umeyama)
-    Se3,
-    /// And by a scale (Umeyama)
-    Sim3,
-    /// By the motion that takes EST's first pose to GT's
-    Origin,
-}
-
-impl CompareArgs {
-    /// The alignment asked for, -a and -s included.
-    pub fn alignment(&self) -> Align {
-        match (self.se3, self.correct_scale) {
-            (true, true) => Align::Sim3,
-            (true, false) => Align::Se3,
-            _ => self.align,
-        }
-    }
-}
-
 /// A limit of a check: a number that is not negative.
 pub(super) fn parse_limit(s: &str) -> Result<f64, String> {
     parse_tolerance(s)
 }
 
-fn parse_number(s: &str) -> Result<f64, String> {
+pub(super) fn parse_number(s: &str) -> Result<f64, String> {
     parse_plain(s).map_err(|e| e.to_string())
 }
 
@@ -368,7 +293,7 @@ fn parse_precision(s: &str) -> Result<u8, String> {
         .ok_or_else(|| "a number of decimals is a whole number from 0 to 40".to_string())
 }
 
-fn parse_tolerance(s: &str) -> Result<f64, String> {
+pub(super) fn parse_tolerance(s: &str) -> Result<f64, String> {
     match parse_plain(s) {
         Ok(x) if x >= 0.0 => Ok(x),
         Ok(_) => Err("a tolerance cannot be negative".to_string()),

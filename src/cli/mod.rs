@@ -2,11 +2,13 @@
 //! completions. Each command flattens the groups of options it uses (`args.rs`).
 
 mod args;
+mod compare;
 
 pub use args::{
-    Align, CompareArgs, FrameArgs, FromArg, OnError, OutputArgs, ReportArgs, RotationArgs,
-    SignPolicy, StreamArgs, ToArgs,
+    FrameArgs, FromArg, OnError, OutputArgs, ReportArgs, RotationArgs, SignPolicy, StreamArgs,
+    ToArgs,
 };
+pub use compare::{Align, ApeArgs, CompareArgs, DeltaUnit, EvalArgs, Relation, RpeArgs};
 
 use crate::form::layout::forms_help;
 use crate::form::FormName;
@@ -101,6 +103,12 @@ Examples:
   rot ape gt.csv est.tum -i euroc,tum --align sim3 -o json
   rot ape gt.txt est.txt --relation angle -d --max-rmse 2
   rot ape KITTI_00_gt.txt KITTI_00_ORB.txt -i kitti --align sim3";
+
+const RPE_EXAMPLES: &str = "\
+Examples:
+  rot rpe groundtruth.txt estimate.txt
+  rot rpe gt.txt est.txt --delta 1 --delta-unit m --relation angle -d
+  rot rpe gt.txt est.txt --delta 10 --all-pairs -o json";
 
 const IDENTIFY_EXAMPLES: &str = "\
 Examples:
@@ -210,6 +218,15 @@ pub enum Command {
     /// make it a check (exit 1).
     #[command(after_help = APE_EXAMPLES)]
     Ape(ApeArgs),
+
+    /// The relative pose error of an estimated trajectory against a reference, as evo_rpe
+    ///
+    /// GT and EST are read, paired and aligned as by rot ape. For each step of --delta (1 pose by
+    /// default; or metres of path, or the angle turned, along EST) the relative motions Q = GTᵢ⁻¹·GTⱼ
+    /// and P = ESTᵢ⁻¹·ESTⱼ are compared: the error is --relation of E = Q⁻¹·P. Written: the
+    /// statistics, as by rot ape, with the same limits.
+    #[command(after_help = RPE_EXAMPLES)]
+    Rpe(RpeArgs),
 }
 
 impl Command {
@@ -224,7 +241,8 @@ impl Command {
             Command::Diff(a) => &a.report,
             Command::Hat(a) => &a.report,
             Command::Identify(a) => &a.report,
-            Command::Ape(a) => &a.report,
+            Command::Ape(a) => &a.eval.report,
+            Command::Rpe(a) => &a.eval.report,
         }
     }
 }
@@ -402,72 +420,6 @@ pub struct IdentifyArgs {
     pub report: ReportArgs,
     #[command(flatten)]
     pub stream: StreamArgs,
-}
-
-/// `rot ape`.
-#[derive(Args, Debug)]
-pub struct ApeArgs {
-    /// The reference (ground truth) and the estimate, files or - (standard input, for one of them)
-    #[arg(value_name = "FILE", num_args = 2, required = true)]
-    pub files: Vec<std::path::PathBuf>,
-
-    /// The error of each pair: trans (metres), angle (radians, or degrees with -d), full or rot
-    /// (evo's matrix norms)
-    #[arg(
-        long,
-        short = 'r',
-        value_name = "RELATION",
-        value_enum,
-        default_value = "trans"
-    )]
-    pub relation: Relation,
-
-    /// Angles in degrees: of --relation angle, and of --max and the other limits
-    #[arg(long, short = 'd')]
-    pub degrees: bool,
-    #[command(flatten)]
-    pub compare: CompareArgs,
-
-    /// Exit with status 1 when the rmse exceeds this
-    #[arg(long, value_name = "X", help_heading = "Checks", value_parser = args::parse_limit)]
-    pub max_rmse: Option<f64>,
-
-    /// Exit with status 1 when the mean exceeds this
-    #[arg(long, value_name = "X", help_heading = "Checks", value_parser = args::parse_limit)]
-    pub max_mean: Option<f64>,
-
-    /// Exit with status 1 when the largest error exceeds this
-    #[arg(long, value_name = "X", help_heading = "Checks", value_parser = args::parse_limit)]
-    pub max: Option<f64>,
-
-    /// Output format of the statistics: text (key=value), json or csv
-    #[arg(
-        long = "output",
-        short = 'o',
-        value_name = "FORMAT",
-        value_enum,
-        help_heading = "Output"
-    )]
-    pub output: Option<crate::io::Format>,
-
-    /// Write to this file rather than standard output
-    #[arg(long, value_name = "PATH", help_heading = "Output")]
-    pub out: Option<std::path::PathBuf>,
-    #[command(flatten)]
-    pub report: ReportArgs,
-}
-
-/// The error of a pair of poses, as evo's pose relations.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
-pub enum Relation {
-    /// The distance between the positions (evo's translation_part)
-    Trans,
-    /// The angle of the rotation between them (evo's rotation_angle_rad, _deg with -d)
-    Angle,
-    /// ‖E − I‖_F of the relative pose E (evo's full_transformation)
-    Full,
-    /// ‖R_E − I‖_F of its rotation (evo's rotation_part)
-    Rot,
 }
 
 /// Reports a command line that does not parse as every error of `rot` is reported (`rot: error: ...`

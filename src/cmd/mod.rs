@@ -3,6 +3,7 @@
 mod ape;
 mod apply;
 mod check;
+mod compare;
 mod compose;
 mod convert;
 mod diff;
@@ -10,6 +11,7 @@ pub mod generate;
 mod hat;
 mod identify;
 mod invert;
+mod rpe;
 
 use crate::cli::{Cli, Command};
 use crate::diag::{message, Diagnostics, Error};
@@ -47,6 +49,7 @@ fn run_command(command: &Command) -> u8 {
         Command::Hat(args) => hat::run(args, &mut diag),
         Command::Identify(args) => identify::run(args, &mut diag),
         Command::Ape(args) => ape::run(args, &mut diag),
+        Command::Rpe(args) => rpe::run(args, &mut diag),
     };
     finish(result, &diag)
 }

@@ -3,6 +3,7 @@
 //! the errors ([`stats`]), all as evo defines them.
 
 pub mod associate;
+pub mod relative;
 pub mod stats;
 
 use crate::cli::OnError;

@@ -1,0 +1,194 @@
+//! The options of the commands that compare two trajectories: how they are read, paired and
+//! aligned, which error is measured, its limits and where the statistics go.
+
+use super::args::{parse_limit, parse_number, parse_tolerance};
+use super::ReportArgs;
+use crate::io::stamp::StampUnit;
+use crate::io::Format;
+use clap::Args;
+
+/// How two trajectories are read, paired and aligned: `rot ape`.
+#[derive(Args, Debug)]
+#[command(next_help_heading = "Trajectories")]
+pub struct CompareArgs {
+    /// The formats of GT and EST: one for both, or one each (-i euroc,tum) [default: what each file
+    /// says: its header, its first bytes, its extension]
+    #[arg(
+        long = "input",
+        short = 'i',
+        value_name = "FORMAT",
+        value_enum,
+        value_delimiter = ','
+    )]
+    pub input: Vec<Format>,
+
+    /// The unit of TUM or EuRoC timestamps, where a file does not hold its format's
+    #[arg(long, value_name = "UNIT", value_enum)]
+    pub stamp_unit: Option<StampUnit>,
+
+    /// Pair each pose with the one of the other trajectory nearest in time, within this many
+    /// seconds (as evo)
+    #[arg(long, value_name = "SECONDS", default_value = "0.01", value_parser = parse_tolerance)]
+    pub max_dt: f64,
+
+    /// Seconds added to EST's timestamps before they are paired
+    #[arg(long, value_name = "SECONDS", default_value = "0", value_parser = parse_number)]
+    pub offset: f64,
+
+    /// Pair the poses by their place in the files rather than by time (as files without timestamps
+    /// are: KITTI)
+    #[arg(long)]
+    pub by_index: bool,
+
+    /// Align EST to GT before comparing: se3 (rotation and translation, Umeyama), sim3 (and scale),
+    /// origin (the first poses made one), none
+    #[arg(long, value_name = "HOW", value_enum, default_value = "none")]
+    pub align: Align,
+
+    /// The same as --align se3 (evo's -a); with -s, --align sim3
+    #[arg(short = 'a', conflicts_with = "align")]
+    pub se3: bool,
+
+    /// With -a: correct the scale too, --align sim3 (evo's -s)
+    #[arg(short = 's', requires = "se3")]
+    pub correct_scale: bool,
+
+    /// Align with only the first N pairs
+    #[arg(long, value_name = "N")]
+    pub align_first: Option<usize>,
+}
+
+/// How an estimate is aligned to the reference.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Align {
+    /// Not at all
+    None,
+    /// By the rotation and translation that best map EST's positions onto GT's (Umeyama)
+    Se3,
+    /// And by a scale (Umeyama)
+    Sim3,
+    /// By the motion that takes EST's first pose to GT's
+    Origin,
+}
+
+impl CompareArgs {
+    /// The alignment asked for, -a and -s included.
+    pub fn alignment(&self) -> Align {
+        match (self.se3, self.correct_scale) {
+            (true, true) => Align::Sim3,
+            (true, false) => Align::Se3,
+            _ => self.align,
+        }
+    }
+}
+
+/// What `rot ape` and `rot rpe` share: the two trajectories, the error and its limits, the output.
+#[derive(Args, Debug)]
+pub struct EvalArgs {
+    /// The reference (ground truth) and the estimate, files or - (standard input, for one of them)
+    #[arg(value_name = "FILE", num_args = 2, required = true)]
+    pub files: Vec<std::path::PathBuf>,
+
+    /// The error of each pair: trans (metres), angle (radians, or degrees with -d), full or rot
+    /// (evo's matrix norms)
+    #[arg(
+        long,
+        short = 'r',
+        value_name = "RELATION",
+        value_enum,
+        default_value = "trans"
+    )]
+    pub relation: Relation,
+
+    /// Angles in degrees: of --relation angle, and of --max and the other limits
+    #[arg(long, short = 'd')]
+    pub degrees: bool,
+    #[command(flatten)]
+    pub compare: CompareArgs,
+
+    /// Exit with status 1 when the rmse exceeds this
+    #[arg(long, value_name = "X", help_heading = "Checks", value_parser = parse_limit)]
+    pub max_rmse: Option<f64>,
+
+    /// Exit with status 1 when the mean exceeds this
+    #[arg(long, value_name = "X", help_heading = "Checks", value_parser = parse_limit)]
+    pub max_mean: Option<f64>,
+
+    /// Exit with status 1 when the largest error exceeds this
+    #[arg(long, value_name = "X", help_heading = "Checks", value_parser = parse_limit)]
+    pub max: Option<f64>,
+
+    /// Output format of the statistics: text (key=value), json or csv
+    #[arg(
+        long = "output",
+        short = 'o',
+        value_name = "FORMAT",
+        value_enum,
+        help_heading = "Output"
+    )]
+    pub output: Option<crate::io::Format>,
+
+    /// Write to this file rather than standard output
+    #[arg(long, value_name = "PATH", help_heading = "Output")]
+    pub out: Option<std::path::PathBuf>,
+    #[command(flatten)]
+    pub report: ReportArgs,
+}
+
+/// The error of a pair of poses, as evo's pose relations.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Relation {
+    /// The distance between the positions (evo's translation_part)
+    Trans,
+    /// The angle of the rotation between them (evo's rotation_angle_rad, _deg with -d)
+    Angle,
+    /// ‖E − I‖_F of the relative pose E (evo's full_transformation)
+    Full,
+    /// ‖R_E − I‖_F of its rotation (evo's rotation_part)
+    Rot,
+}
+
+/// `rot ape`.
+#[derive(Args, Debug)]
+pub struct ApeArgs {
+    #[command(flatten)]
+    pub eval: EvalArgs,
+}
+
+/// `rot rpe`.
+#[derive(Args, Debug)]
+pub struct RpeArgs {
+    #[command(flatten)]
+    pub eval: EvalArgs,
+
+    /// The step between the poses of a relative motion, in --delta-unit
+    #[arg(long, value_name = "DELTA", default_value = "1", value_parser = parse_tolerance, help_heading = "Relative poses")]
+    pub delta: f64,
+
+    /// The unit of --delta: frames (poses), m (path length), rad or deg (accumulated rotation)
+    #[arg(
+        long,
+        value_name = "UNIT",
+        value_enum,
+        default_value = "frames",
+        help_heading = "Relative poses"
+    )]
+    pub delta_unit: DeltaUnit,
+
+    /// Every pair of poses --delta apart, not only consecutive steps
+    #[arg(long, help_heading = "Relative poses")]
+    pub all_pairs: bool,
+}
+
+/// The unit of RPE's step, as evo's.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum DeltaUnit {
+    /// A number of poses
+    Frames,
+    /// Metres of path
+    M,
+    /// Radians of rotation along the path
+    Rad,
+    /// Degrees of rotation along the path
+    Deg,
+}

@@ -1,0 +1,298 @@
+//! What the commands that compare two trajectories share (`rot ape`, `rot rpe`): reading both,
+//! pairing them by time or index, aligning EST to GT, the error of a relative pose as evo's pose
+//! relations, and the statistics written, with their limits.
+
+use crate::cli::{Align, EvalArgs, OutputArgs, Relation, RotationArgs, StreamArgs};
+use crate::diag::{Diagnostics, Error, Location};
+use crate::form::FormOptions;
+use crate::format::shortest;
+use crate::io::{Format, Item};
+use crate::plan::{Plan, ReadSpec};
+use crate::rotation::{from_radians, umeyama, AngleUnit, Pose, Similarity};
+use crate::stream;
+use crate::traj::associate::{by_index, by_time, Pairs};
+use crate::traj::stats::Statistics;
+use crate::traj::{load, Trajectory};
+use std::path::Path;
+
+const STATISTICS: [Item; 8] = [
+    Item::number(&["pairs"]),
+    Item::number(&["rmse"]),
+    Item::number(&["mean"]),
+    Item::number(&["median"]),
+    Item::number(&["std"]),
+    Item::number(&["min"]),
+    Item::number(&["max"]),
+    Item::number(&["sse"]),
+];
+
+/// The name of a file in messages.
+fn name(path: &Path) -> String {
+    if path.as_os_str() == "-" {
+        "standard input".to_string()
+    } else {
+        path.display().to_string()
+    }
+}
+
+/// The trajectory format of a file of plain lines that says none (evo's TUM and KITTI files have no
+/// header): 8 numbers a line are TUM's, 12 KITTI's. None for anything else, which is then read as it
+/// says.
+fn poses_by_count(path: &Path) -> Option<Format> {
+    use std::io::BufRead;
+    if path.as_os_str() == "-" {
+        return None;
+    }
+    let file = std::io::BufReader::new(std::fs::File::open(path).ok()?);
+    let line = file
+        .lines()
+        .map_while(Result::ok)
+        .find(|l| !l.trim().is_empty() && !l.starts_with('#'))?;
+    let words: Vec<&str> = line.split_whitespace().collect();
+    if !words.iter().all(|w| w.parse::<f64>().is_ok()) {
+        return None;
+    }
+    match words.len() {
+        8 => Some(Format::Tum),
+        12 => Some(Format::Kitti),
+        _ => None,
+    }
+}
+
+/// Reads GT and EST, in the formats `-i` gives (one for both, or one each).
+pub fn load_pair(
+    files: &[std::path::PathBuf],
+    compare: &crate::cli::CompareArgs,
+    diag: &mut Diagnostics,
+) -> Result<(Trajectory, Trajectory), Error> {
+    let (gt_format, est_format) = match compare.input[..] {
+        [] => (None, None),
+        [f] => (Some(f), Some(f)),
+        [a, b] => (Some(a), Some(b)),
+        _ => {
+            return Err(Error::usage(
+                "-i takes one format for both trajectories, or two (-i euroc,tum)",
+            ))
+        }
+    };
+    if files.iter().all(|f| f.as_os_str() == "-") {
+        return Err(Error::usage(
+            "GT and EST cannot both be standard input: give one of them as a file",
+        ));
+    }
+    let options = FormOptions {
+        tolerance: RotationArgs::default().tolerance,
+        ..FormOptions::default()
+    };
+    let mut read = |path: &std::path::PathBuf, format: Option<Format>| {
+        let format = format.or_else(|| poses_by_count(path));
+        let spec = ReadSpec::of_file(path.clone(), format, compare.stamp_unit, false)?;
+        load(&spec, name(path), None, &options, diag)
+    };
+    let gt = read(&files[0], gt_format)?;
+    let est = read(&files[1], est_format)?;
+    for t in [&gt, &est] {
+        if t.is_empty() {
+            return Err(Error::input(
+                Location::Arguments,
+                format!("{} has no poses to compare", t.name),
+            ));
+        }
+    }
+    Ok((gt, est))
+}
+
+/// Pairs the poses of GT and EST by time, or by index where asked or where either has no
+/// timestamps; warns where fewer than half of the shorter's poses paired, and fails where none did.
+pub fn pair(
+    gt: &Trajectory,
+    est: &Trajectory,
+    compare: &crate::cli::CompareArgs,
+    diag: &mut Diagnostics,
+) -> Result<Pairs, Error> {
+    let pairs = match (&gt.stamps, &est.stamps, compare.by_index) {
+        (Some(a), Some(b), false) => by_time(a, b, compare.max_dt, compare.offset),
+        (a, b, by_index_asked) => {
+            if !by_index_asked && a.is_some() != b.is_some() {
+                let without = if a.is_none() { &gt.name } else { &est.name };
+                diag.note(&format!(
+                    "{without} has no timestamps: the poses are paired by their place in the files"
+                ))?;
+            }
+            if gt.len() != est.len() {
+                diag.note(&format!(
+                    "paired by index, {} has {} poses and {} has {}: the last {} of the longer are left out",
+                    gt.name,
+                    gt.len(),
+                    est.name,
+                    est.len(),
+                    gt.len().abs_diff(est.len())
+                ))?;
+            }
+            by_index(gt.len(), est.len())
+        }
+    };
+    let shorter = gt.len().min(est.len());
+    if pairs.is_empty() {
+        return Err(Error::input(
+            Location::Arguments,
+            format!(
+                "no poses of {} and {} are within --max-dt {} s of each other (with --offset {} s); \
+                 check the timestamps' unit (--stamp-unit) or their offset",
+                gt.name,
+                est.name,
+                shortest(compare.max_dt),
+                shortest(compare.offset)
+            ),
+        ));
+    }
+    if pairs.len() * 2 < shorter {
+        diag.note(&format!(
+            "only {} of the {shorter} poses of the shorter trajectory paired within --max-dt {} s; \
+             check --offset and the timestamps' unit",
+            pairs.len(),
+            shortest(compare.max_dt)
+        ))?;
+    }
+    Ok(pairs)
+}
+
+/// The transform S with S·EST ≈ GT over the pairs (the first `first` of them, where given).
+pub fn alignment(
+    align: Align,
+    gt: &[Pose],
+    est: &[Pose],
+    first: Option<usize>,
+) -> Result<Similarity, Error> {
+    let n = first.map_or(gt.len(), |k| k.min(gt.len()));
+    match align {
+        Align::None => Ok(Similarity::identity()),
+        Align::Origin => Ok(Similarity {
+            rotation: gt[0].compose(&est[0].inverse()).rotation,
+            translation: gt[0].compose(&est[0].inverse()).translation,
+            scale: 1.0,
+        }),
+        Align::Se3 | Align::Sim3 => {
+            let positions = |poses: &[Pose]| -> Vec<[f64; 3]> {
+                poses[..n].iter().map(|p| p.translation).collect()
+            };
+            umeyama(&positions(est), &positions(gt), align == Align::Sim3).map_err(|e| {
+                Error::input(
+                    Location::Arguments,
+                    format!("cannot align the trajectories: {e}"),
+                )
+            })
+        }
+    }
+}
+
+/// The error of one pair, as evo's pose relation: of E = EST⁻¹·GT (`est` and `gt` may be relative
+/// poses themselves, as RPE's).
+pub fn error(relation: Relation, gt: &Pose, est: &Pose, unit: AngleUnit) -> f64 {
+    match relation {
+        Relation::Trans => gt.distance_to(est),
+        Relation::Angle => from_radians(gt.rotation.angle_to(&est.rotation).0, unit),
+        Relation::Full | Relation::Rot => {
+            let e = est.inverse().compose(gt);
+            let r = e.rotation.to_matrix();
+            let mut sum = 0.0;
+            for (i, row) in r.iter().enumerate() {
+                for (j, x) in row.iter().enumerate() {
+                    let d = x - if i == j { 1.0 } else { 0.0 };
+                    sum += d * d;
+                }
+            }
+            if relation == Relation::Full {
+                sum += e.translation.iter().map(|t| t * t).sum::<f64>();
+            }
+            sum.sqrt()
+        }
+    }
+}
+
+/// The paired poses of GT and EST, EST aligned, and the plan of the output: the start of `ape` and
+/// `rpe`.
+pub struct Compared {
+    pub plan: Plan,
+    /// GT's poses of the pairs.
+    pub gt: Vec<Pose>,
+    /// EST's poses of the pairs, aligned.
+    pub est: Vec<Pose>,
+    /// The unit of angles.
+    pub unit: AngleUnit,
+}
+
+/// Reads, pairs and aligns the trajectories of `args`.
+pub fn compared(args: &EvalArgs, diag: &mut Diagnostics) -> Result<Compared, Error> {
+    let stream = StreamArgs {
+        output: args.output,
+        out: args.out.clone(),
+        ..StreamArgs::default()
+    };
+    let plan = Plan::new(
+        &RotationArgs::default(),
+        &OutputArgs::default(),
+        &args.report,
+        &stream,
+    )?;
+    let (gt, est) = load_pair(&args.files, &args.compare, diag)?;
+    let pairs = pair(&gt, &est, &args.compare, diag)?;
+    let gt_poses: Vec<Pose> = pairs.first.iter().map(|&i| gt.poses[i]).collect();
+    let est_poses: Vec<Pose> = pairs.second.iter().map(|&i| est.poses[i]).collect();
+    let s = alignment(
+        args.compare.alignment(),
+        &gt_poses,
+        &est_poses,
+        args.compare.align_first,
+    )?;
+    Ok(Compared {
+        plan,
+        gt: gt_poses,
+        // (Not moved at all without an alignment: composing with the identity would round.)
+        est: match args.compare.alignment() {
+            Align::None => est_poses,
+            _ => est_poses.iter().map(|p| s.apply(p)).collect(),
+        },
+        unit: if args.degrees {
+            AngleUnit::Degrees
+        } else {
+            AngleUnit::Radians
+        },
+    })
+}
+
+/// Writes the statistics of `errors`, and fails where they exceed the limits of `args`.
+pub fn report(
+    args: &EvalArgs,
+    plan: &Plan,
+    errors: &[f64],
+    diag: &mut Diagnostics,
+) -> Result<(), Error> {
+    let stats = Statistics::of(errors)
+        .ok_or_else(|| Error::input(Location::Arguments, "no pairs of poses to compare"))?;
+    let (mut writer, _) = plan.writer(None, STATISTICS.to_vec(), true)?;
+    let mut run = plan.run(diag, None);
+    stream::generate(&mut run, &mut writer, 1, STATISTICS.len(), |_, _, out| {
+        out.copy_from_slice(&stats.values());
+        Ok(())
+    })?;
+    let mut over = Vec::new();
+    for (limit, flag, value, what) in [
+        (args.max_rmse, "--max-rmse", stats.rmse, "the rmse"),
+        (args.max_mean, "--max-mean", stats.mean, "the mean"),
+        (args.max, "--max", stats.max, "the largest error"),
+    ] {
+        if let Some(limit) = limit.filter(|l| value > *l) {
+            over.push(format!(
+                "{what}, {}, exceeds {flag} {}",
+                shortest(value),
+                shortest(limit)
+            ));
+        }
+    }
+    if over.is_empty() {
+        Ok(())
+    } else {
+        Err(Error::input(Location::Arguments, over.join("; ")))
+    }
+}
