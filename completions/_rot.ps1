@@ -36,6 +36,7 @@ Register-ArgumentCompleter -Native -CommandName 'rot' -ScriptBlock {
             [CompletionResult]::new('identify', 'identify', [CompletionResultType]::ParameterValue, 'Which convention are these numbers in? The readings that give the rotation they are known to be')
             [CompletionResult]::new('ape', 'ape', [CompletionResultType]::ParameterValue, 'The absolute pose error of an estimated trajectory against a reference, as evo_ape')
             [CompletionResult]::new('rpe', 'rpe', [CompletionResultType]::ParameterValue, 'The relative pose error of an estimated trajectory against a reference, as evo_rpe')
+            [CompletionResult]::new('align', 'align', [CompletionResultType]::ParameterValue, 'The transform that aligns an estimated trajectory to a reference (Umeyama), or EST aligned')
             [CompletionResult]::new('help', 'help', [CompletionResultType]::ParameterValue, 'Print this message or the help of the given subcommand(s)')
             break
         }
@@ -382,6 +383,31 @@ Register-ArgumentCompleter -Native -CommandName 'rot' -ScriptBlock {
             [CompletionResult]::new('--help', '--help', [CompletionResultType]::ParameterName, 'Print help (see more with ''--help'')')
             break
         }
+        'rot;align' {
+            [CompletionResult]::new('-i', '-i', [CompletionResultType]::ParameterName, 'The formats of GT and EST: one for both, or one each (-i euroc,tum) [default: what each file says: its header, its first bytes, its extension]')
+            [CompletionResult]::new('--input', '--input', [CompletionResultType]::ParameterName, 'The formats of GT and EST: one for both, or one each (-i euroc,tum) [default: what each file says: its header, its first bytes, its extension]')
+            [CompletionResult]::new('--stamp-unit', '--stamp-unit', [CompletionResultType]::ParameterName, 'The unit of TUM or EuRoC timestamps, where a file does not hold its format''s')
+            [CompletionResult]::new('--max-dt', '--max-dt', [CompletionResultType]::ParameterName, 'Pair each pose with the one of the other trajectory nearest in time, within this many seconds (as evo)')
+            [CompletionResult]::new('--offset', '--offset', [CompletionResultType]::ParameterName, 'Seconds added to EST''s timestamps before they are paired')
+            [CompletionResult]::new('--align', '--align', [CompletionResultType]::ParameterName, 'Align EST to GT before comparing: se3 (rotation and translation, Umeyama), sim3 (and scale), origin (the first poses made one), none')
+            [CompletionResult]::new('--align-first', '--align-first', [CompletionResultType]::ParameterName, 'Align with only the first N pairs')
+            [CompletionResult]::new('-t', '-t', [CompletionResultType]::ParameterName, 'The form the transform is written in (a pose form: tq, pose, pose34, t-euler, ...; with sim3, its scale first) [default: tq]')
+            [CompletionResult]::new('--to', '--to', [CompletionResultType]::ParameterName, 'The form the transform is written in (a pose form: tq, pose, pose34, t-euler, ...; with sim3, its scale first) [default: tq]')
+            [CompletionResult]::new('-o', '-o', [CompletionResultType]::ParameterName, 'Output format [default: text; with --apply, EST''s]')
+            [CompletionResult]::new('--output', '--output', [CompletionResultType]::ParameterName, 'Output format [default: text; with --apply, EST''s]')
+            [CompletionResult]::new('--out', '--out', [CompletionResultType]::ParameterName, 'Write to this file rather than standard output')
+            [CompletionResult]::new('--precision', '--precision', [CompletionResultType]::ParameterName, 'Round output to N decimals, for people (default: shortest exact round-trip)')
+            [CompletionResult]::new('--by-index', '--by-index', [CompletionResultType]::ParameterName, 'Pair the poses by their place in the files rather than by time (as files without timestamps are: KITTI)')
+            [CompletionResult]::new('-a', '-a', [CompletionResultType]::ParameterName, 'The same as --align se3 (evo''s -a); with -s, --align sim3')
+            [CompletionResult]::new('-s', '-s', [CompletionResultType]::ParameterName, 'With -a: correct the scale too, --align sim3 (evo''s -s)')
+            [CompletionResult]::new('--apply', '--apply', [CompletionResultType]::ParameterName, 'Write EST aligned, S·EST, in its own format and form, rather than S')
+            [CompletionResult]::new('--strict', '--strict', [CompletionResultType]::ParameterName, 'Turn every warning into an error (exit 1)')
+            [CompletionResult]::new('-q', '-q', [CompletionResultType]::ParameterName, 'Do not print warnings')
+            [CompletionResult]::new('--quiet', '--quiet', [CompletionResultType]::ParameterName, 'Do not print warnings')
+            [CompletionResult]::new('-h', '-h', [CompletionResultType]::ParameterName, 'Print help (see more with ''--help'')')
+            [CompletionResult]::new('--help', '--help', [CompletionResultType]::ParameterName, 'Print help (see more with ''--help'')')
+            break
+        }
         'rot;help' {
             [CompletionResult]::new('convert', 'convert', [CompletionResultType]::ParameterValue, 'Convert rotations from one form to others')
             [CompletionResult]::new('compose', 'compose', [CompletionResultType]::ParameterValue, 'Compose rotations or poses: the product L1·L2·…·Ln, Ln acting first on a vector')
@@ -393,6 +419,7 @@ Register-ArgumentCompleter -Native -CommandName 'rot' -ScriptBlock {
             [CompletionResult]::new('identify', 'identify', [CompletionResultType]::ParameterValue, 'Which convention are these numbers in? The readings that give the rotation they are known to be')
             [CompletionResult]::new('ape', 'ape', [CompletionResultType]::ParameterValue, 'The absolute pose error of an estimated trajectory against a reference, as evo_ape')
             [CompletionResult]::new('rpe', 'rpe', [CompletionResultType]::ParameterValue, 'The relative pose error of an estimated trajectory against a reference, as evo_rpe')
+            [CompletionResult]::new('align', 'align', [CompletionResultType]::ParameterValue, 'The transform that aligns an estimated trajectory to a reference (Umeyama), or EST aligned')
             [CompletionResult]::new('help', 'help', [CompletionResultType]::ParameterValue, 'Print this message or the help of the given subcommand(s)')
             break
         }
@@ -424,6 +451,9 @@ Register-ArgumentCompleter -Native -CommandName 'rot' -ScriptBlock {
             break
         }
         'rot;help;rpe' {
+            break
+        }
+        'rot;help;align' {
             break
         }
         'rot;help;help' {

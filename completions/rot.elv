@@ -33,6 +33,7 @@ set edit:completion:arg-completer[rot] = {|@words|
             cand identify 'Which convention are these numbers in? The readings that give the rotation they are known to be'
             cand ape 'The absolute pose error of an estimated trajectory against a reference, as evo_ape'
             cand rpe 'The relative pose error of an estimated trajectory against a reference, as evo_rpe'
+            cand align 'The transform that aligns an estimated trajectory to a reference (Umeyama), or EST aligned'
             cand help 'Print this message or the help of the given subcommand(s)'
         }
         &'rot;convert'= {
@@ -368,6 +369,30 @@ set edit:completion:arg-completer[rot] = {|@words|
             cand -h 'Print help (see more with ''--help'')'
             cand --help 'Print help (see more with ''--help'')'
         }
+        &'rot;align'= {
+            cand -i 'The formats of GT and EST: one for both, or one each (-i euroc,tum) [default: what each file says: its header, its first bytes, its extension]'
+            cand --input 'The formats of GT and EST: one for both, or one each (-i euroc,tum) [default: what each file says: its header, its first bytes, its extension]'
+            cand --stamp-unit 'The unit of TUM or EuRoC timestamps, where a file does not hold its format''s'
+            cand --max-dt 'Pair each pose with the one of the other trajectory nearest in time, within this many seconds (as evo)'
+            cand --offset 'Seconds added to EST''s timestamps before they are paired'
+            cand --align 'Align EST to GT before comparing: se3 (rotation and translation, Umeyama), sim3 (and scale), origin (the first poses made one), none'
+            cand --align-first 'Align with only the first N pairs'
+            cand -t 'The form the transform is written in (a pose form: tq, pose, pose34, t-euler, ...; with sim3, its scale first) [default: tq]'
+            cand --to 'The form the transform is written in (a pose form: tq, pose, pose34, t-euler, ...; with sim3, its scale first) [default: tq]'
+            cand -o 'Output format [default: text; with --apply, EST''s]'
+            cand --output 'Output format [default: text; with --apply, EST''s]'
+            cand --out 'Write to this file rather than standard output'
+            cand --precision 'Round output to N decimals, for people (default: shortest exact round-trip)'
+            cand --by-index 'Pair the poses by their place in the files rather than by time (as files without timestamps are: KITTI)'
+            cand -a 'The same as --align se3 (evo''s -a); with -s, --align sim3'
+            cand -s 'With -a: correct the scale too, --align sim3 (evo''s -s)'
+            cand --apply 'Write EST aligned, S·EST, in its own format and form, rather than S'
+            cand --strict 'Turn every warning into an error (exit 1)'
+            cand -q 'Do not print warnings'
+            cand --quiet 'Do not print warnings'
+            cand -h 'Print help (see more with ''--help'')'
+            cand --help 'Print help (see more with ''--help'')'
+        }
         &'rot;help'= {
             cand convert 'Convert rotations from one form to others'
             cand compose 'Compose rotations or poses: the product L1·L2·…·Ln, Ln acting first on a vector'
@@ -379,6 +404,7 @@ set edit:completion:arg-completer[rot] = {|@words|
             cand identify 'Which convention are these numbers in? The readings that give the rotation they are known to be'
             cand ape 'The absolute pose error of an estimated trajectory against a reference, as evo_ape'
             cand rpe 'The relative pose error of an estimated trajectory against a reference, as evo_rpe'
+            cand align 'The transform that aligns an estimated trajectory to a reference (Umeyama), or EST aligned'
             cand help 'Print this message or the help of the given subcommand(s)'
         }
         &'rot;help;convert'= {
@@ -400,6 +426,8 @@ set edit:completion:arg-completer[rot] = {|@words|
         &'rot;help;ape'= {
         }
         &'rot;help;rpe'= {
+        }
+        &'rot;help;align'= {
         }
         &'rot;help;help'= {
         }

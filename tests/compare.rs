@@ -320,6 +320,22 @@ fn aligning_a_moved_copy_gives_no_error() {
             .success(),
         );
         assert!(number(&stats(&out)["max"]) <= 1e-14, "{out}");
+        // rot align finds the inverse of the move: the scale 1/c, the rotation q⁻¹.
+        let s = numbers(&stdout(
+            &run(&["align", g, e, "--align", "sim3", "-q"]).success(),
+        ));
+        assert!((s[0] * c - 1.0).abs() <= 1e-13, "{s:?} {c}");
+        let back = format!(
+            "tq:{},{},{},{}",
+            s[1],
+            s[2],
+            s[3],
+            [s[4], s[5], s[6], s[7]].map(|v| v.to_string()).join(",")
+        );
+        let angle = numbers(&stdout(
+            &run(&["diff", &back, &format!("inv:{lit}")]).success(),
+        ))[0];
+        assert!(angle <= 1e-14, "{angle}");
     }
 }
 
@@ -409,4 +425,113 @@ fn rpe_steps_and_their_messages() {
         &["rpe", "gt.tum", "est.txt", "-q", "--max-rmse", "0.0001"],
     )
     .code(1);
+}
+
+#[test]
+fn align_writes_the_transform_or_est_aligned() {
+    let dir = fixtures();
+    let se3 = numbers(&stdout(
+        &rot_in(&dir, &["align", "gt.tum", "est.txt", "-q"]).success(),
+    ));
+    assert_eq!(se3.len(), 7, "tq by default, no scale");
+    let sim3 = numbers(&stdout(
+        &rot_in(&dir, &["align", "gt.tum", "est.txt", "-as", "-q"]).success(),
+    ));
+    assert_eq!(sim3.len(), 8);
+    // The estimate was made 1.7 times larger.
+    assert!((sim3[0] * 1.7 - 1.0).abs() < 0.01, "{sim3:?}");
+    let json = stdout(
+        &rot_in(
+            &dir,
+            &["align", "gt.tum", "est.txt", "-as", "-q", "-o", "json"],
+        )
+        .success(),
+    );
+    let object = stats(&json);
+    assert!(
+        object.contains_key("scale") && object.contains_key("tq"),
+        "{json}"
+    );
+    let csv = stdout(
+        &rot_in(
+            &dir,
+            &[
+                "align", "gt.tum", "est.txt", "-as", "-q", "-o", "csv", "--to", "pose34",
+            ],
+        )
+        .success(),
+    );
+    assert!(csv.starts_with("scale,r11,r12,r13,tx,"), "{csv}");
+    // EST aligned, in its own format: its APE unaligned is the APE aligned.
+    let tmp = tempdir();
+    let aligned = tmp.join("aligned.txt");
+    rot_in(
+        &dir,
+        &[
+            "align",
+            "gt.tum",
+            "est.txt",
+            "-as",
+            "-q",
+            "--apply",
+            "--out",
+            aligned.to_str().unwrap(),
+        ],
+    )
+    .success();
+    let text = std::fs::read_to_string(&aligned).unwrap();
+    assert!(
+        text.starts_with("# timestamp tx ty tz qx qy qz qw\n1317384499.997961 "),
+        "TUM, EST's own timestamps"
+    );
+    let after = stats(&stdout(
+        &rot_in(
+            &dir,
+            &[
+                "ape",
+                "gt.tum",
+                aligned.to_str().unwrap(),
+                "-o",
+                "json",
+                "-q",
+            ],
+        )
+        .success(),
+    ));
+    let aligned_ape = stats(&stdout(
+        &rot_in(
+            &dir,
+            &["ape", "gt.tum", "est.txt", "-as", "-o", "json", "-q"],
+        )
+        .success(),
+    ));
+    let (a, b) = (number(&after["rmse"]), number(&aligned_ape["rmse"]));
+    assert!((a - b).abs() <= 1e-12 * b, "{a} {b}");
+    // What cannot be done, said.
+    let est = std::fs::read_to_string(dir.join("est.txt")).unwrap();
+    let e = stderr(
+        &piped(
+            &[
+                "align",
+                dir.join("gt.tum").to_str().unwrap(),
+                "-",
+                "-i",
+                "tum",
+                "--apply",
+            ],
+            &est,
+        )
+        .code(2),
+    );
+    assert!(e.contains("give EST as a file"), "{e}");
+    let e = stderr(
+        &rot_in(
+            &dir,
+            &["align", "gt.tum", "est.txt", "--apply", "--to", "pose"],
+        )
+        .code(2),
+    );
+    assert!(e.contains("drop --to"), "{e}");
+    let e = stderr(&rot_in(&dir, &["align", "gt.tum", "est.txt", "--to", "ypr", "-q"]).code(2));
+    assert!(e.contains("write it in a pose form"), "{e}");
 }

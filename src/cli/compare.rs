@@ -8,7 +8,7 @@ use crate::io::Format;
 use clap::Args;
 
 /// How two trajectories are read, paired and aligned: `rot ape`.
-#[derive(Args, Debug)]
+#[derive(Args, Clone, Debug)]
 #[command(next_help_heading = "Trajectories")]
 pub struct CompareArgs {
     /// The formats of GT and EST: one for both, or one each (-i euroc,tum) [default: what each file
@@ -153,6 +153,41 @@ pub enum Relation {
 pub struct ApeArgs {
     #[command(flatten)]
     pub eval: EvalArgs,
+}
+
+/// `rot align`.
+#[derive(Args, Debug)]
+pub struct AlignArgs {
+    /// The reference (ground truth) and the estimate, files or - (standard input, for one of them)
+    #[arg(value_name = "FILE", num_args = 2, required = true)]
+    pub files: Vec<std::path::PathBuf>,
+    #[command(flatten)]
+    pub compare: CompareArgs,
+
+    /// The form the transform is written in (a pose form: tq, pose, pose34, t-euler, ...; with
+    /// sim3, its scale first) [default: tq]
+    #[arg(long, short = 't', value_name = "FORM", value_parser = super::args::form_names(), hide_possible_values = true)]
+    pub to: Option<crate::form::FormName>,
+
+    /// Write EST aligned, S·EST, in its own format and form, rather than S
+    #[arg(long)]
+    pub apply: bool,
+
+    /// Output format [default: text; with --apply, EST's]
+    #[arg(
+        long = "output",
+        short = 'o',
+        value_name = "FORMAT",
+        value_enum,
+        help_heading = "Output"
+    )]
+    pub output: Option<Format>,
+
+    /// Write to this file rather than standard output
+    #[arg(long, value_name = "PATH", help_heading = "Output")]
+    pub out: Option<std::path::PathBuf>,
+    #[command(flatten)]
+    pub report: ReportArgs,
 }
 
 /// `rot rpe`.

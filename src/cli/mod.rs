@@ -8,7 +8,7 @@ pub use args::{
     FrameArgs, FromArg, OnError, OutputArgs, ReportArgs, RotationArgs, SignPolicy, StreamArgs,
     ToArgs,
 };
-pub use compare::{Align, ApeArgs, CompareArgs, DeltaUnit, EvalArgs, Relation, RpeArgs};
+pub use compare::{Align, AlignArgs, ApeArgs, CompareArgs, DeltaUnit, EvalArgs, Relation, RpeArgs};
 
 use crate::form::layout::forms_help;
 use crate::form::FormName;
@@ -103,6 +103,12 @@ Examples:
   rot ape gt.csv est.tum -i euroc,tum --align sim3 -o json
   rot ape gt.txt est.txt --relation angle -d --max-rmse 2
   rot ape KITTI_00_gt.txt KITTI_00_ORB.txt -i kitti --align sim3";
+
+const ALIGN_EXAMPLES: &str = "\
+Examples:
+  rot align groundtruth.txt estimate.txt
+  rot align gt.txt est.txt --align sim3 --to pose34
+  rot align gt.txt est.txt -as --apply --out est_aligned.txt";
 
 const RPE_EXAMPLES: &str = "\
 Examples:
@@ -227,6 +233,15 @@ pub enum Command {
     /// statistics, as by rot ape, with the same limits.
     #[command(after_help = RPE_EXAMPLES)]
     Rpe(RpeArgs),
+
+    /// The transform that aligns an estimated trajectory to a reference (Umeyama), or EST aligned
+    ///
+    /// GT and EST are read and paired as by rot ape; S, with S·EST ≈ GT, is found as --align says
+    /// (se3 unless given) and written as one record in the --to form (tq unless given): with sim3, its
+    /// scale first (a scale member in JSON, a scale column in CSV). With --apply, EST is written
+    /// aligned instead, every pose of it, in its own format and form.
+    #[command(after_help = ALIGN_EXAMPLES)]
+    Align(AlignArgs),
 }
 
 impl Command {
@@ -243,6 +258,7 @@ impl Command {
             Command::Identify(a) => &a.report,
             Command::Ape(a) => &a.eval.report,
             Command::Rpe(a) => &a.eval.report,
+            Command::Align(a) => &a.report,
         }
     }
 }

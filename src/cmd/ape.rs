@@ -2,14 +2,14 @@
 //! it: the trajectories paired by time (or index), EST aligned to GT, one error per pair, and their
 //! statistics; with limits, a check.
 
-use super::compare::{compared, error, report};
+use super::compare::{error, evaluated, report};
 use crate::cli::ApeArgs;
 use crate::diag::{Diagnostics, Error};
 
 /// Runs `rot ape`.
 pub fn run(args: &ApeArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     let args = &args.eval;
-    let c = compared(args, diag)?;
+    let c = evaluated(args, diag)?;
     let errors: Vec<f64> =
         c.gt.iter()
             .zip(&c.est)

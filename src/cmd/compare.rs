@@ -59,12 +59,12 @@ fn poses_by_count(path: &Path) -> Option<Format> {
     }
 }
 
-/// Reads GT and EST, in the formats `-i` gives (one for both, or one each).
-pub fn load_pair(
+/// How GT and EST are opened: in the formats `-i` gives (one for both, or one each), else as each
+/// says; with their names for messages.
+pub fn specs(
     files: &[std::path::PathBuf],
     compare: &crate::cli::CompareArgs,
-    diag: &mut Diagnostics,
-) -> Result<(Trajectory, Trajectory), Error> {
+) -> Result<[(ReadSpec, String); 2], Error> {
     let (gt_format, est_format) = match compare.input[..] {
         [] => (None, None),
         [f] => (Some(f), Some(f)),
@@ -80,17 +80,27 @@ pub fn load_pair(
             "GT and EST cannot both be standard input: give one of them as a file",
         ));
     }
+    let spec = |path: &std::path::PathBuf, format: Option<Format>| -> Result<_, Error> {
+        let format = format.or_else(|| poses_by_count(path));
+        let spec = ReadSpec::of_file(path.clone(), format, compare.stamp_unit, false)?;
+        Ok((spec, name(path)))
+    };
+    Ok([spec(&files[0], gt_format)?, spec(&files[1], est_format)?])
+}
+
+/// Reads GT and EST whole.
+pub fn load_pair(
+    files: &[std::path::PathBuf],
+    compare: &crate::cli::CompareArgs,
+    diag: &mut Diagnostics,
+) -> Result<(Trajectory, Trajectory), Error> {
     let options = FormOptions {
         tolerance: RotationArgs::default().tolerance,
         ..FormOptions::default()
     };
-    let mut read = |path: &std::path::PathBuf, format: Option<Format>| {
-        let format = format.or_else(|| poses_by_count(path));
-        let spec = ReadSpec::of_file(path.clone(), format, compare.stamp_unit, false)?;
-        load(&spec, name(path), None, &options, diag)
-    };
-    let gt = read(&files[0], gt_format)?;
-    let est = read(&files[1], est_format)?;
+    let [(gt_spec, gt_name), (est_spec, est_name)] = specs(files, compare)?;
+    let gt = load(&gt_spec, gt_name, None, &options, diag)?;
+    let est = load(&est_spec, est_name, None, &options, diag)?;
     for t in [&gt, &est] {
         if t.is_empty() {
             return Err(Error::input(
@@ -218,47 +228,70 @@ pub struct Compared {
     pub gt: Vec<Pose>,
     /// EST's poses of the pairs, aligned.
     pub est: Vec<Pose>,
+    /// The alignment S, S·EST ≈ GT.
+    pub similarity: Similarity,
     /// The unit of angles.
     pub unit: AngleUnit,
 }
 
-/// Reads, pairs and aligns the trajectories of `args`.
-pub fn compared(args: &EvalArgs, diag: &mut Diagnostics) -> Result<Compared, Error> {
+/// The plan of a command's output: `-o`, `--out` and the report options.
+pub fn output_plan(
+    output: Option<Format>,
+    out: &Option<std::path::PathBuf>,
+    report: &crate::cli::ReportArgs,
+) -> Result<Plan, Error> {
     let stream = StreamArgs {
-        output: args.output,
-        out: args.out.clone(),
+        output,
+        out: out.clone(),
         ..StreamArgs::default()
     };
-    let plan = Plan::new(
+    Plan::new(
         &RotationArgs::default(),
         &OutputArgs::default(),
-        &args.report,
+        report,
         &stream,
-    )?;
-    let (gt, est) = load_pair(&args.files, &args.compare, diag)?;
-    let pairs = pair(&gt, &est, &args.compare, diag)?;
+    )
+}
+
+/// Reads, pairs and aligns the trajectories `files`, as `compare` says; `plan` writes the result.
+pub fn compared(
+    files: &[std::path::PathBuf],
+    compare: &crate::cli::CompareArgs,
+    plan: Plan,
+    degrees: bool,
+    diag: &mut Diagnostics,
+) -> Result<Compared, Error> {
+    let (gt, est) = load_pair(files, compare, diag)?;
+    let pairs = pair(&gt, &est, compare, diag)?;
     let gt_poses: Vec<Pose> = pairs.first.iter().map(|&i| gt.poses[i]).collect();
     let est_poses: Vec<Pose> = pairs.second.iter().map(|&i| est.poses[i]).collect();
     let s = alignment(
-        args.compare.alignment(),
+        compare.alignment(),
         &gt_poses,
         &est_poses,
-        args.compare.align_first,
+        compare.align_first,
     )?;
     Ok(Compared {
         plan,
         gt: gt_poses,
         // (Not moved at all without an alignment: composing with the identity would round.)
-        est: match args.compare.alignment() {
+        est: match compare.alignment() {
             Align::None => est_poses,
             _ => est_poses.iter().map(|p| s.apply(p)).collect(),
         },
-        unit: if args.degrees {
+        similarity: s,
+        unit: if degrees {
             AngleUnit::Degrees
         } else {
             AngleUnit::Radians
         },
     })
+}
+
+/// Reads, pairs and aligns the trajectories of `args`, for `ape` and `rpe`.
+pub fn evaluated(args: &EvalArgs, diag: &mut Diagnostics) -> Result<Compared, Error> {
+    let plan = output_plan(args.output, &args.out, &args.report)?;
+    compared(&args.files, &args.compare, plan, args.degrees, diag)
 }
 
 /// Writes the statistics of `errors`, and fails where they exceed the limits of `args`.

@@ -18,6 +18,7 @@ pub const GENERATED: &[(&str, &str)] = &[
     ("man-identify", "man/rot-identify.1"),
     ("man-ape", "man/rot-ape.1"),
     ("man-rpe", "man/rot-rpe.1"),
+    ("man-align", "man/rot-align.1"),
     ("complete-bash", "completions/rot.bash"),
     ("complete-zsh", "completions/_rot"),
     ("complete-fish", "completions/rot.fish"),

@@ -1,5 +1,6 @@
 //! The commands: one module each, all reporting through one [`Diagnostics`].
 
+mod align;
 mod ape;
 mod apply;
 mod check;
@@ -50,6 +51,7 @@ fn run_command(command: &Command) -> u8 {
         Command::Identify(args) => identify::run(args, &mut diag),
         Command::Ape(args) => ape::run(args, &mut diag),
         Command::Rpe(args) => rpe::run(args, &mut diag),
+        Command::Align(args) => align::run(args, &mut diag),
     };
     finish(result, &diag)
 }

@@ -1,7 +1,7 @@
 //! `rot rpe GT EST`: the relative pose error of an estimate against a reference, as evo_rpe defines
 //! it: for each pair of steps, E = (GTᵢ⁻¹·GTⱼ)⁻¹·(ESTᵢ⁻¹·ESTⱼ), and the statistics of its errors.
 
-use super::compare::{compared, error, report};
+use super::compare::{error, evaluated, report};
 use crate::cli::{DeltaUnit, RpeArgs};
 use crate::diag::{Diagnostics, Error, Location};
 use crate::traj::relative::{pairs, Delta};
@@ -26,7 +26,7 @@ pub fn run(args: &RpeArgs, diag: &mut Diagnostics) -> Result<(), Error> {
         DeltaUnit::Deg => Delta::Angle(args.delta.to_radians()),
     };
     let eval = &args.eval;
-    let c = compared(eval, diag)?;
+    let c = evaluated(eval, diag)?;
     // The steps are found along EST, as evo's (pairs_from_reference false).
     let steps = pairs(&c.est, delta, args.all_pairs);
     if steps.is_empty() {
