@@ -179,7 +179,7 @@ _rot() {
             return 0
             ;;
         rot__subcmd__ape)
-            opts="-r -d -i -a -s -o -q -h --relation --degrees --input --stamp-unit --max-dt --offset --by-index --align --align-first --max-rmse --max-mean --max --output --out --precision --strict --quiet --help"
+            opts="-r -d -i -a -s -o -q -h --relation --degrees --input --stamp-unit --max-dt --offset --by-index --align --align-first --max-rmse --max-mean --max --output --out --per-pose --precision --strict --quiet --help"
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
                 return 0
@@ -242,6 +242,10 @@ _rot() {
                     return 0
                     ;;
                 --out)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --per-pose)
                     COMPREPLY=($(compgen -f "${cur}"))
                     return 0
                     ;;
@@ -1239,7 +1243,7 @@ _rot() {
             return 0
             ;;
         rot__subcmd__rpe)
-            opts="-r -d -i -a -s -o -q -h --relation --degrees --input --stamp-unit --max-dt --offset --by-index --align --align-first --max-rmse --max-mean --max --output --out --precision --strict --quiet --delta --delta-unit --all-pairs --help"
+            opts="-r -d -i -a -s -o -q -h --relation --degrees --input --stamp-unit --max-dt --offset --by-index --align --align-first --max-rmse --max-mean --max --output --out --per-pose --precision --strict --quiet --delta --delta-unit --all-pairs --help"
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
                 return 0
@@ -1302,6 +1306,10 @@ _rot() {
                     return 0
                     ;;
                 --out)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --per-pose)
                     COMPREPLY=($(compgen -f "${cur}"))
                     return 0
                     ;;

@@ -971,6 +971,7 @@ tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, #
 kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
 euroc\t'EuRoC (ASL) CSV: timestamp in ns, p x y z, q w x y z'"
 complete -c rot -n "__fish_rot_using_subcommand ape" -l out -d 'Write to this file rather than standard output' -r -F
+complete -c rot -n "__fish_rot_using_subcommand ape" -l per-pose -d 'Write each pair\'s error to this file too, with GT\'s timestamp as written (CSV, or JSON for a .json file), for plotting elsewhere' -r -F
 complete -c rot -n "__fish_rot_using_subcommand ape" -l precision -d 'Round output to N decimals, for people (default: shortest exact round-trip)' -r
 complete -c rot -n "__fish_rot_using_subcommand ape" -s d -l degrees -d 'Angles in degrees: of --relation angle, and of --max and the other limits'
 complete -c rot -n "__fish_rot_using_subcommand ape" -l by-index -d 'Pair the poses by their place in the files rather than by time (as files without timestamps are: KITTI)'
@@ -1008,6 +1009,7 @@ tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, #
 kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
 euroc\t'EuRoC (ASL) CSV: timestamp in ns, p x y z, q w x y z'"
 complete -c rot -n "__fish_rot_using_subcommand rpe" -l out -d 'Write to this file rather than standard output' -r -F
+complete -c rot -n "__fish_rot_using_subcommand rpe" -l per-pose -d 'Write each pair\'s error to this file too, with GT\'s timestamp as written (CSV, or JSON for a .json file), for plotting elsewhere' -r -F
 complete -c rot -n "__fish_rot_using_subcommand rpe" -l precision -d 'Round output to N decimals, for people (default: shortest exact round-trip)' -r
 complete -c rot -n "__fish_rot_using_subcommand rpe" -l delta -d 'The step between the poses of a relative motion, in --delta-unit' -r
 complete -c rot -n "__fish_rot_using_subcommand rpe" -l delta-unit -d 'The unit of --delta: frames (poses), m (path length), rad or deg (accumulated rotation)' -r -f -a "frames\t'A number of poses'

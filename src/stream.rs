@@ -243,20 +243,33 @@ pub fn zip(
     run.end(Some(output), result)
 }
 
-/// No record in, `count` out: `produce` puts the results of record `i` (from 0) in the slice it is
-/// given.
+/// Records made, not read (literals only): `produce` puts the results of record `i` of `count` in
+/// the slice it is given.
 pub fn generate(
     run: &mut Run,
     output: &mut Writer,
     count: u64,
     width: usize,
+    produce: impl FnMut(u64, &mut Diagnostics, &mut [f64]) -> Result<(), Error>,
+) -> Result<(), Error> {
+    emit(run, output, count, width, |_| Record::NONE, produce)
+}
+
+/// Records made, not read, each with the record `record` gives (its timestamp, as a pose's error is
+/// written with the pose's): as [`generate`].
+pub fn emit<'r>(
+    run: &mut Run,
+    output: &mut Writer,
+    count: u64,
+    width: usize,
+    record: impl Fn(u64) -> Record<'r>,
     mut produce: impl FnMut(u64, &mut Diagnostics, &mut [f64]) -> Result<(), Error>,
 ) -> Result<(), Error> {
     let mut results = vec![0.0; width];
     let mut each = || -> Result<(), Error> {
         for i in 0..count {
             produce(i, run.diag, &mut results)?;
-            run.write(&Record::NONE, output, Location::Arguments, Some(&results))?;
+            run.write(&record(i), output, Location::Arguments, Some(&results))?;
         }
         Ok(())
     };

@@ -535,3 +535,79 @@ fn align_writes_the_transform_or_est_aligned() {
     let e = stderr(&rot_in(&dir, &["align", "gt.tum", "est.txt", "--to", "ypr", "-q"]).code(2));
     assert!(e.contains("write it in a pose form"), "{e}");
 }
+
+#[test]
+fn per_pose_errors_with_their_timestamps() {
+    let dir = fixtures();
+    let tmp = tempdir();
+    let csv = tmp.join("errors.csv");
+    rot_in(
+        &dir,
+        &[
+            "ape",
+            "gt.tum",
+            "est.txt",
+            "-as",
+            "-q",
+            "--per-pose",
+            csv.to_str().unwrap(),
+        ],
+    )
+    .success();
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some("timestamp,error"));
+    // GT's timestamps as written, and as many errors as pairs.
+    assert!(lines.next().unwrap().starts_with("1317384500.000000,"));
+    assert_eq!(text.lines().count(), 521);
+    // The largest of them is the statistics' max.
+    let max = text
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').nth(1).unwrap().parse::<f64>().unwrap())
+        .fold(0.0, f64::max);
+    let s = stats(&stdout(
+        &rot_in(
+            &dir,
+            &["ape", "gt.tum", "est.txt", "-as", "-q", "-o", "json"],
+        )
+        .success(),
+    ));
+    assert_eq!(max, number(&s["max"]));
+    // JSON, EuRoC's nanoseconds kept; RPE's errors at the end of each step.
+    let json = tmp.join("errors.json");
+    rot_in(
+        &dir,
+        &[
+            "rpe",
+            "gt_euroc.csv",
+            "est_euroc.txt",
+            "-i",
+            "euroc,tum",
+            "-q",
+            "--per-pose",
+            json.to_str().unwrap(),
+        ],
+    )
+    .success();
+    let first = std::fs::read_to_string(&json).unwrap();
+    assert!(
+        first.starts_with("{\"timestamp_ns\":1403636579796888917,\"error\":"),
+        "{first}"
+    );
+    let e = stderr(
+        &rot_in(
+            &dir,
+            &[
+                "ape",
+                "gt.tum",
+                "est.txt",
+                "-q",
+                "--per-pose",
+                tmp.join("e.txt").to_str().unwrap(),
+            ],
+        )
+        .code(2),
+    );
+    assert!(e.contains("write CSV or JSON"), "{e}");
+}

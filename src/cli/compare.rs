@@ -131,6 +131,11 @@ pub struct EvalArgs {
     /// Write to this file rather than standard output
     #[arg(long, value_name = "PATH", help_heading = "Output")]
     pub out: Option<std::path::PathBuf>,
+
+    /// Write each pair's error to this file too, with GT's timestamp as written (CSV, or JSON for a
+    /// .json file), for plotting elsewhere
+    #[arg(long, value_name = "PATH", help_heading = "Output")]
+    pub per_pose: Option<std::path::PathBuf>,
     #[command(flatten)]
     pub report: ReportArgs,
 }

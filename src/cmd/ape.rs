@@ -15,5 +15,6 @@ pub fn run(args: &ApeArgs, diag: &mut Diagnostics) -> Result<(), Error> {
             .zip(&c.est)
             .map(|(g, e)| error(args.relation, g, e, c.unit))
             .collect();
-    report(args, &c.plan, &errors, diag)
+    let at: Vec<usize> = (0..errors.len()).collect();
+    report(args, &c, &errors, &at, diag)
 }

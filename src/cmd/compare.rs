@@ -230,6 +230,9 @@ pub struct Compared {
     pub est: Vec<Pose>,
     /// The alignment S, S·EST ≈ GT.
     pub similarity: Similarity,
+    /// GT as read, and which of its poses were paired, for their timestamps.
+    pub reference: Trajectory,
+    pub paired: Vec<usize>,
     /// The unit of angles.
     pub unit: AngleUnit,
 }
@@ -280,6 +283,8 @@ pub fn compared(
             _ => est_poses.iter().map(|p| s.apply(p)).collect(),
         },
         similarity: s,
+        paired: pairs.first,
+        reference: gt,
         unit: if degrees {
             AngleUnit::Degrees
         } else {
@@ -294,15 +299,47 @@ pub fn evaluated(args: &EvalArgs, diag: &mut Diagnostics) -> Result<Compared, Er
     compared(&args.files, &args.compare, plan, args.degrees, diag)
 }
 
-/// Writes the statistics of `errors`, and fails where they exceed the limits of `args`.
+const ERROR: Item = Item::number(&["error"]);
+
+/// Writes the statistics of `errors` (and with `--per-pose` each of them, at the timestamp of GT's
+/// pose `at[i]` of the pairs), and fails where they exceed the limits of `args`.
 pub fn report(
     args: &EvalArgs,
-    plan: &Plan,
+    c: &Compared,
     errors: &[f64],
+    at: &[usize],
     diag: &mut Diagnostics,
 ) -> Result<(), Error> {
+    let plan = &c.plan;
     let stats = Statistics::of(errors)
         .ok_or_else(|| Error::input(Location::Arguments, "no pairs of poses to compare"))?;
+    if let Some(path) = &args.per_pose {
+        let spec = crate::plan::WriteSpec::new(
+            &StreamArgs {
+                out: Some(path.clone()),
+                ..StreamArgs::default()
+            },
+            args.report.precision.map(usize::from),
+        );
+        let gt = &c.reference;
+        let mut writer = spec.open_stamped(gt.stamp_unit(), vec![ERROR])?;
+        let mut run = plan.run(diag, None);
+        let record = |i: u64| crate::io::Record {
+            fields: crate::io::Fields::None,
+            stamp: gt.stamp_text(c.paired[at[i as usize]]),
+        };
+        stream::emit(
+            &mut run,
+            &mut writer,
+            errors.len() as u64,
+            1,
+            record,
+            |i, _, out| {
+                out[0] = errors[i as usize];
+                Ok(())
+            },
+        )?;
+    }
     let (mut writer, _) = plan.writer(None, STATISTICS.to_vec(), true)?;
     let mut run = plan.run(diag, None);
     stream::generate(&mut run, &mut writer, 1, STATISTICS.len(), |_, _, out| {

@@ -53,5 +53,7 @@ pub fn run(args: &RpeArgs, diag: &mut Diagnostics) -> Result<(), Error> {
             error(eval.relation, &q, &p, c.unit)
         })
         .collect();
-    report(eval, &c.plan, &errors, diag)
+    // Each error at the time of the step's end, as evo's delta_ids.
+    let at: Vec<usize> = steps.iter().map(|&(_, j)| j).collect();
+    report(eval, &c, &errors, &at, diag)
 }

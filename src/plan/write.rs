@@ -134,13 +134,6 @@ impl WriteSpec {
             _ if tsv => b'\t',
             _ => b',',
         });
-        let sink: Box<dyn Write> = match named(&self.out) {
-            Some(path) => Box::new(File::create(path).map_err(|source| Error::Create {
-                what: path.display().to_string(),
-                source,
-            })?),
-            None => Box::new(io::stdout().lock()),
-        };
         let layout = Layout {
             items,
             keep_input: self.keep_input,
@@ -150,8 +143,60 @@ impl WriteSpec {
             precision: self.precision,
         };
         let note = stamps_note(input_format, format, &source);
-        let writer = Writer::new(format, Sink::new(sink, self.precision), layout, source);
+        let writer = Writer::new(
+            format,
+            Sink::new(self.sink()?, self.precision),
+            layout,
+            source,
+        );
         Ok((writer, note))
+    }
+
+    /// The file of `--out`, or standard output.
+    fn sink(&self) -> Result<Box<dyn Write>, Error> {
+        Ok(match named(&self.out) {
+            Some(path) => Box::new(File::create(path).map_err(|source| Error::Create {
+                what: path.display().to_string(),
+                source,
+            })?),
+            None => Box::new(io::stdout().lock()),
+        })
+    }
+
+    /// Opens the writer of records that are no input's but carry timestamps in `unit` (the errors of
+    /// a trajectory's poses): text, CSV or JSON, with the timestamps as the input has them.
+    pub fn open_stamped(
+        &self,
+        unit: Option<crate::io::stamp::StampUnit>,
+        items: Vec<Item>,
+    ) -> Result<Writer, Error> {
+        let format = self.named_format().unwrap_or(Format::Csv);
+        if !matches!(format, Format::Csv | Format::Json) {
+            return Err(Error::usage(format!(
+                "{} has no place for the timestamps of the errors: write CSV or JSON (a \
+                 .csv or .json file)",
+                format.name()
+            )));
+        }
+        let layout = Layout {
+            items,
+            keep_input: false,
+            delimiter: self.delimiter.unwrap_or(if is_tsv(named(&self.out)) {
+                b'\t'
+            } else {
+                b','
+            }),
+            header: self.header,
+            labelled: false,
+            precision: self.precision,
+        };
+        let source = crate::io::Source::Trajectory(unit);
+        Ok(Writer::new(
+            format,
+            Sink::new(self.sink()?, self.precision),
+            layout,
+            source,
+        ))
     }
 }
 
