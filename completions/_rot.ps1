@@ -37,6 +37,7 @@ Register-ArgumentCompleter -Native -CommandName 'rot' -ScriptBlock {
             [CompletionResult]::new('ape', 'ape', [CompletionResultType]::ParameterValue, 'The absolute pose error of an estimated trajectory against a reference, as evo_ape')
             [CompletionResult]::new('rpe', 'rpe', [CompletionResultType]::ParameterValue, 'The relative pose error of an estimated trajectory against a reference, as evo_rpe')
             [CompletionResult]::new('align', 'align', [CompletionResultType]::ParameterValue, 'The transform that aligns an estimated trajectory to a reference (Umeyama), or EST aligned')
+            [CompletionResult]::new('resample', 'resample', [CompletionResultType]::ParameterValue, 'A trajectory''s poses at other times: slerp of the rotation, linear translation')
             [CompletionResult]::new('help', 'help', [CompletionResultType]::ParameterValue, 'Print this message or the help of the given subcommand(s)')
             break
         }
@@ -410,6 +411,23 @@ Register-ArgumentCompleter -Native -CommandName 'rot' -ScriptBlock {
             [CompletionResult]::new('--help', '--help', [CompletionResultType]::ParameterName, 'Print help (see more with ''--help'')')
             break
         }
+        'rot;resample' {
+            [CompletionResult]::new('--at', '--at', [CompletionResultType]::ParameterName, 'The times to resample at: those of another trajectory, or of a file of timestamps (the first number of each line; lines starting with # skipped)')
+            [CompletionResult]::new('--rate', '--rate', [CompletionResultType]::ParameterName, 'Evenly spaced times, this many a second, from the first pose''s time to the last''s')
+            [CompletionResult]::new('-i', '-i', [CompletionResultType]::ParameterName, 'The format of FILE [default: what it says]')
+            [CompletionResult]::new('--input', '--input', [CompletionResultType]::ParameterName, 'The format of FILE [default: what it says]')
+            [CompletionResult]::new('--stamp-unit', '--stamp-unit', [CompletionResultType]::ParameterName, 'The unit of TUM or EuRoC timestamps, where a file does not hold its format''s')
+            [CompletionResult]::new('-o', '-o', [CompletionResultType]::ParameterName, 'Output format [default: FILE''s]')
+            [CompletionResult]::new('--output', '--output', [CompletionResultType]::ParameterName, 'Output format [default: FILE''s]')
+            [CompletionResult]::new('--out', '--out', [CompletionResultType]::ParameterName, 'Write to this file rather than standard output')
+            [CompletionResult]::new('--precision', '--precision', [CompletionResultType]::ParameterName, 'Round output to N decimals, for people (default: shortest exact round-trip)')
+            [CompletionResult]::new('--strict', '--strict', [CompletionResultType]::ParameterName, 'Turn every warning into an error (exit 1)')
+            [CompletionResult]::new('-q', '-q', [CompletionResultType]::ParameterName, 'Do not print warnings')
+            [CompletionResult]::new('--quiet', '--quiet', [CompletionResultType]::ParameterName, 'Do not print warnings')
+            [CompletionResult]::new('-h', '-h', [CompletionResultType]::ParameterName, 'Print help (see more with ''--help'')')
+            [CompletionResult]::new('--help', '--help', [CompletionResultType]::ParameterName, 'Print help (see more with ''--help'')')
+            break
+        }
         'rot;help' {
             [CompletionResult]::new('convert', 'convert', [CompletionResultType]::ParameterValue, 'Convert rotations from one form to others')
             [CompletionResult]::new('compose', 'compose', [CompletionResultType]::ParameterValue, 'Compose rotations or poses: the product L1·L2·…·Ln, Ln acting first on a vector')
@@ -422,6 +440,7 @@ Register-ArgumentCompleter -Native -CommandName 'rot' -ScriptBlock {
             [CompletionResult]::new('ape', 'ape', [CompletionResultType]::ParameterValue, 'The absolute pose error of an estimated trajectory against a reference, as evo_ape')
             [CompletionResult]::new('rpe', 'rpe', [CompletionResultType]::ParameterValue, 'The relative pose error of an estimated trajectory against a reference, as evo_rpe')
             [CompletionResult]::new('align', 'align', [CompletionResultType]::ParameterValue, 'The transform that aligns an estimated trajectory to a reference (Umeyama), or EST aligned')
+            [CompletionResult]::new('resample', 'resample', [CompletionResultType]::ParameterValue, 'A trajectory''s poses at other times: slerp of the rotation, linear translation')
             [CompletionResult]::new('help', 'help', [CompletionResultType]::ParameterValue, 'Print this message or the help of the given subcommand(s)')
             break
         }
@@ -456,6 +475,9 @@ Register-ArgumentCompleter -Native -CommandName 'rot' -ScriptBlock {
             break
         }
         'rot;help;align' {
+            break
+        }
+        'rot;help;resample' {
             break
         }
         'rot;help;help' {

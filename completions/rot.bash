@@ -49,6 +49,9 @@ _rot() {
             rot,invert)
                 cmd="rot__subcmd__invert"
                 ;;
+            rot,resample)
+                cmd="rot__subcmd__resample"
+                ;;
             rot,rpe)
                 cmd="rot__subcmd__rpe"
                 ;;
@@ -85,6 +88,9 @@ _rot() {
             rot__subcmd__help,invert)
                 cmd="rot__subcmd__help__subcmd__invert"
                 ;;
+            rot__subcmd__help,resample)
+                cmd="rot__subcmd__help__subcmd__resample"
+                ;;
             rot__subcmd__help,rpe)
                 cmd="rot__subcmd__help__subcmd__rpe"
                 ;;
@@ -95,7 +101,7 @@ _rot() {
 
     case "${cmd}" in
         rot)
-            opts="-h -V --generate --help --version convert compose invert apply check diff hat identify ape rpe align help"
+            opts="-h -V --generate --help --version convert compose invert apply check diff hat identify ape rpe align resample help"
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 1 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
                 return 0
@@ -853,7 +859,7 @@ _rot() {
             return 0
             ;;
         rot__subcmd__help)
-            opts="convert compose invert apply check diff hat identify ape rpe align help"
+            opts="convert compose invert apply check diff hat identify ape rpe align resample help"
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
                 return 0
@@ -1007,6 +1013,20 @@ _rot() {
             return 0
             ;;
         rot__subcmd__help__subcmd__invert)
+            opts=""
+            if [[ ${cur} == -* || ${COMP_CWORD} -eq 3 ]] ; then
+                COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+                return 0
+            fi
+            case "${prev}" in
+                *)
+                    COMPREPLY=()
+                    ;;
+            esac
+            COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+            return 0
+            ;;
+        rot__subcmd__help__subcmd__resample)
             opts=""
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 3 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
@@ -1233,6 +1253,56 @@ _rot() {
                     ;;
                 --on-error)
                     COMPREPLY=($(compgen -W "fail skip pass" -- "${cur}"))
+                    return 0
+                    ;;
+                *)
+                    COMPREPLY=()
+                    ;;
+            esac
+            COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+            return 0
+            ;;
+        rot__subcmd__resample)
+            opts="-i -o -q -h --at --rate --input --stamp-unit --output --out --precision --strict --quiet --help"
+            if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
+                COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+                return 0
+            fi
+            case "${prev}" in
+                --at)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --rate)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --input)
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
+                    return 0
+                    ;;
+                -i)
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
+                    return 0
+                    ;;
+                --stamp-unit)
+                    COMPREPLY=($(compgen -W "s ns" -- "${cur}"))
+                    return 0
+                    ;;
+                --output)
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
+                    return 0
+                    ;;
+                -o)
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
+                    return 0
+                    ;;
+                --out)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --precision)
+                    COMPREPLY=($(compgen -f "${cur}"))
                     return 0
                     ;;
                 *)

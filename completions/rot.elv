@@ -34,6 +34,7 @@ set edit:completion:arg-completer[rot] = {|@words|
             cand ape 'The absolute pose error of an estimated trajectory against a reference, as evo_ape'
             cand rpe 'The relative pose error of an estimated trajectory against a reference, as evo_rpe'
             cand align 'The transform that aligns an estimated trajectory to a reference (Umeyama), or EST aligned'
+            cand resample 'A trajectory''s poses at other times: slerp of the rotation, linear translation'
             cand help 'Print this message or the help of the given subcommand(s)'
         }
         &'rot;convert'= {
@@ -395,6 +396,22 @@ set edit:completion:arg-completer[rot] = {|@words|
             cand -h 'Print help (see more with ''--help'')'
             cand --help 'Print help (see more with ''--help'')'
         }
+        &'rot;resample'= {
+            cand --at 'The times to resample at: those of another trajectory, or of a file of timestamps (the first number of each line; lines starting with # skipped)'
+            cand --rate 'Evenly spaced times, this many a second, from the first pose''s time to the last''s'
+            cand -i 'The format of FILE [default: what it says]'
+            cand --input 'The format of FILE [default: what it says]'
+            cand --stamp-unit 'The unit of TUM or EuRoC timestamps, where a file does not hold its format''s'
+            cand -o 'Output format [default: FILE''s]'
+            cand --output 'Output format [default: FILE''s]'
+            cand --out 'Write to this file rather than standard output'
+            cand --precision 'Round output to N decimals, for people (default: shortest exact round-trip)'
+            cand --strict 'Turn every warning into an error (exit 1)'
+            cand -q 'Do not print warnings'
+            cand --quiet 'Do not print warnings'
+            cand -h 'Print help (see more with ''--help'')'
+            cand --help 'Print help (see more with ''--help'')'
+        }
         &'rot;help'= {
             cand convert 'Convert rotations from one form to others'
             cand compose 'Compose rotations or poses: the product L1·L2·…·Ln, Ln acting first on a vector'
@@ -407,6 +424,7 @@ set edit:completion:arg-completer[rot] = {|@words|
             cand ape 'The absolute pose error of an estimated trajectory against a reference, as evo_ape'
             cand rpe 'The relative pose error of an estimated trajectory against a reference, as evo_rpe'
             cand align 'The transform that aligns an estimated trajectory to a reference (Umeyama), or EST aligned'
+            cand resample 'A trajectory''s poses at other times: slerp of the rotation, linear translation'
             cand help 'Print this message or the help of the given subcommand(s)'
         }
         &'rot;help;convert'= {
@@ -430,6 +448,8 @@ set edit:completion:arg-completer[rot] = {|@words|
         &'rot;help;rpe'= {
         }
         &'rot;help;align'= {
+        }
+        &'rot;help;resample'= {
         }
         &'rot;help;help'= {
         }

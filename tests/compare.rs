@@ -611,3 +611,61 @@ fn per_pose_errors_with_their_timestamps() {
     );
     assert!(e.contains("write CSV or JSON"), "{e}");
 }
+
+#[test]
+fn resample_interpolates_and_never_extrapolates() {
+    let dir = fixtures();
+    // At its own timestamps, a trajectory comes back as it was.
+    let same = stdout(&rot_in(&dir, &["resample", "gt.tum", "--at", "gt.tum"]).success());
+    let plain = stdout(&rot_in(&dir, &["convert", "--file", "gt.tum"]).success());
+    assert_eq!(same, plain);
+    // Halfway between two poses: the translation halfway, the rotation by half the angle.
+    let tmp = tempdir();
+    let traj = tmp.join("two.txt");
+    std::fs::write(&traj, "# timestamp tx ty tz qx qy qz qw\n10 0 0 0 0 0 0 1\n12 2 4 0 0 0 0.7071067811865476 0.7071067811865476\n").unwrap();
+    let times = tmp.join("times.txt");
+    std::fs::write(&times, "# times\n9\n10.5\n11\n13\n").unwrap();
+    let a = run(&[
+        "resample",
+        traj.to_str().unwrap(),
+        "--at",
+        times.to_str().unwrap(),
+    ])
+    .success();
+    let out = stdout(&a);
+    let lines: Vec<&str> = out.lines().skip(1).collect();
+    assert_eq!(lines.len(), 2, "{out}");
+    let half = numbers(lines[1]);
+    assert_eq!(half[..4], [11.0, 1.0, 2.0, 0.0]);
+    let angle = 2.0 * half[6].atan2(half[7]);
+    assert!((angle.to_degrees() - 45.0).abs() < 1e-12, "{half:?}");
+    assert!(lines[0].starts_with("10.5 0.5 1 0 "), "{out}");
+    assert!(
+        stderr(&a).contains("2 of the 4 times are outside"),
+        "{}",
+        stderr(&a)
+    );
+    // Evenly spaced times.
+    let out = stdout(&run(&["resample", traj.to_str().unwrap(), "--rate", "2", "-q"]).success());
+    let stamps: Vec<&str> = out
+        .lines()
+        .skip(1)
+        .map(|l| l.split(' ').next().unwrap())
+        .collect();
+    assert_eq!(stamps, ["10", "10.5", "11", "11.5", "12"]);
+    // What it cannot do, said.
+    let bad = tmp.join("bad.txt");
+    std::fs::write(
+        &bad,
+        "# timestamp tx ty tz qx qy qz qw\n10 0 0 0 0 0 0 1\n9 0 0 0 0 0 0 1\n",
+    )
+    .unwrap();
+    let e = stderr(&run(&["resample", bad.to_str().unwrap(), "--rate", "1", "-q"]).code(1));
+    assert!(e.contains("resampling needs increasing timestamps"), "{e}");
+    let one = tmp.join("one.txt");
+    std::fs::write(&one, "# timestamp tx ty tz qx qy qz qw\n10 0 0 0 0 0 0 1\n").unwrap();
+    let e = stderr(&run(&["resample", one.to_str().unwrap(), "--rate", "1"]).code(1));
+    assert!(e.contains("resampling needs two"), "{e}");
+    let e = stderr(&run(&["resample", traj.to_str().unwrap()]).code(2));
+    assert!(e.contains("--rate") || e.contains("--at"), "{e}");
+}

@@ -195,6 +195,52 @@ pub struct AlignArgs {
     pub report: ReportArgs,
 }
 
+/// `rot resample`.
+#[derive(Args, Debug)]
+pub struct ResampleArgs {
+    /// The trajectory, a file or - (standard input)
+    #[arg(value_name = "FILE")]
+    pub file: std::path::PathBuf,
+
+    /// The times to resample at: those of another trajectory, or of a file of timestamps (the first
+    /// number of each line; lines starting with # skipped)
+    #[arg(
+        long,
+        value_name = "FILE",
+        required_unless_present = "rate",
+        conflicts_with = "rate"
+    )]
+    pub at: Option<std::path::PathBuf>,
+
+    /// Evenly spaced times, this many a second, from the first pose's time to the last's
+    #[arg(long, value_name = "HZ", value_parser = parse_tolerance)]
+    pub rate: Option<f64>,
+
+    /// The format of FILE [default: what it says]
+    #[arg(long = "input", short = 'i', value_name = "FORMAT", value_enum)]
+    pub input: Option<Format>,
+
+    /// The unit of TUM or EuRoC timestamps, where a file does not hold its format's
+    #[arg(long, value_name = "UNIT", value_enum)]
+    pub stamp_unit: Option<StampUnit>,
+
+    /// Output format [default: FILE's]
+    #[arg(
+        long = "output",
+        short = 'o',
+        value_name = "FORMAT",
+        value_enum,
+        help_heading = "Output"
+    )]
+    pub output: Option<Format>,
+
+    /// Write to this file rather than standard output
+    #[arg(long, value_name = "PATH", help_heading = "Output")]
+    pub out: Option<std::path::PathBuf>,
+    #[command(flatten)]
+    pub report: ReportArgs,
+}
+
 /// `rot rpe`.
 #[derive(Args, Debug)]
 pub struct RpeArgs {

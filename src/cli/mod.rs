@@ -8,7 +8,9 @@ pub use args::{
     FrameArgs, FromArg, OnError, OutputArgs, ReportArgs, RotationArgs, SignPolicy, StreamArgs,
     ToArgs,
 };
-pub use compare::{Align, AlignArgs, ApeArgs, CompareArgs, DeltaUnit, EvalArgs, Relation, RpeArgs};
+pub use compare::{
+    Align, AlignArgs, ApeArgs, CompareArgs, DeltaUnit, EvalArgs, Relation, ResampleArgs, RpeArgs,
+};
 
 use crate::form::layout::forms_help;
 use crate::form::FormName;
@@ -109,6 +111,12 @@ Examples:
   rot align groundtruth.txt estimate.txt
   rot align gt.txt est.txt --align sim3 --to pose34
   rot align gt.txt est.txt -as --apply --out est_aligned.txt";
+
+const RESAMPLE_EXAMPLES: &str = "\
+Examples:
+  rot resample groundtruth.txt --at estimate.txt
+  rot resample imu.csv --rate 100 -o tum
+  rot resample V102_groundtruth.csv --at times.txt";
 
 const RPE_EXAMPLES: &str = "\
 Examples:
@@ -242,6 +250,16 @@ pub enum Command {
     /// aligned instead, every pose of it, in its own format and form.
     #[command(after_help = ALIGN_EXAMPLES)]
     Align(AlignArgs),
+
+    /// A trajectory's poses at other times: slerp of the rotation, linear translation
+    ///
+    /// Each pose at a new time (--at: another trajectory's times, or a file of timestamps; --rate:
+    /// evenly spaced) is found between the two poses around it: the rotation by slerp along the
+    /// shorter arc, the translation linearly, by the fraction of the time between them (as evo
+    /// interpolates). A time outside the trajectory's is never extrapolated: it is left out, and
+    /// rot warns. Written in FILE's format and form, with the new times.
+    #[command(after_help = RESAMPLE_EXAMPLES)]
+    Resample(ResampleArgs),
 }
 
 impl Command {
@@ -259,6 +277,7 @@ impl Command {
             Command::Ape(a) => &a.eval.report,
             Command::Rpe(a) => &a.eval.report,
             Command::Align(a) => &a.report,
+            Command::Resample(a) => &a.report,
         }
     }
 }

@@ -322,7 +322,15 @@ pub fn report(
             args.report.precision.map(usize::from),
         );
         let gt = &c.reference;
-        let mut writer = spec.open_stamped(gt.stamp_unit(), vec![ERROR])?;
+        let format = spec.named_format().unwrap_or(Format::Csv);
+        if !matches!(format, Format::Csv | Format::Json) {
+            return Err(Error::usage(format!(
+                "--per-pose: {} has no place for the timestamps of the errors: write CSV or JSON \
+                 (a .csv or .json file)",
+                format.name()
+            )));
+        }
+        let mut writer = spec.open_stamped(gt.stamp_unit(), format, vec![ERROR])?;
         let mut run = plan.run(diag, None);
         let record = |i: u64| crate::io::Record {
             fields: crate::io::Fields::None,

@@ -19,6 +19,7 @@ pub const GENERATED: &[(&str, &str)] = &[
     ("man-ape", "man/rot-ape.1"),
     ("man-rpe", "man/rot-rpe.1"),
     ("man-align", "man/rot-align.1"),
+    ("man-resample", "man/rot-resample.1"),
     ("complete-bash", "completions/rot.bash"),
     ("complete-zsh", "completions/_rot"),
     ("complete-fish", "completions/rot.fish"),

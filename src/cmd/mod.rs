@@ -12,6 +12,7 @@ pub mod generate;
 mod hat;
 mod identify;
 mod invert;
+mod resample;
 mod rpe;
 
 use crate::cli::{Cli, Command};
@@ -52,6 +53,7 @@ fn run_command(command: &Command) -> u8 {
         Command::Ape(args) => ape::run(args, &mut diag),
         Command::Rpe(args) => rpe::run(args, &mut diag),
         Command::Align(args) => align::run(args, &mut diag),
+        Command::Resample(args) => resample::run(args, &mut diag),
     };
     finish(result, &diag)
 }

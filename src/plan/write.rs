@@ -164,19 +164,22 @@ impl WriteSpec {
     }
 
     /// Opens the writer of records that are no input's but carry timestamps in `unit` (the errors of
-    /// a trajectory's poses): text, CSV or JSON, with the timestamps as the input has them.
+    /// a trajectory's poses, poses resampled): in the format named, else `default`; a trajectory
+    /// format only for its own poses.
     pub fn open_stamped(
         &self,
         unit: Option<crate::io::stamp::StampUnit>,
+        default: Format,
         items: Vec<Item>,
     ) -> Result<Writer, Error> {
-        let format = self.named_format().unwrap_or(Format::Csv);
-        if !matches!(format, Format::Csv | Format::Json) {
-            return Err(Error::usage(format!(
-                "{} has no place for the timestamps of the errors: write CSV or JSON (a \
-                 .csv or .json file)",
-                format.name()
-            )));
+        let format = self.named_format().unwrap_or(default);
+        if let Some(form) = Form::of_trajectory(format) {
+            if items != [*form.item()] {
+                return Err(Error::usage(format!(
+                    "{} files hold poses ({form}): write these as CSV or JSON",
+                    format.name()
+                )));
+            }
         }
         let layout = Layout {
             items,

@@ -84,6 +84,25 @@ impl Rotation {
         (angle, axis)
     }
 
+    /// The rotation a fraction `t` of the way from self to `other` along the shorter arc (slerp):
+    /// self·exp(t·log(self⁻¹·other)), through the rotation vector of the relative rotation, so that
+    /// small steps keep their relative precision; exactly self at 0 and `other` at 1.
+    pub fn slerp(&self, other: &Rotation, t: f64) -> Rotation {
+        if t == 0.0 {
+            return *self;
+        }
+        if t == 1.0 {
+            return *other;
+        }
+        let step = self
+            .inverse()
+            .compose(other)
+            .to_rotvec(super::AngleUnit::Radians);
+        let part = Rotation::from_rotvec(step.map(|x| x * t), super::AngleUnit::Radians)
+            .expect("a finite rotation vector");
+        self.compose(&part)
+    }
+
     /// The left multiplication matrix q⁺ of the quaternion (§3.3.4: q_a q_b = q_a⁺ q_b), row-major, of
     /// the quaternion with w ≥ 0.
     ///

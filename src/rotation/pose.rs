@@ -91,6 +91,36 @@ impl Pose {
         self.rotation.apply(v)
     }
 
+    /// The pose a fraction `t` of the way from self to `other`: the rotation by slerp along the
+    /// shorter arc, the translation linearly, t_self + t (t_other − t_self); exactly self at 0 and
+    /// exactly `other` at 1.
+    ///
+    /// ```
+    /// use rot::rotation::{Angle, Pose, Rotation};
+    ///
+    /// let a = Pose::identity();
+    /// let b = Pose::new(Rotation::from_axis_angle([0.0, 0.0, 1.0], Angle::degrees(90.0))?, [2.0, 0.0, 0.0]);
+    /// let half = a.interpolate(&b, 0.5);
+    /// assert_eq!(half.translation, [1.0, 0.0, 0.0]);
+    /// let (angle, _) = a.rotation.angle_to(&half.rotation);
+    /// assert!((angle.to_degrees() - 45.0).abs() < 1e-13);
+    /// assert_eq!(a.interpolate(&b, 1.0), b);
+    /// # Ok::<(), rot::rotation::RotationError>(())
+    /// ```
+    pub fn interpolate(&self, other: &Pose, t: f64) -> Pose {
+        if t == 0.0 {
+            return *self;
+        }
+        if t == 1.0 {
+            return *other;
+        }
+        let (a, b) = (self.translation, other.translation);
+        Pose::new(
+            self.rotation.slerp(&other.rotation, t),
+            std::array::from_fn(|k| t.mul_add(b[k] - a[k], a[k])),
+        )
+    }
+
     /// ‖t_other − t_self‖: how far apart the two origins are, the translation of self⁻¹·other.
     pub fn distance_to(&self, other: &Pose) -> f64 {
         let [a, b, c] = [0, 1, 2].map(|i| other.translation[i] - self.translation[i]);

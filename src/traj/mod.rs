@@ -22,6 +22,8 @@ pub struct Trajectory {
     pub name: String,
     /// Its format.
     pub format: Option<Format>,
+    /// The form its poses were read in.
+    pub form: Option<Form>,
     /// Its poses, in the order read.
     pub poses: Vec<Pose>,
     /// Its timestamps in seconds, as evo reads them (a double of the decimal, nanoseconds over 1e9),
@@ -83,6 +85,10 @@ pub fn load(
     };
     let Some(form) = input.form else {
         return Ok(trajectory); // an empty input
+    };
+    let trajectory = Trajectory {
+        form: Some(form),
+        ..trajectory
     };
     if !form.is_pose() {
         return Err(Error::usage(format!(

@@ -1,0 +1,194 @@
+//! `rot resample FILE --at TIMES | --rate HZ`: a trajectory's poses at other times, each between
+//! the two poses around it (slerp of the rotation, linear translation, as evo interpolates), never
+//! extrapolated.
+
+use super::compare::output_plan;
+use crate::cli::ResampleArgs;
+use crate::codec::Codec;
+use crate::diag::{Diagnostics, Error, Location};
+use crate::form::{FormOptions, Output};
+use crate::format::shortest;
+use crate::io::stamp::StampUnit;
+use crate::io::{Fields, Record};
+use crate::plan::ReadSpec;
+use crate::rotation::Pose;
+use crate::stream;
+use crate::traj::{load, Trajectory};
+use std::path::Path;
+
+/// The times to resample at: each as written, with its unit, and in seconds.
+struct Times {
+    text: Vec<String>,
+    unit: StampUnit,
+    seconds: Vec<f64>,
+}
+
+/// The times of `path`: a trajectory's, or the first number of each line of a file of timestamps.
+fn times_of(path: &Path, stamp_unit: Option<StampUnit>) -> Result<Times, Error> {
+    let name = path.display().to_string();
+    let spec = ReadSpec::of_file(path.to_path_buf(), None, stamp_unit, false)?;
+    let options = FormOptions::default();
+    if let Ok(t) = load(
+        &spec,
+        name.clone(),
+        None,
+        &options,
+        &mut Diagnostics::silent(),
+    ) {
+        if let (Some(seconds), Some(unit)) = (&t.stamps, t.stamp_unit()) {
+            let text = (0..t.len())
+                .map(|i| String::from_utf8_lossy(t.stamp_text(i).expect("stamped").0).into_owned())
+                .collect();
+            return Ok(Times {
+                text,
+                unit,
+                seconds: seconds.clone(),
+            });
+        }
+    }
+    let content = std::fs::read_to_string(path).map_err(|source| Error::Read {
+        what: name.clone(),
+        source,
+    })?;
+    let mut times = Times {
+        text: Vec::new(),
+        unit: stamp_unit.unwrap_or(StampUnit::Seconds),
+        seconds: Vec::new(),
+    };
+    for (n, line) in content.lines().enumerate() {
+        let line = line.trim();
+        if line.is_empty() || line.starts_with('#') {
+            continue;
+        }
+        let first = line
+            .split(|c: char| c.is_whitespace() || c == ',')
+            .next()
+            .unwrap_or("");
+        let Ok(x) = first.parse::<f64>() else {
+            return Err(Error::input(
+                Location::Line(n as u64 + 1),
+                format!("{name}: '{first}' is not a timestamp: --at takes a trajectory, or a file of timestamps (one a line)"),
+            ));
+        };
+        times.text.push(first.to_string());
+        times.seconds.push(match times.unit {
+            StampUnit::Seconds => x,
+            StampUnit::Nanoseconds => x / 1e9,
+        });
+    }
+    Ok(times)
+}
+
+/// Evenly spaced times from the first of `stamps` to the last, `rate` a second.
+fn times_at_rate(stamps: &[f64], rate: f64) -> Times {
+    let (first, last) = (stamps[0], stamps[stamps.len() - 1]);
+    let seconds: Vec<f64> = (0..)
+        .map(|k| first + k as f64 / rate)
+        .take_while(|t| *t <= last)
+        .collect();
+    Times {
+        text: seconds.iter().map(|&s| shortest(s)).collect(),
+        unit: StampUnit::Seconds,
+        seconds,
+    }
+}
+
+/// The pose of `t` at time `time`, between the two around it (as evo: the first at or after it and
+/// the one before); none outside its time span.
+fn pose_at(t: &Trajectory, stamps: &[f64], time: f64) -> Option<Pose> {
+    let n = stamps.len();
+    if time < stamps[0] || time > stamps[n - 1] {
+        return None;
+    }
+    let next = stamps.partition_point(|&s| s < time).clamp(1, n - 1);
+    let (t0, t1) = (stamps[next - 1], stamps[next]);
+    let fraction = if t1 > t0 {
+        (time - t0) / (t1 - t0)
+    } else {
+        0.0
+    };
+    Some(t.poses[next - 1].interpolate(&t.poses[next], fraction.clamp(0.0, 1.0)))
+}
+
+/// Runs `rot resample`.
+pub fn run(args: &ResampleArgs, diag: &mut Diagnostics) -> Result<(), Error> {
+    let spec = ReadSpec::of_file(args.file.clone(), args.input, args.stamp_unit, false)?;
+    let name = if args.file.as_os_str() == "-" {
+        "standard input".to_string()
+    } else {
+        args.file.display().to_string()
+    };
+    let t = load(&spec, name.clone(), None, &FormOptions::default(), diag)?;
+    let Some(stamps) = t.stamps.clone() else {
+        return Err(Error::usage(format!(
+            "{name} has no timestamps to resample between"
+        )));
+    };
+    if t.len() < 2 {
+        return Err(Error::input(
+            Location::Arguments,
+            format!(
+                "{name} has {} pose: resampling needs two to go between",
+                t.len()
+            ),
+        ));
+    }
+    if let Some(i) = stamps.windows(2).position(|w| w[1] <= w[0]) {
+        return Err(Error::input(
+            Location::Arguments,
+            format!("{name}: pose {} is not after the one before it: resampling needs increasing timestamps", i + 2),
+        ));
+    }
+    let times = match (&args.at, args.rate) {
+        (Some(path), _) => times_of(path, args.stamp_unit)?,
+        (None, Some(rate)) if rate > 0.0 => times_at_rate(&stamps, rate),
+        _ => {
+            return Err(Error::usage(
+                "--rate is a number of poses a second, above 0",
+            ))
+        }
+    };
+    let format = t.format.expect("read");
+    let form = t.form.expect("poses");
+    let plan = output_plan(args.output, &args.out, &args.report)?;
+    let poses: Vec<(usize, Pose)> = times
+        .seconds
+        .iter()
+        .enumerate()
+        .filter_map(|(i, &s)| pose_at(&t, &stamps, s).map(|p| (i, p)))
+        .collect();
+    let outside = times.seconds.len() - poses.len();
+    if outside > 0 {
+        diag.note(&format!(
+            "{outside} of the {} times are outside {name}'s ({} to {} s) and are left out: poses are never extrapolated",
+            times.seconds.len(),
+            shortest(stamps[0]),
+            shortest(stamps[stamps.len() - 1])
+        ))?;
+    }
+    let mut codec = Codec::new(form, vec![Output::Form(form)], plan.options, plan.sign);
+    let mut writer = plan
+        .write
+        .open_stamped(Some(times.unit), format, codec.items())?;
+    let mut run = plan.run(diag, None);
+    let record = |k: u64| Record {
+        fields: Fields::None,
+        stamp: Some((times.text[poses[k as usize].0].as_bytes(), times.unit)),
+    };
+    stream::emit(
+        &mut run,
+        &mut writer,
+        poses.len() as u64,
+        codec.width(),
+        record,
+        |k, diag, out| {
+            codec.write(
+                &poses[k as usize].1,
+                f64::EPSILON,
+                Location::Arguments,
+                diag,
+                out,
+            )
+        },
+    )
+}
