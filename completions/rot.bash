@@ -119,7 +119,7 @@ _rot() {
             return 0
             ;;
         rot__subcmd__align)
-            opts="-i -a -s -t -o -q -h --input --stamp-unit --max-dt --offset --by-index --align --align-first --to --apply --output --out --precision --strict --quiet --help"
+            opts="-i -a -s -t -o -q -h --input --stamp-unit --max-dt --offset --by-index --interpolate --align --align-first --to --apply --output --out --precision --strict --quiet --help"
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
                 return 0
@@ -185,7 +185,7 @@ _rot() {
             return 0
             ;;
         rot__subcmd__ape)
-            opts="-r -d -i -a -s -o -q -h --relation --degrees --input --stamp-unit --max-dt --offset --by-index --align --align-first --max-rmse --max-mean --max --output --out --per-pose --precision --strict --quiet --help"
+            opts="-r -d -i -a -s -o -q -h --relation --degrees --input --stamp-unit --max-dt --offset --by-index --interpolate --align --align-first --max-rmse --max-mean --max --output --out --per-pose --precision --strict --quiet --help"
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
                 return 0
@@ -1313,7 +1313,7 @@ _rot() {
             return 0
             ;;
         rot__subcmd__rpe)
-            opts="-r -d -i -a -s -o -q -h --relation --degrees --input --stamp-unit --max-dt --offset --by-index --align --align-first --max-rmse --max-mean --max --output --out --per-pose --precision --strict --quiet --delta --delta-unit --all-pairs --help"
+            opts="-r -d -i -a -s -o -q -h --relation --degrees --input --stamp-unit --max-dt --offset --by-index --interpolate --align --align-first --max-rmse --max-mean --max --output --out --per-pose --precision --strict --quiet --delta --delta-unit --all-pairs --help"
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
                 return 0

@@ -976,6 +976,7 @@ complete -c rot -n "__fish_rot_using_subcommand ape" -l per-pose -d 'Write each 
 complete -c rot -n "__fish_rot_using_subcommand ape" -l precision -d 'Round output to N decimals, for people (default: shortest exact round-trip)' -r
 complete -c rot -n "__fish_rot_using_subcommand ape" -s d -l degrees -d 'Angles in degrees: of --relation angle, and of --max and the other limits'
 complete -c rot -n "__fish_rot_using_subcommand ape" -l by-index -d 'Pair the poses by their place in the files rather than by time (as files without timestamps are: KITTI)'
+complete -c rot -n "__fish_rot_using_subcommand ape" -l interpolate -d 'Pair each pose of the shorter trajectory with the longer\'s interpolated at its time (slerp and linear, between the two poses around it) rather than with its nearest pose (evo\'s interpolation sync)'
 complete -c rot -n "__fish_rot_using_subcommand ape" -s a -d 'The same as --align se3 (evo\'s -a); with -s, --align sim3'
 complete -c rot -n "__fish_rot_using_subcommand ape" -s s -d 'With -a: correct the scale too, --align sim3 (evo\'s -s)'
 complete -c rot -n "__fish_rot_using_subcommand ape" -l strict -d 'Turn every warning into an error (exit 1)'
@@ -1019,6 +1020,7 @@ rad\t'Radians of rotation along the path'
 deg\t'Degrees of rotation along the path'"
 complete -c rot -n "__fish_rot_using_subcommand rpe" -s d -l degrees -d 'Angles in degrees: of --relation angle, and of --max and the other limits'
 complete -c rot -n "__fish_rot_using_subcommand rpe" -l by-index -d 'Pair the poses by their place in the files rather than by time (as files without timestamps are: KITTI)'
+complete -c rot -n "__fish_rot_using_subcommand rpe" -l interpolate -d 'Pair each pose of the shorter trajectory with the longer\'s interpolated at its time (slerp and linear, between the two poses around it) rather than with its nearest pose (evo\'s interpolation sync)'
 complete -c rot -n "__fish_rot_using_subcommand rpe" -s a -d 'The same as --align se3 (evo\'s -a); with -s, --align sim3'
 complete -c rot -n "__fish_rot_using_subcommand rpe" -s s -d 'With -a: correct the scale too, --align sim3 (evo\'s -s)'
 complete -c rot -n "__fish_rot_using_subcommand rpe" -l strict -d 'Turn every warning into an error (exit 1)'
@@ -1094,6 +1096,7 @@ euroc\t'EuRoC (ASL) CSV: timestamp in ns, p x y z, q w x y z'"
 complete -c rot -n "__fish_rot_using_subcommand align" -l out -d 'Write to this file rather than standard output' -r -F
 complete -c rot -n "__fish_rot_using_subcommand align" -l precision -d 'Round output to N decimals, for people (default: shortest exact round-trip)' -r
 complete -c rot -n "__fish_rot_using_subcommand align" -l by-index -d 'Pair the poses by their place in the files rather than by time (as files without timestamps are: KITTI)'
+complete -c rot -n "__fish_rot_using_subcommand align" -l interpolate -d 'Pair each pose of the shorter trajectory with the longer\'s interpolated at its time (slerp and linear, between the two poses around it) rather than with its nearest pose (evo\'s interpolation sync)'
 complete -c rot -n "__fish_rot_using_subcommand align" -s a -d 'The same as --align se3 (evo\'s -a); with -s, --align sim3'
 complete -c rot -n "__fish_rot_using_subcommand align" -s s -d 'With -a: correct the scale too, --align sim3 (evo\'s -s)'
 complete -c rot -n "__fish_rot_using_subcommand align" -l apply -d 'Write EST aligned, S·EST, in its own format and form, rather than S'

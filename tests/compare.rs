@@ -64,7 +64,7 @@ fn ape_and_rpe_agree_with_evo() {
         }
         cases += 1;
     }
-    assert!(cases >= 40, "{cases} cases");
+    assert!(cases >= 43, "{cases} cases");
 }
 
 #[test]

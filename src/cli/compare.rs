@@ -40,6 +40,12 @@ pub struct CompareArgs {
     #[arg(long)]
     pub by_index: bool,
 
+    /// Pair each pose of the shorter trajectory with the longer's interpolated at its time (slerp
+    /// and linear, between the two poses around it) rather than with its nearest pose (evo's
+    /// interpolation sync)
+    #[arg(long, conflicts_with = "by_index")]
+    pub interpolate: bool,
+
     /// Align EST to GT before comparing: se3 (rotation and translation, Umeyama), sim3 (and scale),
     /// origin (the first poses made one), none
     #[arg(long, value_name = "HOW", value_enum, default_value = "none")]

@@ -167,6 +167,42 @@ pub fn pair(
     Ok(pairs)
 }
 
+/// evo's interpolation sync: the longer trajectory's poses (the first's where they are as long)
+/// replaced by those interpolated at the shorter's paired times (EST's less the offset, GT's plus it).
+fn interpolate_longer(
+    gt: &Trajectory,
+    est: &Trajectory,
+    pairs: &Pairs,
+    offset: f64,
+    gt_poses: &mut [Pose],
+    est_poses: &mut [Pose],
+) -> Result<(), Error> {
+    let (Some(gt_stamps), Some(est_stamps)) = (&gt.stamps, &est.stamps) else {
+        return Err(Error::usage(
+            "--interpolate pairs by time, which needs timestamps in both files",
+        ));
+    };
+    let second_longer = est.len() > gt.len();
+    let (long, long_stamps, short_stamps, short_ids, long_poses, shift) = if second_longer {
+        (est, est_stamps, gt_stamps, &pairs.first, est_poses, -offset)
+    } else {
+        (gt, gt_stamps, est_stamps, &pairs.second, gt_poses, offset)
+    };
+    if long_stamps.windows(2).any(|w| w[1] < w[0]) {
+        return Err(Error::input(
+            Location::Arguments,
+            format!(
+                "--interpolate needs {}'s timestamps in order, which they are not",
+                long.name
+            ),
+        ));
+    }
+    for (k, &i) in short_ids.iter().enumerate() {
+        long_poses[k] = crate::traj::pose_at_time(&long.poses, long_stamps, short_stamps[i] + shift);
+    }
+    Ok(())
+}
+
 /// The transform S with S·EST ≈ GT over the pairs (the first `first` of them, where given).
 pub fn alignment(
     align: Align,
@@ -266,8 +302,11 @@ pub fn compared(
 ) -> Result<Compared, Error> {
     let (gt, est) = load_pair(files, compare, diag)?;
     let pairs = pair(&gt, &est, compare, diag)?;
-    let gt_poses: Vec<Pose> = pairs.first.iter().map(|&i| gt.poses[i]).collect();
-    let est_poses: Vec<Pose> = pairs.second.iter().map(|&i| est.poses[i]).collect();
+    let mut gt_poses: Vec<Pose> = pairs.first.iter().map(|&i| gt.poses[i]).collect();
+    let mut est_poses: Vec<Pose> = pairs.second.iter().map(|&i| est.poses[i]).collect();
+    if compare.interpolate {
+        interpolate_longer(&gt, &est, &pairs, compare.offset, &mut gt_poses, &mut est_poses)?;
+    }
     let s = alignment(
         compare.alignment(),
         &gt_poses,

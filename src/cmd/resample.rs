@@ -13,7 +13,7 @@ use crate::io::{Fields, Record};
 use crate::plan::ReadSpec;
 use crate::rotation::Pose;
 use crate::stream;
-use crate::traj::{load, Trajectory};
+use crate::traj::{load, pose_at_time, Trajectory};
 use std::path::Path;
 
 /// The times to resample at: each as written, with its unit, and in seconds.
@@ -93,21 +93,10 @@ fn times_at_rate(stamps: &[f64], rate: f64) -> Times {
     }
 }
 
-/// The pose of `t` at time `time`, between the two around it (as evo: the first at or after it and
-/// the one before); none outside its time span.
+/// The pose of `t` at time `time`; none outside its time span.
 fn pose_at(t: &Trajectory, stamps: &[f64], time: f64) -> Option<Pose> {
-    let n = stamps.len();
-    if time < stamps[0] || time > stamps[n - 1] {
-        return None;
-    }
-    let next = stamps.partition_point(|&s| s < time).clamp(1, n - 1);
-    let (t0, t1) = (stamps[next - 1], stamps[next]);
-    let fraction = if t1 > t0 {
-        (time - t0) / (t1 - t0)
-    } else {
-        0.0
-    };
-    Some(t.poses[next - 1].interpolate(&t.poses[next], fraction.clamp(0.0, 1.0)))
+    let inside = stamps[0] <= time && time <= stamps[stamps.len() - 1];
+    inside.then(|| pose_at_time(&t.poses, stamps, time))
 }
 
 /// Runs `rot resample`.

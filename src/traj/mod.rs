@@ -59,6 +59,20 @@ impl Trajectory {
     }
 }
 
+/// The pose of `poses` (timestamps `stamps`, increasing) at `time`, between the two around it as
+/// evo's `interpolate`: the first at or after it and the one before, the fraction of the time
+/// between them clamped to [0, 1] (so a time outside gives the end pose).
+pub fn pose_at_time(poses: &[Pose], stamps: &[f64], time: f64) -> Pose {
+    let n = stamps.len();
+    if n == 1 {
+        return poses[0];
+    }
+    let next = stamps.partition_point(|&s| s < time).clamp(1, n - 1);
+    let (t0, t1) = (stamps[next - 1], stamps[next]);
+    let fraction = if t1 > t0 { (time - t0) / (t1 - t0) } else { 0.0 };
+    poses[next - 1].interpolate(&poses[next], fraction.clamp(0.0, 1.0))
+}
+
 /// A timestamp as evo reads it: the decimal as a double, in seconds (nanoseconds divided by 1e9).
 fn seconds(text: &[u8], unit: StampUnit) -> Option<f64> {
     let x: f64 = std::str::from_utf8(text).ok()?.trim().parse().ok()?;
