@@ -196,6 +196,7 @@ Register-ArgumentCompleter -Native -CommandName 'rot' -ScriptBlock {
             break
         }
         'rot;check' {
+            [CompletionResult]::new('--max-gap', '--max-gap', [CompletionResultType]::ParameterName, 'With --trajectory: also exit 1 where two poses are further apart in time than this (seconds)')
             [CompletionResult]::new('-f', '-f', [CompletionResultType]::ParameterName, 'The form of the input (forms below) [default: the form the input names: CSV columns, JSON keys, a trajectory format; for text, quat where - is an operand]')
             [CompletionResult]::new('--from', '--from', [CompletionResultType]::ParameterName, 'The form of the input (forms below) [default: the form the input names: CSV columns, JSON keys, a trajectory format; for text, quat where - is an operand]')
             [CompletionResult]::new('--seq', '--seq', [CompletionResultType]::ParameterName, 'Euler sequence of the forms euler and t-euler: uppercase intrinsic, lowercase extrinsic')
@@ -217,6 +218,7 @@ Register-ArgumentCompleter -Native -CommandName 'rot' -ScriptBlock {
             [CompletionResult]::new('--delimiter', '--delimiter', [CompletionResultType]::ParameterName, 'CSV delimiter: one character, or tab [default: the header''s (a comma, a tab or a semicolon), tab for .tsv files, else ,]')
             [CompletionResult]::new('--stamp-unit', '--stamp-unit', [CompletionResultType]::ParameterName, 'The unit of a TUM or EuRoC input''s timestamps, where the file does not hold its format''s (seconds for TUM, nanoseconds for EuRoC): a TUM file of nanoseconds, as some tools write')
             [CompletionResult]::new('--on-error', '--on-error', [CompletionResultType]::ParameterName, 'What to do with a bad record')
+            [CompletionResult]::new('--trajectory', '--trajectory', [CompletionResultType]::ParameterName, 'Check the stream as a trajectory, in one record: its poses, duration, path length and rate, its largest gap in time, and timestamps repeated or going back (exit 1 where there are any)')
             [CompletionResult]::new('--scalar-last', '--scalar-last', [CompletionResultType]::ParameterName, 'Quaternions of the forms quat and tq are x y z w (ROS, TUM, scipy) rather than w x y z, on input and output alike (wxyz and xyzw are quaternions in one order, whatever this says)')
             [CompletionResult]::new('-d', '-d', [CompletionResultType]::ParameterName, 'Angles in degrees, for input and output (a value''s own suffix still wins)')
             [CompletionResult]::new('--degrees', '--degrees', [CompletionResultType]::ParameterName, 'Angles in degrees, for input and output (a value''s own suffix still wins)')

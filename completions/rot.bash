@@ -357,12 +357,16 @@ _rot() {
             return 0
             ;;
         rot__subcmd__check)
-            opts="-f -d -q -i -o -h --from --seq --scalar-last --degrees --angle-order --passive --tolerance --world --body --axes --precision --strict --quiet --input --output --format --file --out --columns --key --no-header --delimiter --stamp-unit --keep-input --on-error --help"
+            opts="-f -d -q -i -o -h --trajectory --max-gap --from --seq --scalar-last --degrees --angle-order --passive --tolerance --world --body --axes --precision --strict --quiet --input --output --format --file --out --columns --key --no-header --delimiter --stamp-unit --keep-input --on-error --help"
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
                 return 0
             fi
             case "${prev}" in
+                --max-gap)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
                 --from)
                     COMPREPLY=($(compgen -W "matrix mat dcm quat quaternion q wxyz xyzw axis-angle aa rotvec rv euler ypr rpy pose transform pose34 kitti tq t-euler XYX XYZ XZX XZY YXY YXZ YZX YZY ZXY ZXZ ZYX ZYZ xyx xyz xzx xzy yxy yxz yzx yzy zxy zxz zyx zyz" -- "${cur}"))
                     return 0

@@ -188,6 +188,7 @@ set edit:completion:arg-completer[rot] = {|@words|
             cand --help 'Print help (see more with ''--help'')'
         }
         &'rot;check'= {
+            cand --max-gap 'With --trajectory: also exit 1 where two poses are further apart in time than this (seconds)'
             cand -f 'The form of the input (forms below) [default: the form the input names: CSV columns, JSON keys, a trajectory format; for text, quat where - is an operand]'
             cand --from 'The form of the input (forms below) [default: the form the input names: CSV columns, JSON keys, a trajectory format; for text, quat where - is an operand]'
             cand --seq 'Euler sequence of the forms euler and t-euler: uppercase intrinsic, lowercase extrinsic'
@@ -209,6 +210,7 @@ set edit:completion:arg-completer[rot] = {|@words|
             cand --delimiter 'CSV delimiter: one character, or tab [default: the header''s (a comma, a tab or a semicolon), tab for .tsv files, else ,]'
             cand --stamp-unit 'The unit of a TUM or EuRoC input''s timestamps, where the file does not hold its format''s (seconds for TUM, nanoseconds for EuRoC): a TUM file of nanoseconds, as some tools write'
             cand --on-error 'What to do with a bad record'
+            cand --trajectory 'Check the stream as a trajectory, in one record: its poses, duration, path length and rate, its largest gap in time, and timestamps repeated or going back (exit 1 where there are any)'
             cand --scalar-last 'Quaternions of the forms quat and tq are x y z w (ROS, TUM, scipy) rather than w x y z, on input and output alike (wxyz and xyzw are quaternions in one order, whatever this says)'
             cand -d 'Angles in degrees, for input and output (a value''s own suffix still wins)'
             cand --degrees 'Angles in degrees, for input and output (a value''s own suffix still wins)'

@@ -599,6 +599,7 @@ complete -c rot -n "__fish_rot_using_subcommand apply" -s q -l quiet -d 'Do not 
 complete -c rot -n "__fish_rot_using_subcommand apply" -l no-header -d 'CSV without a header: the values read are the first fields, and no header is written'
 complete -c rot -n "__fish_rot_using_subcommand apply" -l keep-input -d 'Keep the input\'s columns (members) of the values read, and add the output\'s after them'
 complete -c rot -n "__fish_rot_using_subcommand apply" -s h -l help -d 'Print help (see more with \'--help\')'
+complete -c rot -n "__fish_rot_using_subcommand check" -l max-gap -d 'With --trajectory: also exit 1 where two poses are further apart in time than this (seconds)' -r
 complete -c rot -n "__fish_rot_using_subcommand check" -s f -l from -d 'The form of the input (forms below) [default: the form the input names: CSV columns, JSON keys, a trajectory format; for text, quat where - is an operand]' -r -f -a "matrix\t''
 mat\t''
 dcm\t''
@@ -702,6 +703,7 @@ ns\t'Nanoseconds, an integer (EuRoC)'"
 complete -c rot -n "__fish_rot_using_subcommand check" -l on-error -d 'What to do with a bad record' -r -f -a "fail\t'Stop with status 1, after writing every earlier record'
 skip\t'Drop the record (with a message), and go on'
 pass\t'Write the record with empty (CSV, text) or null (JSON) results, so no row is lost'"
+complete -c rot -n "__fish_rot_using_subcommand check" -l trajectory -d 'Check the stream as a trajectory, in one record: its poses, duration, path length and rate, its largest gap in time, and timestamps repeated or going back (exit 1 where there are any)'
 complete -c rot -n "__fish_rot_using_subcommand check" -l scalar-last -d 'Quaternions of the forms quat and tq are x y z w (ROS, TUM, scipy) rather than w x y z, on input and output alike (wxyz and xyzw are quaternions in one order, whatever this says)'
 complete -c rot -n "__fish_rot_using_subcommand check" -s d -l degrees -d 'Angles in degrees, for input and output (a value\'s own suffix still wins)'
 complete -c rot -n "__fish_rot_using_subcommand check" -l passive -d 'Matrices are frame transformations C = Rᵀ (passive, as DCMs), and pose matrices the transformation of coordinates [C, −C t]; quaternions and Euler angles are the same numbers'

@@ -669,3 +669,84 @@ fn resample_interpolates_and_never_extrapolates() {
     let e = stderr(&run(&["resample", traj.to_str().unwrap()]).code(2));
     assert!(e.contains("--rate") || e.contains("--at"), "{e}");
 }
+
+#[test]
+fn check_a_trajectory() {
+    let dir = fixtures();
+    let out = stdout(&rot_in(&dir, &["check", "--trajectory", "--file", "gt.tum"]).success());
+    // Durations and gaps from the timestamps as written, exactly.
+    assert!(
+        out.starts_with("poses=600 duration=19.966667 path_length="),
+        "{out}"
+    );
+    assert!(
+        out.contains(" largest_gap=0.033334 gaps=0 repeated=0 backwards=0"),
+        "{out}"
+    );
+    let json = stdout(
+        &rot_in(
+            &dir,
+            &[
+                "check",
+                "--trajectory",
+                "--file",
+                "gt_euroc.csv",
+                "-o",
+                "json",
+            ],
+        )
+        .success(),
+    );
+    assert!(
+        json.starts_with("{\"poses\":600,\"duration\":19.966666667,"),
+        "{json}"
+    );
+    let a = rot_in(
+        &dir,
+        &[
+            "check",
+            "--trajectory",
+            "--file",
+            "est.txt",
+            "-i",
+            "tum",
+            "--max-gap",
+            "0.05",
+        ],
+    )
+    .code(1);
+    assert!(
+        stderr(&a)
+            .contains("65 gaps exceed --max-gap 0.05 s; the largest, 0.135646 s, before pose 399"),
+        "{}",
+        stderr(&a)
+    );
+    let tmp = tempdir();
+    let path = tum(&tmp, "bad.txt", &["1.0", "1.1", "1.1", "1.05", "1.2"]);
+    let a = run(&["check", "--trajectory", "--file", &path, "-i", "tum", "-q"]).code(1);
+    assert!(
+        stdout(&a).contains("repeated=1 backwards=1"),
+        "{}",
+        stdout(&a)
+    );
+    assert!(
+        stderr(&a).contains(
+            "1 timestamps repeat the one before and 1 go back; the first at pose 3 (1.1)"
+        ),
+        "{}",
+        stderr(&a)
+    );
+    let e = stderr(
+        &rot_in(
+            &dir,
+            &["check", "--trajectory", "--file", "gt.kitti", "-i", "kitti"],
+        )
+        .code(1),
+    );
+    assert!(
+        e.contains("has no timestamps to check as a trajectory"),
+        "{e}"
+    );
+    let e = stderr(&run(&["check", "--trajectory", "1", "0", "0", "0"]).code(2));
+    assert!(e.contains("--trajectory checks a stream"), "{e}");
+}

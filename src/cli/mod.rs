@@ -370,6 +370,20 @@ pub struct CheckArgs {
     /// The input values; none: read the stream
     #[arg(value_name = "VALUES")]
     pub values: Vec<String>,
+
+    /// Check the stream as a trajectory, in one record: its poses, duration, path length and rate,
+    /// its largest gap in time, and timestamps repeated or going back (exit 1 where there are any)
+    #[arg(long, help_heading = "Trajectories")]
+    pub trajectory: bool,
+
+    /// With --trajectory: also exit 1 where two poses are further apart in time than this (seconds)
+    #[arg(
+        long,
+        value_name = "SECONDS",
+        requires = "trajectory",
+        help_heading = "Trajectories"
+    )]
+    pub max_gap: Option<f64>,
     #[command(flatten)]
     pub from: FromArg,
     #[command(flatten)]

@@ -33,6 +33,9 @@ pub fn run(args: &CheckArgs, diag: &mut Diagnostics) -> Result<(), Error> {
         &args.report,
         &args.stream,
     )?;
+    if args.trajectory {
+        return trajectory(args, &plan, diag);
+    }
     let from = args.from.from.map(|n| plan.form(n));
     let mut input = plan.open(Source::values_or_stream(&args.values), Holds::given(from))?;
     let Some(from) = input.form else {
@@ -153,4 +156,99 @@ fn report(rotation: &Rotation, seq: EulerSequence, unit: AngleUnit, out: &mut [f
     let e = rotation.to_euler(seq, unit);
     out[4..7].copy_from_slice(&e.angles);
     out[7] = from_radians(e.lock_distance(), unit);
+}
+
+const POSES: Item = Item::number(&["poses"]);
+const DURATION: Item = Item::number(&["duration"]);
+const PATH: Item = Item::number(&["path_length"]);
+const RATE: Item = Item::number(&["rate"]);
+const GAP: Item = Item::number(&["largest_gap"]);
+const GAPS: Item = Item::number(&["gaps"]);
+const REPEATED: Item = Item::number(&["repeated"]);
+const BACKWARDS: Item = Item::number(&["backwards"]);
+
+/// `rot check --trajectory`: the stream as a trajectory, in one record.
+fn trajectory(args: &CheckArgs, plan: &Plan, diag: &mut Diagnostics) -> Result<(), Error> {
+    if !args.values.is_empty() {
+        return Err(Error::usage("--trajectory checks a stream, not VALUES"));
+    }
+    let from = args.from.from.map(|n| plan.form(n));
+    let name = args
+        .stream
+        .file
+        .as_ref()
+        .map_or("standard input".to_string(), |f| f.display().to_string());
+    let t = crate::traj::load(&plan.read, name.clone(), from, &plan.options, diag)?;
+    let Some(stamps) = &t.stamps else {
+        return Err(Error::input(
+            Location::Arguments,
+            format!("{name} has no timestamps to check as a trajectory"),
+        ));
+    };
+    let n = stamps.len();
+    // Times between poses from the timestamps as written, exactly (a double of 1.3·10⁹ s keeps
+    // only microseconds); from the doubles where a timestamp is no plain decimal.
+    let between = |i: usize, j: usize| {
+        match (t.stamp_text(i), t.stamp_text(j)) {
+            (Some((a, unit)), Some((b, _))) => crate::io::stamp::seconds_between(a, b, unit),
+            _ => None,
+        }
+        .unwrap_or(stamps[j] - stamps[i])
+    };
+    let steps: Vec<f64> = (1..n).map(|i| between(i - 1, i)).collect();
+    let repeated = steps.iter().filter(|&&d| d == 0.0).count();
+    let backwards = steps.iter().filter(|&&d| d < 0.0).count();
+    let (gap_at, gap) =
+        steps.iter().copied().enumerate().fold(
+            (0, 0.0f64),
+            |best, (i, d)| if d > best.1 { (i, d) } else { best },
+        );
+    let gaps = args
+        .max_gap
+        .map_or(0, |limit| steps.iter().filter(|&&d| d > limit).count());
+    let duration = between(0, n - 1);
+    let path: f64 = t.poses.windows(2).map(|w| w[0].distance_to(&w[1])).sum();
+    let rate = if duration > 0.0 {
+        (n - 1) as f64 / duration
+    } else {
+        0.0
+    };
+    let items = vec![POSES, DURATION, PATH, RATE, GAP, GAPS, REPEATED, BACKWARDS];
+    let (mut writer, _) = plan.writer(None, items, true)?;
+    let mut run = plan.run(diag, None);
+    let values = [
+        n as f64,
+        duration,
+        path,
+        rate,
+        gap,
+        gaps as f64,
+        repeated as f64,
+        backwards as f64,
+    ];
+    stream::generate(&mut run, &mut writer, 1, values.len(), |_, _, out| {
+        out.copy_from_slice(&values);
+        Ok(())
+    })?;
+    let mut problems = Vec::new();
+    if let Some(i) = steps.iter().position(|&d| d <= 0.0) {
+        problems.push(format!(
+            "{repeated} timestamps repeat the one before and {backwards} go back; the first at pose {} ({})",
+            i + 2,
+            String::from_utf8_lossy(t.stamp_text(i + 1).map_or(&b""[..], |s| s.0))
+        ));
+    }
+    if let Some(limit) = args.max_gap.filter(|_| gaps > 0) {
+        problems.push(format!(
+            "{gaps} gaps exceed --max-gap {} s; the largest, {} s, before pose {}",
+            crate::format::shortest(limit),
+            crate::format::shortest(gap),
+            gap_at + 2
+        ));
+    }
+    if problems.is_empty() {
+        Ok(())
+    } else {
+        Err(Error::input(Location::Arguments, problems.join("; ")))
+    }
 }

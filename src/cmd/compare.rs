@@ -198,7 +198,8 @@ fn interpolate_longer(
         ));
     }
     for (k, &i) in short_ids.iter().enumerate() {
-        long_poses[k] = crate::traj::pose_at_time(&long.poses, long_stamps, short_stamps[i] + shift);
+        long_poses[k] =
+            crate::traj::pose_at_time(&long.poses, long_stamps, short_stamps[i] + shift);
     }
     Ok(())
 }
@@ -305,7 +306,14 @@ pub fn compared(
     let mut gt_poses: Vec<Pose> = pairs.first.iter().map(|&i| gt.poses[i]).collect();
     let mut est_poses: Vec<Pose> = pairs.second.iter().map(|&i| est.poses[i]).collect();
     if compare.interpolate {
-        interpolate_longer(&gt, &est, &pairs, compare.offset, &mut gt_poses, &mut est_poses)?;
+        interpolate_longer(
+            &gt,
+            &est,
+            &pairs,
+            compare.offset,
+            &mut gt_poses,
+            &mut est_poses,
+        )?;
     }
     let s = alignment(
         compare.alignment(),

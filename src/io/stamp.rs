@@ -45,6 +45,25 @@ pub struct Decimal {
     exponent: i32,
 }
 
+/// The time from the timestamp `a` to `b` (both as written, in `unit`) in seconds, from their
+/// decimals exactly and rounded once: differences of 1.3·10⁹ s timestamps keep their last digits, as
+/// doubles of them would not. None where either is no decimal, or their digits are too far apart.
+pub fn seconds_between(a: &[u8], b: &[u8], unit: StampUnit) -> Option<f64> {
+    let (a, b) = (Decimal::parse(a)?, Decimal::parse(b)?);
+    let exponent = a.exponent.min(b.exponent);
+    let scaled = |d: Decimal| -> Option<i128> {
+        let m = d
+            .mantissa
+            .checked_mul(pow10(u32::try_from(d.exponent - exponent).ok()?))?;
+        let m = i128::try_from(m).ok()?;
+        Some(if d.negative { -m } else { m })
+    };
+    let difference = scaled(b)?.checked_sub(scaled(a)?)?;
+    format!("{difference}e{}", exponent + unit.exponent())
+        .parse()
+        .ok()
+}
+
 /// 10^n for n ≤ 38.
 fn pow10(n: u32) -> u128 {
     10u128.pow(n)

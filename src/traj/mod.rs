@@ -69,7 +69,11 @@ pub fn pose_at_time(poses: &[Pose], stamps: &[f64], time: f64) -> Pose {
     }
     let next = stamps.partition_point(|&s| s < time).clamp(1, n - 1);
     let (t0, t1) = (stamps[next - 1], stamps[next]);
-    let fraction = if t1 > t0 { (time - t0) / (t1 - t0) } else { 0.0 };
+    let fraction = if t1 > t0 {
+        (time - t0) / (t1 - t0)
+    } else {
+        0.0
+    };
     poses[next - 1].interpolate(&poses[next], fraction.clamp(0.0, 1.0))
 }
 
