@@ -64,6 +64,20 @@ pub struct CompareArgs {
     pub align_first: Option<usize>,
 }
 
+impl EvalArgs {
+    /// GT and EST.
+    pub fn files(&self) -> [std::path::PathBuf; 2] {
+        [self.gt.clone(), self.est.clone()]
+    }
+}
+
+impl AlignArgs {
+    /// GT and EST.
+    pub fn files(&self) -> [std::path::PathBuf; 2] {
+        [self.gt.clone(), self.est.clone()]
+    }
+}
+
 /// How an estimate is aligned to the reference.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
 pub enum Align {
@@ -91,9 +105,13 @@ impl CompareArgs {
 /// What `rot ape` and `rot rpe` share: the two trajectories, the error and its limits, the output.
 #[derive(Args, Debug)]
 pub struct EvalArgs {
-    /// The reference (ground truth) and the estimate, files or - (standard input, for one of them)
-    #[arg(value_name = "FILE", num_args = 2, required = true)]
-    pub files: Vec<std::path::PathBuf>,
+    /// The reference (ground truth): a file, or - (standard input, for one of GT and EST)
+    #[arg(value_name = "GT")]
+    pub gt: std::path::PathBuf,
+
+    /// The estimate: a file, or -
+    #[arg(value_name = "EST")]
+    pub est: std::path::PathBuf,
 
     /// The error of each pair: trans (metres), angle (radians, or degrees with -d), full or rot
     /// (evo's matrix norms)
@@ -169,9 +187,13 @@ pub struct ApeArgs {
 /// `rot align`.
 #[derive(Args, Debug)]
 pub struct AlignArgs {
-    /// The reference (ground truth) and the estimate, files or - (standard input, for one of them)
-    #[arg(value_name = "FILE", num_args = 2, required = true)]
-    pub files: Vec<std::path::PathBuf>,
+    /// The reference (ground truth): a file, or - (standard input, for one of GT and EST)
+    #[arg(value_name = "GT")]
+    pub gt: std::path::PathBuf,
+
+    /// The estimate: a file, or -
+    #[arg(value_name = "EST")]
+    pub est: std::path::PathBuf,
     #[command(flatten)]
     pub compare: CompareArgs,
 

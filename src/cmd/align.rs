@@ -20,7 +20,7 @@ pub fn run(args: &AlignArgs, diag: &mut Diagnostics) -> Result<(), Error> {
         compare_args.align = Align::Se3;
     }
     let plan = output_plan(args.output, &args.out, &args.report)?;
-    let c = compared(&args.files, &compare_args, plan, false, diag)?;
+    let c = compared(&args.files(), &compare_args, plan, false, diag)?;
     let s = c.similarity;
     let sim3 = compare_args.alignment() == Align::Sim3;
     if args.apply {
@@ -29,8 +29,8 @@ pub fn run(args: &AlignArgs, diag: &mut Diagnostics) -> Result<(), Error> {
                 "--apply writes EST in its own form; drop --to",
             ));
         }
-        let [_, (est_spec, est_name)] = specs(&args.files, &compare_args)?;
-        if args.files[1].as_os_str() == "-" {
+        let [_, (est_spec, est_name)] = specs(&args.files(), &compare_args)?;
+        if args.est.as_os_str() == "-" {
             return Err(Error::usage(format!(
                 "--apply reads EST again to write it aligned, which {est_name} cannot be: give EST as a file"
             )));

@@ -343,7 +343,7 @@ pub fn compared(
 /// Reads, pairs and aligns the trajectories of `args`, for `ape` and `rpe`.
 pub fn evaluated(args: &EvalArgs, diag: &mut Diagnostics) -> Result<Compared, Error> {
     let plan = output_plan(args.output, &args.out, &args.report)?;
-    compared(&args.files, &args.compare, plan, args.degrees, diag)
+    compared(&args.files(), &args.compare, plan, args.degrees, diag)
 }
 
 const ERROR: Item = Item::number(&["error"]);
