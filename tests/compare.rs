@@ -750,3 +750,60 @@ fn check_a_trajectory() {
     let e = stderr(&run(&["check", "--trajectory", "1", "0", "0", "0"]).code(2));
     assert!(e.contains("--trajectory checks a stream"), "{e}");
 }
+
+#[test]
+fn interpolate_needs_timestamps_in_order() {
+    let dir = fixtures();
+    let e = stderr(
+        &rot_in(
+            &dir,
+            &[
+                "ape",
+                "gt.kitti",
+                "est.kitti",
+                "-i",
+                "kitti",
+                "--interpolate",
+            ],
+        )
+        .code(2),
+    );
+    assert!(
+        e.contains("--interpolate pairs by time, which needs timestamps in both files"),
+        "{e}"
+    );
+    let e = stderr(
+        &rot_in(
+            &dir,
+            &["ape", "gt.tum", "est.txt", "--interpolate", "--by-index"],
+        )
+        .code(2),
+    );
+    assert!(e.contains("cannot be used with"), "{e}");
+    let tmp = tempdir();
+    let gt = tum(&tmp, "gt.txt", &["1.0", "1.2", "1.1", "1.3", "1.4"]);
+    let est = tum(&tmp, "est.txt", &["1.05", "1.25"]);
+    let e = stderr(&run(&["ape", &gt, &est, "--interpolate", "--max-dt", "0.1", "-q"]).code(1));
+    assert!(e.contains("--interpolate needs"), "{e}");
+    // Interpolated, a pose halfway in time is halfway in place.
+    let gt = tum(&tmp, "gt2.txt", &["1.0", "1.1", "1.2", "1.3"]);
+    let est = tmp.join("est2.txt");
+    std::fs::write(&est, "1.05 0.05 0 0 0 0 0 1\n1.25 0.25 0 0 0 0 0 1\n").unwrap();
+    let out = stdout(
+        &run(&[
+            "ape",
+            &gt,
+            est.to_str().unwrap(),
+            "--interpolate",
+            "--max-dt",
+            "0.06",
+            "-o",
+            "json",
+            "-q",
+        ])
+        .success(),
+    );
+    let s = stats(&out);
+    assert_eq!(number(&s["pairs"]), 2.0);
+    assert!(number(&s["max"]) < 1e-15, "{out}");
+}
