@@ -807,3 +807,88 @@ fn interpolate_needs_timestamps_in_order() {
     assert_eq!(number(&s["pairs"]), 2.0);
     assert!(number(&s["max"]) < 1e-15, "{out}");
 }
+
+#[test]
+fn review_findings_stay_fixed() {
+    let dir = fixtures();
+    // A rate that would make more times than can be written is refused, not run out of memory.
+    let e = stderr(&rot_in(&dir, &["resample", "gt.tum", "--rate", "1e300"]).code(2));
+    assert!(
+        e.contains("times over the 19.966667 s of the trajectory; at most 100000000"),
+        "{e}"
+    );
+    // Evenly spaced times start at the first pose's timestamp as written, and stay exact in ns.
+    let out = stdout(&rot_in(&dir, &["resample", "gt_euroc.csv", "--rate", "7", "-q"]).success());
+    let stamps: Vec<&str> = out
+        .lines()
+        .skip(1)
+        .take(2)
+        .map(|l| l.split(',').next().unwrap())
+        .collect();
+    assert_eq!(stamps, ["1403636579763555584", "1403636579906412727"]);
+    // Another trajectory format writes its own form.
+    let out = stdout(
+        &rot_in(
+            &dir,
+            &["resample", "gt.tum", "--rate", "1", "-o", "euroc", "-q"],
+        )
+        .success(),
+    );
+    assert!(
+        out.lines()
+            .nth(1)
+            .unwrap()
+            .starts_with("1317384500000000000,3,0,1.2,0.706541171182299,"),
+        "{out}"
+    );
+    // A step of poses past the end finds nothing, and says so.
+    let e = stderr(
+        &rot_in(
+            &dir,
+            &[
+                "rpe",
+                "gt.tum",
+                "est.txt",
+                "--delta",
+                "1e30",
+                "--all-pairs",
+                "-q",
+            ],
+        )
+        .code(1),
+    );
+    assert!(e.contains("finds no pair of poses"), "{e}");
+    let e = stderr(&rot_in(&dir, &["rpe", "gt.tum", "est.txt", "--delta", "-1"]).code(2));
+    assert!(e.contains("a step cannot be negative"), "{e}");
+    // Interpolated pairs are written at the time GT was compared at: EST's plus the offset.
+    let tmp = tempdir();
+    let per = tmp.join("e.csv");
+    rot_in(
+        &dir,
+        &[
+            "ape",
+            "gt.tum",
+            "est.txt",
+            "--interpolate",
+            "--offset",
+            "0.001",
+            "-q",
+            "--per-pose",
+            per.to_str().unwrap(),
+        ],
+    )
+    .success();
+    let text = std::fs::read_to_string(&per).unwrap();
+    assert!(
+        text.lines()
+            .nth(1)
+            .unwrap()
+            .starts_with("1317384499.998961,"),
+        "{text}"
+    );
+    let e = stderr(&rot_in(&dir, &["align", "gt.tum", "est.txt", "-o", "tum"]).code(2));
+    assert!(
+        e.contains("rot align writes one transform, not a trajectory"),
+        "{e}"
+    );
+}

@@ -177,6 +177,14 @@ pub enum Relation {
     Rot,
 }
 
+/// A step of RPE: a number that is not negative.
+fn parse_step(s: &str) -> Result<f64, String> {
+    match parse_number(s)? {
+        x if x >= 0.0 => Ok(x),
+        _ => Err("a step cannot be negative".to_string()),
+    }
+}
+
 /// `rot ape`.
 #[derive(Args, Debug)]
 pub struct ApeArgs {
@@ -276,7 +284,7 @@ pub struct RpeArgs {
     pub eval: EvalArgs,
 
     /// The step between the poses of a relative motion, in --delta-unit
-    #[arg(long, value_name = "DELTA", default_value = "1", value_parser = parse_tolerance, help_heading = "Relative poses")]
+    #[arg(long, value_name = "DELTA", default_value = "1", value_parser = parse_step, help_heading = "Relative poses")]
     pub delta: f64,
 
     /// The unit of --delta: frames (poses), m (path length), rad or deg (accumulated rotation)

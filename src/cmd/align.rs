@@ -44,6 +44,16 @@ pub fn run(args: &AlignArgs, diag: &mut Diagnostics) -> Result<(), Error> {
         let codec = Codec::new(from, vec![Output::Form(from)], plan.options, plan.sign);
         return map_poses(&plan, &mut input, codec, diag, 0.0, |p| s.apply(&p));
     }
+    if let Some(format) = args
+        .output
+        .filter(|f| f.stamp_unit().is_some() || *f == crate::io::Format::Kitti)
+    {
+        return Err(Error::usage(format!(
+            "rot align writes one transform, not a trajectory ({} is a trajectory format): write \
+             it as text, CSV or JSON; --apply writes EST aligned, in its own format",
+            format.name()
+        )));
+    }
     let form = args
         .to
         .map_or(Form::Tq(QuatOrder::ScalarFirst), |n| c.plan.form(n));

@@ -6,6 +6,7 @@ use crate::cli::{Align, EvalArgs, OutputArgs, Relation, RotationArgs, StreamArgs
 use crate::diag::{Diagnostics, Error, Location};
 use crate::form::FormOptions;
 use crate::format::shortest;
+use crate::io::stamp::StampUnit;
 use crate::io::{Format, Item};
 use crate::plan::{Plan, ReadSpec};
 use crate::rotation::{from_radians, umeyama, AngleUnit, Pose, Similarity};
@@ -120,6 +121,11 @@ pub fn pair(
     compare: &crate::cli::CompareArgs,
     diag: &mut Diagnostics,
 ) -> Result<Pairs, Error> {
+    if compare.interpolate && (gt.stamps.is_none() || est.stamps.is_none()) {
+        return Err(Error::usage(
+            "--interpolate pairs by time, which needs timestamps in both files",
+        ));
+    }
     let pairs = match (&gt.stamps, &est.stamps, compare.by_index) {
         (Some(a), Some(b), false) => by_time(a, b, compare.max_dt, compare.offset),
         (a, b, by_index_asked) => {
@@ -267,11 +273,58 @@ pub struct Compared {
     pub est: Vec<Pose>,
     /// The alignment S, S·EST ≈ GT.
     pub similarity: Similarity,
-    /// GT as read, and which of its poses were paired, for their timestamps.
-    pub reference: Trajectory,
-    pub paired: Vec<usize>,
+    /// The time of each pair as written, where the files have timestamps.
+    pub times: Option<PairTimes>,
     /// The unit of angles.
     pub unit: AngleUnit,
+}
+
+/// The time of each pair, as written: GT's, or with `--interpolate` where GT was interpolated at
+/// EST's times, EST's plus the offset (the time of GT the pose was compared at).
+pub struct PairTimes {
+    unit: StampUnit,
+    text: Vec<u8>,
+    ends: Vec<usize>,
+}
+
+impl PairTimes {
+    /// The time of pair `k`, as written, and its unit.
+    pub fn get(&self, k: usize) -> (&[u8], StampUnit) {
+        let start = if k == 0 { 0 } else { self.ends[k - 1] };
+        (&self.text[start..self.ends[k]], self.unit)
+    }
+}
+
+fn pair_times(
+    gt: &Trajectory,
+    est: &Trajectory,
+    pairs: &Pairs,
+    compare: &crate::cli::CompareArgs,
+) -> Option<PairTimes> {
+    let gt_interpolated = compare.interpolate && est.len() <= gt.len();
+    let (t, ids) = if gt_interpolated {
+        (est, &pairs.second)
+    } else {
+        (gt, &pairs.first)
+    };
+    let unit = t.stamp_unit()?;
+    let mut times = PairTimes {
+        unit,
+        text: Vec::new(),
+        ends: Vec::new(),
+    };
+    for &i in ids {
+        let (text, _) = t.stamp_text(i)?;
+        match (gt_interpolated && compare.offset != 0.0)
+            .then(|| crate::io::stamp::plus_seconds(text, unit, compare.offset))
+            .flatten()
+        {
+            Some(moved) => times.text.extend_from_slice(moved.as_bytes()),
+            None => times.text.extend_from_slice(text),
+        }
+        times.ends.push(times.text.len());
+    }
+    Some(times)
 }
 
 /// The plan of a command's output: `-o`, `--out` and the report options.
@@ -330,8 +383,7 @@ pub fn compared(
             _ => est_poses.iter().map(|p| s.apply(p)).collect(),
         },
         similarity: s,
-        paired: pairs.first,
-        reference: gt,
+        times: pair_times(&gt, &est, &pairs, compare),
         unit: if degrees {
             AngleUnit::Degrees
         } else {
@@ -368,7 +420,6 @@ pub fn report(
             },
             args.report.precision.map(usize::from),
         );
-        let gt = &c.reference;
         let format = spec.named_format().unwrap_or(Format::Csv);
         if !matches!(format, Format::Csv | Format::Json) {
             return Err(Error::usage(format!(
@@ -377,11 +428,12 @@ pub fn report(
                 format.name()
             )));
         }
-        let mut writer = spec.open_stamped(gt.stamp_unit(), format, vec![ERROR])?;
+        let unit = c.times.as_ref().map(|t| t.unit);
+        let mut writer = spec.open_stamped(unit, format, vec![ERROR])?;
         let mut run = plan.run(diag, None);
         let record = |i: u64| crate::io::Record {
             fields: crate::io::Fields::None,
-            stamp: gt.stamp_text(c.paired[at[i as usize]]),
+            stamp: c.times.as_ref().map(|t| t.get(at[i as usize])),
         };
         stream::emit(
             &mut run,

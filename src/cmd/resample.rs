@@ -79,18 +79,46 @@ fn times_of(path: &Path, stamp_unit: Option<StampUnit>) -> Result<Times, Error> 
     Ok(times)
 }
 
-/// Evenly spaced times from the first of `stamps` to the last, `rate` a second.
-fn times_at_rate(stamps: &[f64], rate: f64) -> Times {
+/// The most times `--rate` may make.
+const MOST_TIMES: f64 = 1e8;
+
+/// Evenly spaced times from the first pose's to the last's, `rate` a second: each written as the
+/// first pose's timestamp plus k/rate seconds, exactly (the first is the first pose's as written).
+fn times_at_rate(t: &Trajectory, stamps: &[f64], rate: f64) -> Result<Times, Error> {
     let (first, last) = (stamps[0], stamps[stamps.len() - 1]);
-    let seconds: Vec<f64> = (0..)
-        .map(|k| first + k as f64 / rate)
-        .take_while(|t| *t <= last)
-        .collect();
-    Times {
-        text: seconds.iter().map(|&s| shortest(s)).collect(),
-        unit: StampUnit::Seconds,
-        seconds,
+    let count = ((last - first) * rate).floor() + 1.0;
+    let (first_text, unit) = t.stamp_text(0).expect("stamped");
+    if count.is_nan() || count > MOST_TIMES {
+        let (last_text, _) = t.stamp_text(t.len() - 1).expect("stamped");
+        let span =
+            crate::io::stamp::seconds_between(first_text, last_text, unit).unwrap_or(last - first);
+        return Err(Error::usage(format!(
+            "--rate {} makes {} times over the {} s of the trajectory; at most {}",
+            shortest(rate),
+            shortest(count),
+            shortest(span),
+            shortest(MOST_TIMES)
+        )));
     }
+    let mut times = Times {
+        text: Vec::new(),
+        unit,
+        seconds: Vec::new(),
+    };
+    for k in 0..count as u64 {
+        let offset = k as f64 / rate;
+        let s = first + offset;
+        if s > last {
+            break;
+        }
+        times.text.push(match k {
+            0 => String::from_utf8_lossy(first_text).into_owned(),
+            _ => crate::io::stamp::plus_seconds(first_text, unit, offset)
+                .unwrap_or_else(|| shortest(s)),
+        });
+        times.seconds.push(s);
+    }
+    Ok(times)
 }
 
 /// The pose of `t` at time `time`; none outside its time span.
@@ -130,7 +158,7 @@ pub fn run(args: &ResampleArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     }
     let times = match (&args.at, args.rate) {
         (Some(path), _) => times_of(path, args.stamp_unit)?,
-        (None, Some(rate)) if rate > 0.0 => times_at_rate(&stamps, rate),
+        (None, Some(rate)) if rate > 0.0 => times_at_rate(&t, &stamps, rate)?,
         _ => {
             return Err(Error::usage(
                 "--rate is a number of poses a second, above 0",
@@ -146,6 +174,9 @@ pub fn run(args: &ResampleArgs, diag: &mut Diagnostics) -> Result<(), Error> {
         .enumerate()
         .filter_map(|(i, &s)| pose_at(&t, &stamps, s).map(|p| (i, p)))
         .collect();
+    if times.seconds.is_empty() {
+        diag.note("there are no times to resample at: nothing is written")?;
+    }
     let outside = times.seconds.len() - poses.len();
     if outside > 0 {
         diag.note(&format!(
@@ -155,7 +186,13 @@ pub fn run(args: &ResampleArgs, diag: &mut Diagnostics) -> Result<(), Error> {
             shortest(stamps[stamps.len() - 1])
         ))?;
     }
-    let mut codec = Codec::new(form, vec![Output::Form(form)], plan.options, plan.sign);
+    // Another trajectory format (-o euroc) writes its own form of the poses.
+    let out_form = plan
+        .write
+        .named_format()
+        .and_then(crate::form::Form::of_trajectory)
+        .unwrap_or(form);
+    let mut codec = Codec::new(form, vec![Output::Form(out_form)], plan.options, plan.sign);
     let mut writer = plan
         .write
         .open_stamped(Some(times.unit), format, codec.items())?;

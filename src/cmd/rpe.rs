@@ -33,7 +33,7 @@ pub fn run(args: &RpeArgs, diag: &mut Diagnostics) -> Result<(), Error> {
         return Err(Error::input(
             Location::Arguments,
             format!(
-                "--delta {} ({}) finds no pair of poses among the {} paired: give a smaller step",
+                "--delta {} ({}) finds no pair of poses among the {} paired: give another step",
                 args.delta,
                 match args.delta_unit {
                     DeltaUnit::Frames => "poses",

@@ -64,6 +64,35 @@ pub fn seconds_between(a: &[u8], b: &[u8], unit: StampUnit) -> Option<f64> {
         .ok()
 }
 
+/// The timestamp `stamp` (as written, in `unit`) plus `seconds`, as a plain decimal in `unit`, exact
+/// (nanoseconds rounded half to even to a whole number): the times of a trajectory resampled from its
+/// first pose's, or moved by an offset. None where `stamp` is no decimal, or the digits are too far
+/// apart.
+pub fn plus_seconds(stamp: &[u8], unit: StampUnit, seconds: f64) -> Option<String> {
+    let a = Decimal::parse(stamp)?;
+    let b = Decimal::parse(crate::format::shortest(seconds).as_bytes())?;
+    let b_exponent = b.exponent - unit.exponent();
+    let exponent = a.exponent.min(b_exponent);
+    let signed = |negative: bool, m: u128, from: i32| -> Option<i128> {
+        let m = i128::try_from(m.checked_mul(pow10(u32::try_from(from - exponent).ok()?))?).ok()?;
+        Some(if negative { -m } else { m })
+    };
+    let sum = signed(a.negative, a.mantissa, a.exponent)?
+        .checked_add(signed(b.negative, b.mantissa, b_exponent)?)?;
+    let d = Decimal {
+        negative: sum < 0,
+        mantissa: sum.unsigned_abs(),
+        exponent,
+    };
+    let mut out = Vec::new();
+    let decimals = match unit {
+        StampUnit::Seconds => u32::MAX,
+        StampUnit::Nanoseconds => 0,
+    };
+    d.write(&mut out, 0, decimals);
+    String::from_utf8(out).ok()
+}
+
 /// 10^n for n ≤ 38.
 fn pow10(n: u32) -> u128 {
     10u128.pow(n)

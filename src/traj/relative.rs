@@ -1,6 +1,8 @@
 //! The pairs of poses whose relative motions RPE compares, as evo's `id_pairs_from_delta`: a step of
 //! so many poses, or of so much path or rotation along the trajectory, consecutive or (all pairs)
-//! from every pose; sums as evo's, so that the same pairs are chosen.
+//! from every pose; sums in evo's order, so that the same pairs are chosen (but where a path or an
+//! angle reaches the step exactly, to the last bit: rot's angles, from quaternions, and evo's, from
+//! matrices, can differ there by an ulp).
 
 use crate::rotation::Pose;
 
@@ -23,7 +25,7 @@ const REL_TOL: f64 = 0.1;
 pub fn pairs(poses: &[Pose], delta: Delta, all_pairs: bool) -> Vec<(usize, usize)> {
     let n = poses.len();
     match delta {
-        Delta::Frames(d) if all_pairs => (0..n).filter(|i| i + d < n).map(|i| (i, i + d)).collect(),
+        Delta::Frames(d) if all_pairs => (0..n).filter(|i| d < n - i).map(|i| (i, i + d)).collect(),
         Delta::Frames(d) => {
             let ids: Vec<usize> = (0..n).step_by(d.max(1)).collect();
             ids.windows(2).map(|w| (w[0], w[1])).collect()
