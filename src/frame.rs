@@ -195,13 +195,6 @@ impl fmt::Display for Change {
     }
 }
 
-impl crate::cli::FrameArgs {
-    /// The changes these options ask for.
-    pub fn settle(&self) -> Result<Frames, Error> {
-        Frames::new(self.world, self.body, self.axes)
-    }
-}
-
 /// The changes of axes of a run: of the reference frame and of the moving frame (none where both
 /// are left as they are, so that a run without them pays one branch a record).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]

@@ -103,6 +103,13 @@ pub struct FrameArgs {
     pub axes: Option<Change>,
 }
 
+impl FrameArgs {
+    /// The changes these options ask for.
+    pub fn settle(&self) -> Result<crate::frame::Frames, crate::diag::Error> {
+        crate::frame::Frames::new(self.world, self.body, self.axes)
+    }
+}
+
 /// The long help of `--angle-order`, with the engines' recipes.
 const ANGLE_ORDER_HELP: &str = "The values of the forms euler and t-euler (and of euler: literals) \
 by axis rather than in the order of --seq: the letters x, y and z once each, in the order the values \
