@@ -6,6 +6,7 @@ mod common;
 
 use common::cli::{numbers, piped, run, stderr, stdout, tempdir};
 use common::Rng;
+use std::f64::consts::FRAC_1_SQRT_2;
 use std::path::{Path, PathBuf};
 
 fn fixtures() -> PathBuf {
@@ -891,4 +892,76 @@ fn review_findings_stay_fixed() {
         e.contains("rot align writes one transform, not a trajectory"),
         "{e}"
     );
+}
+
+/// `rot compose A B` of two trajectory files: the product of each pair of poses, paired by time as
+/// ape pairs them, in A's format with A's timestamps.
+#[test]
+fn compose_two_trajectories_record_by_record() {
+    let tmp = tempdir();
+    let a = tmp.join("a.txt");
+    let b = tmp.join("b.txt");
+    std::fs::write(&a, "# timestamp tx ty tz qx qy qz qw\n1.0 1 0 0 0 0 0.7071067811865476 0.7071067811865476\n2.0 0 0 0 0 0 0 1\n3.0 0 0 5 0 0 0 1\n").unwrap();
+    std::fs::write(&b, "1.001 1 0 0 0 0 0 1\n2.002 0 2 0 0 0 0 1\n").unwrap();
+    let out = stdout(&run(&["compose", a.to_str().unwrap(), b.to_str().unwrap(), "-q"]).success());
+    let lines: Vec<&str> = out.lines().collect();
+    assert_eq!(lines[0], "# timestamp tx ty tz qx qy qz qw");
+    assert_eq!(lines.len(), 3, "{out}");
+    // A's timestamps; A·B: turned by A's quarter turn, then moved by A's translation.
+    assert_eq!(
+        numbers(lines[1]),
+        [1.0, 1.0, 1.0, 0.0, 0.0, 0.0, FRAC_1_SQRT_2, FRAC_1_SQRT_2]
+    );
+    assert_eq!(numbers(lines[2]), [2.0, 0.0, 2.0, 0.0, 0.0, 0.0, 0.0, 1.0]);
+    // In another form, and as KITTI by index.
+    let out = stdout(
+        &run(&[
+            "compose",
+            a.to_str().unwrap(),
+            b.to_str().unwrap(),
+            "-o",
+            "csv",
+            "--to",
+            "pose34",
+            "-q",
+        ])
+        .success(),
+    );
+    assert!(out.starts_with("timestamp,r11,r12,r13,tx,"), "{out}");
+    let dir = fixtures();
+    let out = stdout(
+        &rot_in(
+            &dir,
+            &["compose", "gt.kitti", "est.kitti", "-i", "kitti", "-q"],
+        )
+        .success(),
+    );
+    assert_eq!(out.lines().count(), 300);
+    // Files and literals do not mix; a pose written as a rotation needs --rotation-only.
+    let e = stderr(
+        &run(&[
+            "compose",
+            a.to_str().unwrap(),
+            "rz:90deg",
+            b.to_str().unwrap(),
+        ])
+        .code(2),
+    );
+    assert!(
+        e.contains("trajectory files are composed two at a time"),
+        "{e}"
+    );
+    let e = stderr(
+        &run(&[
+            "compose",
+            a.to_str().unwrap(),
+            b.to_str().unwrap(),
+            "--to",
+            "ypr",
+            "-o",
+            "csv",
+        ])
+        .code(2),
+    );
+    assert!(e.contains("--rotation-only"), "{e}");
 }

@@ -277,7 +277,7 @@ pub(super) fn parse_number(s: &str) -> Result<f64, String> {
 
 /// A group's options at their defaults, as the command line defines them (so that they are written
 /// once, there).
-fn defaults<T: Args + FromArgMatches>() -> T {
+pub(super) fn defaults<T: Args + FromArgMatches>() -> T {
     let command = T::augment_args(clap::Command::new("rot"));
     T::from_arg_matches(&command.get_matches_from(["rot"])).expect("the defaults parse")
 }

@@ -64,6 +64,12 @@ pub struct CompareArgs {
     pub align_first: Option<usize>,
 }
 
+impl Default for CompareArgs {
+    fn default() -> CompareArgs {
+        super::args::defaults()
+    }
+}
+
 impl EvalArgs {
     /// GT and EST.
     pub fn files(&self) -> [std::path::PathBuf; 2] {

@@ -170,7 +170,8 @@ pub enum Command {
     ///
     /// Each operand is a rotation literal, FORM:values (see below), or - for each rotation read from
     /// the input stream: then the product is taken for every record, as to chain a calibration onto a
-    /// trajectory.
+    /// trajectory. Two trajectory files A B are composed pose by pose, Aᵢ·Bⱼ, paired by time as by
+    /// rot ape (by index without timestamps), in A's format with A's timestamps.
     #[command(after_help = format!("{LITERALS_HELP}\n\n{COMPOSE_EXAMPLES}"))]
     Compose(ComposeArgs),
 

@@ -52,9 +52,79 @@ fn operands(texts: &[String], plan: &Plan, diag: &mut Diagnostics) -> Result<Ope
     Ok(ops)
 }
 
+/// Whether an operand names a trajectory file rather than a literal: no `FORM:` and a file there.
+fn is_file(operand: &str) -> bool {
+    !operand.contains(':') && operand != "-" && std::path::Path::new(operand).is_file()
+}
+
+/// `rot compose A B` of two trajectory files: the product Aᵢ·Bⱼ of each pair of poses (paired by
+/// time as `rot ape` pairs them, or by index), written in A's format with A's timestamps.
+fn trajectories(args: &ComposeArgs, plan: &Plan, diag: &mut Diagnostics) -> Result<(), Error> {
+    let files = [
+        std::path::PathBuf::from(&args.operands[0]),
+        std::path::PathBuf::from(&args.operands[1]),
+    ];
+    let compare = crate::cli::CompareArgs {
+        input: args.stream.input.into_iter().collect(),
+        stamp_unit: args.stream.stamp_unit,
+        ..crate::cli::CompareArgs::default()
+    };
+    let (a, b) = super::compare::load_pair(&files, &compare, diag)?;
+    let pairs = super::compare::pair(&a, &b, &compare, diag)?;
+    let form = a.form.expect("poses");
+    let format = a.format.expect("read");
+    let to = match &args.to.to[..] {
+        [] => form,
+        [crate::form::OutputName::Form(name)] => plan.form(*name),
+        _ => {
+            return Err(Error::usage(
+                "the product of two trajectories is written in one pose form (--to tq), or A's",
+            ))
+        }
+    };
+    let mut codec = Codec::new(form, vec![Output::Form(to)], plan.options, plan.sign);
+    codec.check_rotation_only(true, args.to.rotation_only)?;
+    let mut writer = plan
+        .write
+        .open_stamped(a.stamp_unit(), format, codec.items())?;
+    let mut run = plan.run(diag, None);
+    let record = |k: u64| crate::io::Record {
+        fields: crate::io::Fields::None,
+        stamp: a.stamp_text(pairs.first[k as usize]),
+    };
+    let frames = plan.frames;
+    stream::emit(
+        &mut run,
+        &mut writer,
+        pairs.len() as u64,
+        codec.width(),
+        record,
+        |k, diag, out| {
+            let k = k as usize;
+            let product = a.poses[pairs.first[k]].compose(&b.poses[pairs.second[k]]);
+            codec.write(
+                &frames.pose(&product),
+                f64::EPSILON,
+                Location::Arguments,
+                diag,
+                out,
+            )
+        },
+    )
+}
+
 /// Runs `rot compose`.
 pub fn run(args: &ComposeArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     let plan = Plan::new(&args.rotations, &args.output, &args.report, &args.stream)?;
+    if args.operands.iter().any(|o| is_file(o)) {
+        if args.operands.len() != 2 || !args.operands.iter().all(|o| is_file(o)) {
+            return Err(Error::usage(
+                "trajectory files are composed two at a time, A B, record by record; compose \
+                 literals with one stream with -",
+            ));
+        }
+        return trajectories(args, &plan, diag);
+    }
     let ops = operands(&args.operands, &plan, diag)?;
     let quat = Some(Output::Form(plan.quat()));
     if !ops.stream {
