@@ -29,10 +29,11 @@ pub fn run(args: &AlignArgs, diag: &mut Diagnostics) -> Result<(), Error> {
                 "--apply writes EST in its own form; drop --to",
             ));
         }
-        let [_, (est_spec, est_name)] = specs(&args.files(), &compare_args)?;
+        let [_, est_spec] = specs(&args.files(), &compare_args)?;
         if args.est.as_os_str() == "-" {
             return Err(Error::usage(format!(
-                "--apply reads EST again to write it aligned, which {est_name} cannot be: give EST as a file"
+                "--apply reads EST again to write it aligned, which {} cannot be: give EST as a file",
+                est_spec.what()
             )));
         }
         let mut input = est_spec.open(Source::Stream, Holds::given(None))?;

@@ -173,12 +173,8 @@ fn trajectory(args: &CheckArgs, plan: &Plan, diag: &mut Diagnostics) -> Result<(
         return Err(Error::usage("--trajectory checks a stream, not VALUES"));
     }
     let from = args.from.from.map(|n| plan.form(n));
-    let name = args
-        .stream
-        .file
-        .as_ref()
-        .map_or("standard input".to_string(), |f| f.display().to_string());
-    let t = crate::traj::load(&plan.read, name.clone(), from, &plan.options, diag)?;
+    let t = crate::traj::load(&plan.read, from, &plan.options, diag)?;
+    let name = &t.name;
     let Some(stamps) = &t.stamps else {
         return Err(Error::input(
             Location::Arguments,

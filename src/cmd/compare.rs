@@ -27,15 +27,6 @@ const STATISTICS: [Item; 8] = [
     Item::number(&["sse"]),
 ];
 
-/// The name of a file in messages.
-fn name(path: &Path) -> String {
-    if path.as_os_str() == "-" {
-        "standard input".to_string()
-    } else {
-        path.display().to_string()
-    }
-}
-
 /// The trajectory format of a file of plain lines that says none (evo's TUM and KITTI files have no
 /// header): 8 numbers a line are TUM's, 12 KITTI's. None for anything else, which is then read as it
 /// says.
@@ -61,11 +52,11 @@ fn poses_by_count(path: &Path) -> Option<Format> {
 }
 
 /// How GT and EST are opened: in the formats `-i` gives (one for both, or one each), else as each
-/// says; with their names for messages.
+/// says.
 pub fn specs(
     files: &[std::path::PathBuf],
     compare: &crate::cli::CompareArgs,
-) -> Result<[(ReadSpec, String); 2], Error> {
+) -> Result<[ReadSpec; 2], Error> {
     let (gt_format, est_format) = match compare.input[..] {
         [] => (None, None),
         [f] => (Some(f), Some(f)),
@@ -83,8 +74,7 @@ pub fn specs(
     }
     let spec = |path: &std::path::PathBuf, format: Option<Format>| -> Result<_, Error> {
         let format = format.or_else(|| poses_by_count(path));
-        let spec = ReadSpec::of_file(path.clone(), format, compare.stamp_unit, false)?;
-        Ok((spec, name(path)))
+        ReadSpec::of_file(path.clone(), format, compare.stamp_unit, false)
     };
     Ok([spec(&files[0], gt_format)?, spec(&files[1], est_format)?])
 }
@@ -99,9 +89,9 @@ pub fn load_pair(
         tolerance: RotationArgs::default().tolerance,
         ..FormOptions::default()
     };
-    let [(gt_spec, gt_name), (est_spec, est_name)] = specs(files, compare)?;
-    let gt = load(&gt_spec, gt_name, None, &options, diag)?;
-    let est = load(&est_spec, est_name, None, &options, diag)?;
+    let [gt_spec, est_spec] = specs(files, compare)?;
+    let gt = load(&gt_spec, None, &options, diag)?;
+    let est = load(&est_spec, None, &options, diag)?;
     for t in [&gt, &est] {
         if t.is_empty() {
             return Err(Error::input(

@@ -25,14 +25,12 @@ struct Times {
 
 /// The times of `path`: a trajectory's, or the first number of each line of a file of timestamps.
 fn times_of(path: &Path, stamp_unit: Option<StampUnit>) -> Result<Times, Error> {
-    let name = path.display().to_string();
     let spec = ReadSpec::of_file(path.to_path_buf(), None, stamp_unit, false)?;
-    let options = FormOptions::default();
+    let name = spec.what();
     if let Ok(t) = load(
         &spec,
-        name.clone(),
         None,
-        &options,
+        &FormOptions::default(),
         &mut Diagnostics::silent(),
     ) {
         if let (Some(seconds), Some(unit)) = (&t.stamps, t.stamp_unit()) {
@@ -130,12 +128,8 @@ fn pose_at(t: &Trajectory, stamps: &[f64], time: f64) -> Option<Pose> {
 /// Runs `rot resample`.
 pub fn run(args: &ResampleArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     let spec = ReadSpec::of_file(args.file.clone(), args.input, args.stamp_unit, false)?;
-    let name = if args.file.as_os_str() == "-" {
-        "standard input".to_string()
-    } else {
-        args.file.display().to_string()
-    };
-    let t = load(&spec, name.clone(), None, &FormOptions::default(), diag)?;
+    let t = load(&spec, None, &FormOptions::default(), diag)?;
+    let name = t.name.clone();
     let Some(stamps) = t.stamps.clone() else {
         return Err(Error::usage(format!(
             "{name} has no timestamps to resample between"

@@ -164,7 +164,8 @@ impl ReadSpec {
         Ok(())
     }
 
-    fn what(&self) -> String {
+    /// What the input is called in messages: its file's name, or standard input.
+    pub fn what(&self) -> String {
         match named(&self.file) {
             Some(path) => path.display().to_string(),
             None => "standard input".to_string(),

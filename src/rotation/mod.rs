@@ -291,6 +291,21 @@ pub(crate) fn norm_dd(v: &[f64]) -> (f64, f64) {
     ((hi) / scale, (correction - (hi - r)) / scale)
 }
 
+/// Σ x, carried with its rounding error (Neumaier): the sums of statistics and of point sets.
+pub(crate) fn compensated_sum(xs: impl IntoIterator<Item = f64>) -> f64 {
+    let (mut s, mut c) = (0.0f64, 0.0f64);
+    for x in xs {
+        let t = s + x;
+        c += if s.abs() >= x.abs() {
+            (s - t) + x
+        } else {
+            (x - t) + s
+        };
+        s = t;
+    }
+    s + c
+}
+
 /// `q` divided by its norm. Every extraction is independent of the scale of the quaternion, so the
 /// norm need not be correctly rounded: the plain one, guarded against overflow and underflow.
 #[inline]

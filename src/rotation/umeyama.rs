@@ -27,22 +27,9 @@ pub enum AlignError {
     Degenerate(usize),
 }
 
-/// Σ over points of f(point), per component, with the rounding errors carried (Neumaier).
+/// Σ over points of f(point), per component, with the rounding errors carried.
 fn sum3(n: usize, f: impl Fn(usize) -> [f64; 3]) -> [f64; 3] {
-    let (mut s, mut c) = ([0.0f64; 3], [0.0f64; 3]);
-    for i in 0..n {
-        let x = f(i);
-        for k in 0..3 {
-            let t = s[k] + x[k];
-            c[k] += if s[k].abs() >= x[k].abs() {
-                (s[k] - t) + x[k]
-            } else {
-                (x[k] - t) + s[k]
-            };
-            s[k] = t;
-        }
-    }
-    std::array::from_fn(|k| s[k] + c[k])
+    std::array::from_fn(|k| super::compensated_sum((0..n).map(|i| f(i)[k])))
 }
 
 /// The similarity (with `with_scale`, else the rigid motion) that best maps the points `x` onto `y`:

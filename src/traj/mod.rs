@@ -90,14 +90,13 @@ fn seconds(text: &[u8], unit: StampUnit) -> Option<f64> {
 /// with `options`; a bad record ends the run.
 pub fn load(
     spec: &ReadSpec,
-    name: String,
     from: Option<Form>,
     options: &FormOptions,
     diag: &mut Diagnostics,
 ) -> Result<Trajectory, Error> {
     let mut input = spec.open(Source::Stream, Holds::given(from))?;
     let trajectory = Trajectory {
-        name,
+        name: spec.what(),
         format: Some(input.format),
         ..Trajectory::default()
     };

@@ -2,6 +2,8 @@
 //! standard deviation, the median of an even count the mean of the two middle values), with sums
 //! carried with their rounding errors.
 
+use crate::rotation::compensated_sum as sum;
+
 /// The statistics evo reports, in its order.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Statistics {
@@ -22,21 +24,6 @@ pub struct Statistics {
 pub const NAMES: [&str; 8] = [
     "pairs", "rmse", "mean", "median", "std", "min", "max", "sse",
 ];
-
-/// Σ x, carried with its rounding error (Neumaier).
-fn sum(xs: impl Iterator<Item = f64>) -> f64 {
-    let (mut s, mut c) = (0.0f64, 0.0f64);
-    for x in xs {
-        let t = s + x;
-        c += if s.abs() >= x.abs() {
-            (s - t) + x
-        } else {
-            (x - t) + s
-        };
-        s = t;
-    }
-    s + c
-}
 
 impl Statistics {
     /// The statistics of `errors` (none for an empty list).
