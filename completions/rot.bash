@@ -185,7 +185,7 @@ _rot() {
             return 0
             ;;
         rot__subcmd__ape)
-            opts="-r -d -i -a -s -o -q -h --relation --degrees --input --stamp-unit --max-dt --offset --by-index --interpolate --align --align-first --max-rmse --max-mean --max --output --out --per-pose --precision --strict --quiet --help"
+            opts="-r -d -i -a -s -o -q -h --relation --degrees --input --stamp-unit --max-dt --offset --by-index --interpolate --align --align-first --max-rmse --max-mean --max --output --out --precision --strict --quiet --per-pose --help"
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
                 return 0
@@ -251,11 +251,11 @@ _rot() {
                     COMPREPLY=($(compgen -f "${cur}"))
                     return 0
                     ;;
-                --per-pose)
+                --precision)
                     COMPREPLY=($(compgen -f "${cur}"))
                     return 0
                     ;;
-                --precision)
+                --per-pose)
                     COMPREPLY=($(compgen -f "${cur}"))
                     return 0
                     ;;
@@ -1317,7 +1317,7 @@ _rot() {
             return 0
             ;;
         rot__subcmd__rpe)
-            opts="-r -d -i -a -s -o -q -h --relation --degrees --input --stamp-unit --max-dt --offset --by-index --interpolate --align --align-first --max-rmse --max-mean --max --output --out --per-pose --precision --strict --quiet --delta --delta-unit --all-pairs --help"
+            opts="-r -d -i -a -s -o -q -h --relation --degrees --input --stamp-unit --max-dt --offset --by-index --interpolate --align --align-first --max-rmse --max-mean --max --output --out --precision --strict --quiet --per-pose --delta --delta-unit --all-pairs --help"
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
                 return 0
@@ -1383,11 +1383,11 @@ _rot() {
                     COMPREPLY=($(compgen -f "${cur}"))
                     return 0
                     ;;
-                --per-pose)
+                --precision)
                     COMPREPLY=($(compgen -f "${cur}"))
                     return 0
                     ;;
-                --precision)
+                --per-pose)
                     COMPREPLY=($(compgen -f "${cur}"))
                     return 0
                     ;;

@@ -967,15 +967,15 @@ complete -c rot -n "__fish_rot_using_subcommand ape" -l align-first -d 'Align wi
 complete -c rot -n "__fish_rot_using_subcommand ape" -l max-rmse -d 'Exit with status 1 when the rmse exceeds this' -r
 complete -c rot -n "__fish_rot_using_subcommand ape" -l max-mean -d 'Exit with status 1 when the mean exceeds this' -r
 complete -c rot -n "__fish_rot_using_subcommand ape" -l max -d 'Exit with status 1 when the largest error exceeds this' -r
-complete -c rot -n "__fish_rot_using_subcommand ape" -s o -l output -d 'Output format of the statistics: text (key=value), json or csv' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
+complete -c rot -n "__fish_rot_using_subcommand ape" -s o -l output -d 'Output format [default: text (key=value) for statistics and transforms; poses in their trajectory\'s own format]' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
 csv\t'CSV with a header naming the columns'
 json\t'JSON: objects one after another (JSON Lines, or pretty-printed), or one top-level array of them'
 tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
 kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
 euroc\t'EuRoC (ASL) CSV: timestamp in ns, p x y z, q w x y z'"
 complete -c rot -n "__fish_rot_using_subcommand ape" -l out -d 'Write to this file rather than standard output' -r -F
-complete -c rot -n "__fish_rot_using_subcommand ape" -l per-pose -d 'Write each pair\'s error to this file too, with GT\'s timestamp as written (CSV, or JSON for a .json file), for plotting elsewhere' -r -F
 complete -c rot -n "__fish_rot_using_subcommand ape" -l precision -d 'Round output to N decimals, for people (default: shortest exact round-trip)' -r
+complete -c rot -n "__fish_rot_using_subcommand ape" -l per-pose -d 'Write each pair\'s error to this file too, with GT\'s timestamp as written (CSV, or JSON for a .json file), for plotting elsewhere' -r -F
 complete -c rot -n "__fish_rot_using_subcommand ape" -s d -l degrees -d 'Angles in degrees: of --relation angle, and of --max and the other limits'
 complete -c rot -n "__fish_rot_using_subcommand ape" -l by-index -d 'Pair the poses by their place in the files rather than by time (as files without timestamps are: KITTI)'
 complete -c rot -n "__fish_rot_using_subcommand ape" -l interpolate -d 'Pair each pose of the shorter trajectory with the longer\'s interpolated at its time (slerp and linear, between the two poses around it) rather than with its nearest pose (evo\'s interpolation sync)'
@@ -1006,15 +1006,15 @@ complete -c rot -n "__fish_rot_using_subcommand rpe" -l align-first -d 'Align wi
 complete -c rot -n "__fish_rot_using_subcommand rpe" -l max-rmse -d 'Exit with status 1 when the rmse exceeds this' -r
 complete -c rot -n "__fish_rot_using_subcommand rpe" -l max-mean -d 'Exit with status 1 when the mean exceeds this' -r
 complete -c rot -n "__fish_rot_using_subcommand rpe" -l max -d 'Exit with status 1 when the largest error exceeds this' -r
-complete -c rot -n "__fish_rot_using_subcommand rpe" -s o -l output -d 'Output format of the statistics: text (key=value), json or csv' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
+complete -c rot -n "__fish_rot_using_subcommand rpe" -s o -l output -d 'Output format [default: text (key=value) for statistics and transforms; poses in their trajectory\'s own format]' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
 csv\t'CSV with a header naming the columns'
 json\t'JSON: objects one after another (JSON Lines, or pretty-printed), or one top-level array of them'
 tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
 kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
 euroc\t'EuRoC (ASL) CSV: timestamp in ns, p x y z, q w x y z'"
 complete -c rot -n "__fish_rot_using_subcommand rpe" -l out -d 'Write to this file rather than standard output' -r -F
-complete -c rot -n "__fish_rot_using_subcommand rpe" -l per-pose -d 'Write each pair\'s error to this file too, with GT\'s timestamp as written (CSV, or JSON for a .json file), for plotting elsewhere' -r -F
 complete -c rot -n "__fish_rot_using_subcommand rpe" -l precision -d 'Round output to N decimals, for people (default: shortest exact round-trip)' -r
+complete -c rot -n "__fish_rot_using_subcommand rpe" -l per-pose -d 'Write each pair\'s error to this file too, with GT\'s timestamp as written (CSV, or JSON for a .json file), for plotting elsewhere' -r -F
 complete -c rot -n "__fish_rot_using_subcommand rpe" -l delta -d 'The step between the poses of a relative motion, in --delta-unit' -r
 complete -c rot -n "__fish_rot_using_subcommand rpe" -l delta-unit -d 'The unit of --delta: frames (poses), m (path length), rad or deg (accumulated rotation)' -r -f -a "frames\t'A number of poses'
 m\t'Metres of path'
@@ -1089,7 +1089,7 @@ zxy\t''
 zxz\t''
 zyx\t''
 zyz\t''"
-complete -c rot -n "__fish_rot_using_subcommand align" -s o -l output -d 'Output format [default: text; with --apply, EST\'s]' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
+complete -c rot -n "__fish_rot_using_subcommand align" -s o -l output -d 'Output format [default: text (key=value) for statistics and transforms; poses in their trajectory\'s own format]' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
 csv\t'CSV with a header naming the columns'
 json\t'JSON: objects one after another (JSON Lines, or pretty-printed), or one top-level array of them'
 tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
@@ -1115,7 +1115,7 @@ kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
 euroc\t'EuRoC (ASL) CSV: timestamp in ns, p x y z, q w x y z'"
 complete -c rot -n "__fish_rot_using_subcommand resample" -l stamp-unit -d 'The unit of TUM or EuRoC timestamps, where a file does not hold its format\'s' -r -f -a "s\t'Seconds, a decimal (TUM)'
 ns\t'Nanoseconds, an integer (EuRoC)'"
-complete -c rot -n "__fish_rot_using_subcommand resample" -s o -l output -d 'Output format [default: FILE\'s]' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
+complete -c rot -n "__fish_rot_using_subcommand resample" -s o -l output -d 'Output format [default: text (key=value) for statistics and transforms; poses in their trajectory\'s own format]' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
 csv\t'CSV with a header naming the columns'
 json\t'JSON: objects one after another (JSON Lines, or pretty-printed), or one top-level array of them'
 tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'

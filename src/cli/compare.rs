@@ -148,7 +148,20 @@ pub struct EvalArgs {
     #[arg(long, value_name = "X", help_heading = "Checks", value_parser = parse_limit)]
     pub max: Option<f64>,
 
-    /// Output format of the statistics: text (key=value), json or csv
+    #[command(flatten)]
+    pub write: WriteArgs,
+
+    /// Write each pair's error to this file too, with GT's timestamp as written (CSV, or JSON for a
+    /// .json file), for plotting elsewhere
+    #[arg(long, value_name = "PATH", help_heading = "Output")]
+    pub per_pose: Option<std::path::PathBuf>,
+}
+
+/// Where the commands that compare trajectories write: `-o`, `--out`, and how they report.
+#[derive(Args, Debug)]
+pub struct WriteArgs {
+    /// Output format [default: text (key=value) for statistics and transforms; poses in their
+    /// trajectory's own format]
     #[arg(
         long = "output",
         short = 'o',
@@ -156,16 +169,11 @@ pub struct EvalArgs {
         value_enum,
         help_heading = "Output"
     )]
-    pub output: Option<crate::io::Format>,
+    pub output: Option<Format>,
 
     /// Write to this file rather than standard output
     #[arg(long, value_name = "PATH", help_heading = "Output")]
     pub out: Option<std::path::PathBuf>,
-
-    /// Write each pair's error to this file too, with GT's timestamp as written (CSV, or JSON for a
-    /// .json file), for plotting elsewhere
-    #[arg(long, value_name = "PATH", help_heading = "Output")]
-    pub per_pose: Option<std::path::PathBuf>,
     #[command(flatten)]
     pub report: ReportArgs,
 }
@@ -220,21 +228,8 @@ pub struct AlignArgs {
     #[arg(long)]
     pub apply: bool,
 
-    /// Output format [default: text; with --apply, EST's]
-    #[arg(
-        long = "output",
-        short = 'o',
-        value_name = "FORMAT",
-        value_enum,
-        help_heading = "Output"
-    )]
-    pub output: Option<Format>,
-
-    /// Write to this file rather than standard output
-    #[arg(long, value_name = "PATH", help_heading = "Output")]
-    pub out: Option<std::path::PathBuf>,
     #[command(flatten)]
-    pub report: ReportArgs,
+    pub write: WriteArgs,
 }
 
 /// `rot resample`.
@@ -266,21 +261,8 @@ pub struct ResampleArgs {
     #[arg(long, value_name = "UNIT", value_enum)]
     pub stamp_unit: Option<StampUnit>,
 
-    /// Output format [default: FILE's]
-    #[arg(
-        long = "output",
-        short = 'o',
-        value_name = "FORMAT",
-        value_enum,
-        help_heading = "Output"
-    )]
-    pub output: Option<Format>,
-
-    /// Write to this file rather than standard output
-    #[arg(long, value_name = "PATH", help_heading = "Output")]
-    pub out: Option<std::path::PathBuf>,
     #[command(flatten)]
-    pub report: ReportArgs,
+    pub write: WriteArgs,
 }
 
 /// `rot rpe`.

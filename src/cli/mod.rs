@@ -10,6 +10,7 @@ pub use args::{
 };
 pub use compare::{
     Align, AlignArgs, ApeArgs, CompareArgs, DeltaUnit, EvalArgs, Relation, ResampleArgs, RpeArgs,
+    WriteArgs,
 };
 
 use crate::form::layout::forms_help;
@@ -275,10 +276,10 @@ impl Command {
             Command::Diff(a) => &a.report,
             Command::Hat(a) => &a.report,
             Command::Identify(a) => &a.report,
-            Command::Ape(a) => &a.eval.report,
-            Command::Rpe(a) => &a.eval.report,
-            Command::Align(a) => &a.report,
-            Command::Resample(a) => &a.report,
+            Command::Ape(a) => &a.eval.write.report,
+            Command::Rpe(a) => &a.eval.write.report,
+            Command::Align(a) => &a.write.report,
+            Command::Resample(a) => &a.write.report,
         }
     }
 }

@@ -19,7 +19,7 @@ pub fn run(args: &AlignArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     if compare_args.alignment() == Align::None {
         compare_args.align = Align::Se3;
     }
-    let plan = output_plan(args.output, &args.out, &args.report)?;
+    let plan = output_plan(&args.write, None)?;
     let c = compared(&args.files(), &compare_args, plan, false, diag)?;
     let s = c.similarity;
     let sim3 = compare_args.alignment() == Align::Sim3;
@@ -41,13 +41,14 @@ pub fn run(args: &AlignArgs, diag: &mut Diagnostics) -> Result<(), Error> {
             return Ok(());
         };
         // In EST's own format, whatever the name of --out says, unless -o says otherwise.
-        let plan = output_plan(args.output.or(Some(input.format)), &args.out, &args.report)?;
+        let plan = output_plan(&args.write, Some(input.format))?;
         let codec = Codec::new(from, vec![Output::Form(from)], plan.options, plan.sign);
         return map_poses(&plan, &mut input, codec, diag, 0.0, |p| s.apply(&p));
     }
     if let Some(format) = args
+        .write
         .output
-        .filter(|f| f.stamp_unit().is_some() || *f == crate::io::Format::Kitti)
+        .filter(|f| Form::of_trajectory(*f).is_some())
     {
         return Err(Error::usage(format!(
             "rot align writes one transform, not a trajectory ({} is a trajectory format): write \

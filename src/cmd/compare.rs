@@ -317,21 +317,18 @@ fn pair_times(
     Some(times)
 }
 
-/// The plan of a command's output: `-o`, `--out` and the report options.
-pub fn output_plan(
-    output: Option<Format>,
-    out: &Option<std::path::PathBuf>,
-    report: &crate::cli::ReportArgs,
-) -> Result<Plan, Error> {
+/// The plan of a command's output: `-o` (else `default`, else the command's own), `--out` and the
+/// report options.
+pub fn output_plan(write: &crate::cli::WriteArgs, default: Option<Format>) -> Result<Plan, Error> {
     let stream = StreamArgs {
-        output,
-        out: out.clone(),
+        output: write.output.or(default),
+        out: write.out.clone(),
         ..StreamArgs::default()
     };
     Plan::new(
         &RotationArgs::default(),
         &OutputArgs::default(),
-        report,
+        &write.report,
         &stream,
     )
 }
@@ -384,7 +381,7 @@ pub fn compared(
 
 /// Reads, pairs and aligns the trajectories of `args`, for `ape` and `rpe`.
 pub fn evaluated(args: &EvalArgs, diag: &mut Diagnostics) -> Result<Compared, Error> {
-    let plan = output_plan(args.output, &args.out, &args.report)?;
+    let plan = output_plan(&args.write, None)?;
     compared(&args.files(), &args.compare, plan, args.degrees, diag)
 }
 
@@ -408,7 +405,7 @@ pub fn report(
                 out: Some(path.clone()),
                 ..StreamArgs::default()
             },
-            args.report.precision.map(usize::from),
+            args.write.report.precision.map(usize::from),
         );
         let format = spec.named_format().unwrap_or(Format::Csv);
         if !matches!(format, Format::Csv | Format::Json) {

@@ -161,7 +161,7 @@ pub fn run(args: &ResampleArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     };
     let format = t.format.expect("read");
     let form = t.form.expect("poses");
-    let plan = output_plan(args.output, &args.out, &args.report)?;
+    let plan = output_plan(&args.write, None)?;
     let poses: Vec<(usize, Pose)> = times
         .seconds
         .iter()
