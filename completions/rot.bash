@@ -146,7 +146,7 @@ _rot() {
                     return 0
                     ;;
                 --align)
-                    COMPREPLY=($(compgen -W "none se3 sim3 origin" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "none se3 sim3 origin posyaw" -- "${cur}"))
                     return 0
                     ;;
                 --align-first)
@@ -220,7 +220,7 @@ _rot() {
                     return 0
                     ;;
                 --align)
-                    COMPREPLY=($(compgen -W "none se3 sim3 origin" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "none se3 sim3 origin posyaw" -- "${cur}"))
                     return 0
                     ;;
                 --align-first)
@@ -1352,7 +1352,7 @@ _rot() {
                     return 0
                     ;;
                 --align)
-                    COMPREPLY=($(compgen -W "none se3 sim3 origin" -- "${cur}"))
+                    COMPREPLY=($(compgen -W "none se3 sim3 origin posyaw" -- "${cur}"))
                     return 0
                     ;;
                 --align-first)

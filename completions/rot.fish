@@ -959,11 +959,12 @@ complete -c rot -n "__fish_rot_using_subcommand ape" -l stamp-unit -d 'The unit 
 ns\t'Nanoseconds, an integer (EuRoC)'"
 complete -c rot -n "__fish_rot_using_subcommand ape" -l max-dt -d 'Pair each pose with the one of the other trajectory nearest in time, within this many seconds (as evo)' -r
 complete -c rot -n "__fish_rot_using_subcommand ape" -l offset -d 'Seconds added to EST\'s timestamps before they are paired' -r
-complete -c rot -n "__fish_rot_using_subcommand ape" -l align -d 'Align EST to GT before comparing: se3 (rotation and translation, Umeyama), sim3 (and scale), origin (the first poses made one), none' -r -f -a "none\t'Not at all'
+complete -c rot -n "__fish_rot_using_subcommand ape" -l align -d 'Align EST to GT before comparing: se3 (rotation and translation, Umeyama), sim3 (and scale), posyaw (a turn about z and a translation, for visual-inertial odometry), origin (the first poses made one), none' -r -f -a "none\t'Not at all'
 se3\t'By the rotation and translation that best map EST\'s positions onto GT\'s (Umeyama)'
 sim3\t'And by a scale (Umeyama)'
-origin\t'By the motion that takes EST\'s first pose to GT\'s'"
-complete -c rot -n "__fish_rot_using_subcommand ape" -l align-first -d 'Align with only the first N pairs' -r
+origin\t'By the motion that takes EST\'s first pose to GT\'s'
+posyaw\t'By a turn about z and a translation (Umeyama\'s about one axis, as rpg_trajectory_evaluation\'s posyaw; with --align-first 1, by the first poses\' yaw)'"
+complete -c rot -n "__fish_rot_using_subcommand ape" -l align-first -d 'Align with only the first N pairs (posyaw with 1: by the yaw of the first poses)' -r
 complete -c rot -n "__fish_rot_using_subcommand ape" -l max-rmse -d 'Exit with status 1 when the rmse exceeds this' -r
 complete -c rot -n "__fish_rot_using_subcommand ape" -l max-mean -d 'Exit with status 1 when the mean exceeds this' -r
 complete -c rot -n "__fish_rot_using_subcommand ape" -l max -d 'Exit with status 1 when the largest error exceeds this' -r
@@ -998,11 +999,12 @@ complete -c rot -n "__fish_rot_using_subcommand rpe" -l stamp-unit -d 'The unit 
 ns\t'Nanoseconds, an integer (EuRoC)'"
 complete -c rot -n "__fish_rot_using_subcommand rpe" -l max-dt -d 'Pair each pose with the one of the other trajectory nearest in time, within this many seconds (as evo)' -r
 complete -c rot -n "__fish_rot_using_subcommand rpe" -l offset -d 'Seconds added to EST\'s timestamps before they are paired' -r
-complete -c rot -n "__fish_rot_using_subcommand rpe" -l align -d 'Align EST to GT before comparing: se3 (rotation and translation, Umeyama), sim3 (and scale), origin (the first poses made one), none' -r -f -a "none\t'Not at all'
+complete -c rot -n "__fish_rot_using_subcommand rpe" -l align -d 'Align EST to GT before comparing: se3 (rotation and translation, Umeyama), sim3 (and scale), posyaw (a turn about z and a translation, for visual-inertial odometry), origin (the first poses made one), none' -r -f -a "none\t'Not at all'
 se3\t'By the rotation and translation that best map EST\'s positions onto GT\'s (Umeyama)'
 sim3\t'And by a scale (Umeyama)'
-origin\t'By the motion that takes EST\'s first pose to GT\'s'"
-complete -c rot -n "__fish_rot_using_subcommand rpe" -l align-first -d 'Align with only the first N pairs' -r
+origin\t'By the motion that takes EST\'s first pose to GT\'s'
+posyaw\t'By a turn about z and a translation (Umeyama\'s about one axis, as rpg_trajectory_evaluation\'s posyaw; with --align-first 1, by the first poses\' yaw)'"
+complete -c rot -n "__fish_rot_using_subcommand rpe" -l align-first -d 'Align with only the first N pairs (posyaw with 1: by the yaw of the first poses)' -r
 complete -c rot -n "__fish_rot_using_subcommand rpe" -l max-rmse -d 'Exit with status 1 when the rmse exceeds this' -r
 complete -c rot -n "__fish_rot_using_subcommand rpe" -l max-mean -d 'Exit with status 1 when the mean exceeds this' -r
 complete -c rot -n "__fish_rot_using_subcommand rpe" -l max -d 'Exit with status 1 when the largest error exceeds this' -r
@@ -1039,11 +1041,12 @@ complete -c rot -n "__fish_rot_using_subcommand align" -l stamp-unit -d 'The uni
 ns\t'Nanoseconds, an integer (EuRoC)'"
 complete -c rot -n "__fish_rot_using_subcommand align" -l max-dt -d 'Pair each pose with the one of the other trajectory nearest in time, within this many seconds (as evo)' -r
 complete -c rot -n "__fish_rot_using_subcommand align" -l offset -d 'Seconds added to EST\'s timestamps before they are paired' -r
-complete -c rot -n "__fish_rot_using_subcommand align" -l align -d 'Align EST to GT before comparing: se3 (rotation and translation, Umeyama), sim3 (and scale), origin (the first poses made one), none' -r -f -a "none\t'Not at all'
+complete -c rot -n "__fish_rot_using_subcommand align" -l align -d 'Align EST to GT before comparing: se3 (rotation and translation, Umeyama), sim3 (and scale), posyaw (a turn about z and a translation, for visual-inertial odometry), origin (the first poses made one), none' -r -f -a "none\t'Not at all'
 se3\t'By the rotation and translation that best map EST\'s positions onto GT\'s (Umeyama)'
 sim3\t'And by a scale (Umeyama)'
-origin\t'By the motion that takes EST\'s first pose to GT\'s'"
-complete -c rot -n "__fish_rot_using_subcommand align" -l align-first -d 'Align with only the first N pairs' -r
+origin\t'By the motion that takes EST\'s first pose to GT\'s'
+posyaw\t'By a turn about z and a translation (Umeyama\'s about one axis, as rpg_trajectory_evaluation\'s posyaw; with --align-first 1, by the first poses\' yaw)'"
+complete -c rot -n "__fish_rot_using_subcommand align" -l align-first -d 'Align with only the first N pairs (posyaw with 1: by the yaw of the first poses)' -r
 complete -c rot -n "__fish_rot_using_subcommand align" -s t -l to -d 'The form the transform is written in (a pose form: tq, pose, pose34, t-euler, ...; with sim3, its scale first) [default: tq]' -r -f -a "matrix\t''
 mat\t''
 dcm\t''

@@ -74,9 +74,10 @@ impl Run<'_> {
     }
 
     /// Writes `record` with `results`, the writer's warning reported: under `--strict` it is an
-    /// error of the record, which is then not written.
+    /// error of the record, which is then not written. (The loops here write with it, and loops of
+    /// their own: the pairs of two trajectories.)
     #[inline]
-    fn write(
+    pub(crate) fn write(
         &mut self,
         record: &Record,
         output: &mut Writer,
@@ -124,7 +125,11 @@ impl Run<'_> {
 
     /// The end of a run: everything written is flushed, then the run fails where it did (and, under
     /// `--strict`, where records were bad although it went on).
-    fn end(&mut self, output: Option<&mut Writer>, result: Result<(), Error>) -> Result<(), Error> {
+    pub(crate) fn end(
+        &mut self,
+        output: Option<&mut Writer>,
+        result: Result<(), Error>,
+    ) -> Result<(), Error> {
         // Every result before a failure is written out before the failure is reported.
         let flushed = output.map_or(Ok(()), |o| o.finish().map_err(Error::Write));
         result.and(flushed)?;

@@ -65,7 +65,7 @@ fn ape_and_rpe_agree_with_evo() {
         }
         cases += 1;
     }
-    assert!(cases >= 43, "{cases} cases");
+    assert!(cases >= 48, "{cases} cases");
 }
 
 #[test]
@@ -964,4 +964,89 @@ fn compose_two_trajectories_record_by_record() {
         .code(2),
     );
     assert!(e.contains("--rotation-only"), "{e}");
+}
+
+/// Trajectories longer than rot holds (65 536 poses) are read again from their files for each pass
+/// rather than held: the same numbers, to the bit, as the same trajectories held (one read from
+/// standard input, which cannot be read again), for every command that pairs them.
+#[test]
+fn long_files_read_again_give_what_held_ones_give() {
+    let dir = tempdir();
+    let mut rng = Rng::new(2026);
+    let n = 70_000;
+    let (mut gt, mut est) = (String::new(), String::new());
+    for i in 0..n {
+        let t = i as f64 * 0.02;
+        let (yaw, x, y) = (0.01 * t, 30.0 * (0.01 * t).cos(), 20.0 * (0.013 * t).sin());
+        let (s, c) = (yaw / 2.0).sin_cos();
+        gt.push_str(&format!("{:.6} {x} {y} 1.5 0 0 {s} {c}\n", 1000.0 + t));
+        if rng.uniform() < 0.04 {
+            continue; // a pose the estimate missed
+        }
+        let (e, f) = (rng.uniform() - 0.5, rng.uniform() - 0.5);
+        let (s, c) = ((yaw + 0.3 + 0.01 * e) / 2.0).sin_cos();
+        est.push_str(&format!(
+            "{:.6} {} {} {} 0 0 {s} {c}\n",
+            1000.0 + t + 0.004 * f,
+            1.2 * x + 0.05 * e + 3.0,
+            1.2 * y - 0.05 * f - 1.0,
+            1.8 + 0.01 * e
+        ));
+    }
+    std::fs::write(dir.join("gt.tum"), &gt).unwrap();
+    std::fs::write(dir.join("est.tum"), &est).unwrap();
+    let read_again = |args: &[&str]| {
+        let mut all = vec![args[0], "gt.tum", "est.tum", "-i", "tum"];
+        all.extend(&args[1..]);
+        stdout(&rot_in(&dir, &all).success())
+    };
+    let held = |args: &[&str]| {
+        let mut all = vec![args[0], "-", "est.tum", "-i", "tum"];
+        all.extend(&args[1..]);
+        let mut cmd = assert_cmd::Command::new(env!("CARGO_BIN_EXE_rot"));
+        cmd.current_dir(&dir).args(&all).write_stdin(gt.as_str());
+        stdout(&cmd.assert().success())
+    };
+    for args in [
+        &["ape", "-a"][..],
+        &["ape", "-as", "-r", "angle", "-d"],
+        &["ape", "--align", "posyaw", "-r", "full"],
+        &["ape", "--align", "origin", "--align-first", "1000"],
+        &["ape", "--align", "sim3", "--align-first", "1000"],
+        &["rpe", "--delta", "10"],
+        &["rpe", "--delta", "7", "--all-pairs", "-a"],
+        &["rpe", "--delta", "2", "--delta-unit", "m", "-r", "angle"],
+        &["rpe", "--delta", "5", "--delta-unit", "deg"],
+        &["align", "-as"],
+    ] {
+        let (a, b) = (read_again(args), held(args));
+        assert_eq!(a, b, "{args:?}");
+        assert!(a.len() > 100, "{args:?}: {a}");
+    }
+    // The errors pose by pose too, at their times.
+    let per_pose = |name: &str| dir.join(name).to_str().unwrap().to_string();
+    let (a, b) = (per_pose("a.csv"), per_pose("b.csv"));
+    read_again(&["ape", "-a", "--per-pose", &a]);
+    held(&["ape", "-a", "--per-pose", &b]);
+    let text = std::fs::read_to_string(&a).unwrap();
+    assert_eq!(text, std::fs::read_to_string(&b).unwrap());
+    assert!(text.lines().count() > 60_000, "{}", text.lines().count());
+    // compose reads no standard input: its products read again are those of the files' first
+    // thousand poses, held.
+    let head = |text: &str| text.lines().take(1000).collect::<Vec<_>>().join("\n") + "\n";
+    std::fs::write(dir.join("gt_head.tum"), head(&gt)).unwrap();
+    std::fs::write(dir.join("est_head.tum"), head(&est)).unwrap();
+    let long = read_again(&["compose"]);
+    let short = stdout(
+        &rot_in(
+            &dir,
+            &["compose", "gt_head.tum", "est_head.tum", "-i", "tum"],
+        )
+        .success(),
+    );
+    assert_eq!(
+        long.lines().take(900).collect::<Vec<_>>(),
+        short.lines().take(900).collect::<Vec<_>>()
+    );
+    assert!(long.lines().count() > 60_000);
 }

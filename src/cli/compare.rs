@@ -47,7 +47,8 @@ pub struct CompareArgs {
     pub interpolate: bool,
 
     /// Align EST to GT before comparing: se3 (rotation and translation, Umeyama), sim3 (and scale),
-    /// origin (the first poses made one), none
+    /// posyaw (a turn about z and a translation, for visual-inertial odometry), origin (the first
+    /// poses made one), none
     #[arg(long, value_name = "HOW", value_enum, default_value = "none")]
     pub align: Align,
 
@@ -59,7 +60,7 @@ pub struct CompareArgs {
     #[arg(short = 's', requires = "se3")]
     pub correct_scale: bool,
 
-    /// Align with only the first N pairs
+    /// Align with only the first N pairs (posyaw with 1: by the yaw of the first poses)
     #[arg(long, value_name = "N")]
     pub align_first: Option<usize>,
 }
@@ -95,9 +96,22 @@ pub enum Align {
     Sim3,
     /// By the motion that takes EST's first pose to GT's
     Origin,
+    /// By a turn about z and a translation (Umeyama's about one axis, as rpg_trajectory_evaluation's
+    /// posyaw; with --align-first 1, by the first poses' yaw)
+    Posyaw,
 }
 
 impl CompareArgs {
+    /// How the trajectories are paired.
+    pub fn pairing(&self) -> crate::traj::paired::Pairing {
+        crate::traj::paired::Pairing {
+            max_dt: self.max_dt,
+            offset: self.offset,
+            by_index: self.by_index,
+            interpolate: self.interpolate,
+        }
+    }
+
     /// The alignment asked for, -a and -s included.
     pub fn alignment(&self) -> Align {
         match (self.se3, self.correct_scale) {

@@ -20,7 +20,7 @@ pub fn run(args: &AlignArgs, diag: &mut Diagnostics) -> Result<(), Error> {
         compare_args.align = Align::Se3;
     }
     let plan = output_plan(&args.write, None)?;
-    let c = compared(&args.files(), &compare_args, plan, false, diag)?;
+    let c = compared(&args.files(), &compare_args, plan, false, false, diag)?;
     let s = c.similarity;
     let sim3 = compare_args.alignment() == Align::Sim3;
     if args.apply {

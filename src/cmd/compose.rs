@@ -69,10 +69,8 @@ fn trajectories(args: &ComposeArgs, plan: &Plan, diag: &mut Diagnostics) -> Resu
         stamp_unit: args.stream.stamp_unit,
         ..crate::cli::CompareArgs::default()
     };
-    let (a, b) = super::compare::load_pair(&files, &compare, diag)?;
-    let pairs = super::compare::pair(&a, &b, &compare, diag)?;
-    let form = a.form.expect("poses");
-    let format = a.format.expect("read");
+    let paired = super::compare::paired(&files, &compare, false, diag)?;
+    let (form, format) = (paired.gt_form, paired.gt_format);
     let to = match &args.to.to[..] {
         [] => form,
         [crate::form::OutputName::Form(name)] => plan.form(*name),
@@ -86,31 +84,25 @@ fn trajectories(args: &ComposeArgs, plan: &Plan, diag: &mut Diagnostics) -> Resu
     codec.check_rotation_only(true, args.to.rotation_only)?;
     let mut writer = plan
         .write
-        .open_stamped(a.stamp_unit(), format, codec.items())?;
+        .open_stamped(paired.stamp_unit(), format, codec.items())?;
     let mut run = plan.run(diag, None);
-    let record = |k: u64| crate::io::Record {
-        fields: crate::io::Fields::None,
-        stamp: a.stamp_text(pairs.first[k as usize]),
-    };
-    let frames = plan.frames;
-    stream::emit(
-        &mut run,
-        &mut writer,
-        pairs.len() as u64,
-        codec.width(),
-        record,
-        |k, diag, out| {
-            let k = k as usize;
-            let product = a.poses[pairs.first[k]].compose(&b.poses[pairs.second[k]]);
-            codec.write(
-                &frames.pose(&product),
-                f64::EPSILON,
-                Location::Arguments,
-                diag,
-                out,
-            )
-        },
-    )
+    let mut out = vec![0.0; codec.width()];
+    let walked = paired.walk(None, |p| {
+        let product = plan.frames.pose(&p.gt.compose(p.est));
+        codec.write(
+            &product,
+            f64::EPSILON,
+            Location::Arguments,
+            run.diag,
+            &mut out,
+        )?;
+        let record = crate::io::Record {
+            fields: crate::io::Fields::None,
+            stamp: p.time,
+        };
+        run.write(&record, &mut writer, Location::Arguments, Some(&out))
+    });
+    run.end(Some(&mut writer), walked)
 }
 
 /// Runs `rot compose`.

@@ -1,10 +1,11 @@
 //! `rot rpe GT EST`: the relative pose error of an estimate against a reference, as evo_rpe defines
 //! it: for each pair of steps, E = (GTᵢ⁻¹·GTⱼ)⁻¹·(ESTᵢ⁻¹·ESTⱼ), and the statistics of its errors.
 
-use super::compare::{error, evaluated, report};
+use super::compare::{error, evaluated, report, PerPose};
 use crate::cli::{DeltaUnit, RpeArgs};
 use crate::diag::{Diagnostics, Error, Location};
-use crate::traj::relative::{pairs, Delta};
+use crate::rotation::Pose;
+use crate::traj::relative::{all_pairs, Delta, Steps};
 
 /// Runs `rot rpe`.
 pub fn run(args: &RpeArgs, diag: &mut Diagnostics) -> Result<(), Error> {
@@ -26,10 +27,44 @@ pub fn run(args: &RpeArgs, diag: &mut Diagnostics) -> Result<(), Error> {
         DeltaUnit::Deg => Delta::Angle(args.delta.to_radians()),
     };
     let eval = &args.eval;
-    let c = evaluated(eval, diag)?;
-    // The steps are found along EST, as evo's (pairs_from_reference false).
-    let steps = pairs(&c.est, delta, args.all_pairs);
-    if steps.is_empty() {
+    // The all-pairs steps by path or angle look ahead: they need the poses held.
+    let steps = Steps::new(delta, args.all_pairs);
+    let c = evaluated(eval, steps.is_none(), diag)?;
+    let relative = |(gt_i, est_i): (Pose, Pose), gt_j: &Pose, est_j: &Pose| {
+        let q = gt_i.inverse().compose(gt_j);
+        let p = est_i.inverse().compose(est_j);
+        error(eval.relation, &q, &p, c.unit)
+    };
+    let mut errors = Vec::new();
+    let mut per_pose = PerPose::open(eval, &c, diag)?;
+    // The steps are found along EST aligned, as evo's (pairs_from_reference false); each error is
+    // written at the time of the step's end, as evo's delta_ids.
+    match steps {
+        Some(mut steps) => c.paired.walk(None, |p| {
+            let est = c.aligned(p.est);
+            if let Some(start) = steps.push(&est, (*p.gt, est)) {
+                let e = relative(start, p.gt, &est);
+                errors.push(e);
+                if let Some(w) = per_pose.as_mut() {
+                    w.write(p.time, e)?;
+                }
+            }
+            Ok(())
+        })?,
+        None => {
+            let (gt, est) = c.paired.held_poses().expect("held where asked");
+            let est: Vec<Pose> = est.iter().map(|p| c.aligned(p)).collect();
+            for (i, j) in all_pairs(&est, delta) {
+                let e = relative((gt[i], est[i]), &gt[j], &est[j]);
+                errors.push(e);
+                if let Some(w) = per_pose.as_mut() {
+                    w.write(c.paired.held_time(j), e)?;
+                }
+            }
+        }
+    }
+    per_pose.map_or(Ok(()), PerPose::finish)?;
+    if errors.is_empty() {
         return Err(Error::input(
             Location::Arguments,
             format!(
@@ -41,19 +76,9 @@ pub fn run(args: &RpeArgs, diag: &mut Diagnostics) -> Result<(), Error> {
                     DeltaUnit::Rad => "rad",
                     DeltaUnit::Deg => "°",
                 },
-                c.est.len()
+                c.paired.len()
             ),
         ));
     }
-    let errors: Vec<f64> = steps
-        .iter()
-        .map(|&(i, j)| {
-            let q = c.gt[i].inverse().compose(&c.gt[j]);
-            let p = c.est[i].inverse().compose(&c.est[j]);
-            error(eval.relation, &q, &p, c.unit)
-        })
-        .collect();
-    // Each error at the time of the step's end, as evo's delta_ids.
-    let at: Vec<usize> = steps.iter().map(|&(_, j)| j).collect();
-    report(eval, &c, &errors, &at, diag)
+    report(eval, &c, &mut errors, diag)
 }

@@ -164,6 +164,12 @@ impl ReadSpec {
         Ok(())
     }
 
+    /// Whether the input can be read again from its start: a regular file (not standard input, nor
+    /// a pipe given by name).
+    pub fn rereadable(&self) -> bool {
+        named(&self.file).is_some_and(|p| std::fs::metadata(p).is_ok_and(|m| m.is_file()))
+    }
+
     /// What the input is called in messages: its file's name, or standard input.
     pub fn what(&self) -> String {
         match named(&self.file) {

@@ -28,7 +28,7 @@ pub use matrix::matrix_defects;
 pub use ops::hat;
 pub use pose::Pose;
 pub use quat::{quat_norm, QuatSign};
-pub use umeyama::{umeyama, AlignError, Similarity};
+pub use umeyama::{umeyama, yaw_between, AlignError, Moments, Similarity};
 
 use crate::format::{short, shortest};
 use nalgebra::{Quaternion, UnitQuaternion};
@@ -293,17 +293,37 @@ pub(crate) fn norm_dd(v: &[f64]) -> (f64, f64) {
 
 /// Σ x, carried with its rounding error (Neumaier): the sums of statistics and of point sets.
 pub(crate) fn compensated_sum(xs: impl IntoIterator<Item = f64>) -> f64 {
-    let (mut s, mut c) = (0.0f64, 0.0f64);
+    let mut sum = Sum::default();
     for x in xs {
-        let t = s + x;
-        c += if s.abs() >= x.abs() {
-            (s - t) + x
-        } else {
-            (x - t) + s
-        };
-        s = t;
+        sum.add(x);
     }
-    s + c
+    sum.value()
+}
+
+/// A sum carried with its rounding errors (Neumaier's), for sums taken one term at a time.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Sum {
+    s: f64,
+    c: f64,
+}
+
+impl Sum {
+    /// Adds `x`.
+    #[inline]
+    pub(crate) fn add(&mut self, x: f64) {
+        let t = self.s + x;
+        self.c += if self.s.abs() >= x.abs() {
+            (self.s - t) + x
+        } else {
+            (x - t) + self.s
+        };
+        self.s = t;
+    }
+
+    /// The sum.
+    pub(crate) fn value(&self) -> f64 {
+        self.s + self.c
+    }
 }
 
 /// `q` divided by its norm. Every extraction is independent of the scale of the quaternion, so the

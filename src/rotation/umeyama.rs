@@ -2,7 +2,7 @@
 //! estimation of transformation parameters between two point patterns"): the R, t and c minimising
 //! Σ ‖yᵢ − (c R xᵢ + t)‖², as evo's `umeyama_alignment`, with its sums compensated.
 
-use super::{Pose, Rotation};
+use super::{Angle, Pose, Rotation, Sum};
 use nalgebra::{Matrix3, Vector3};
 
 /// A similarity transform: p ↦ c R p + t.
@@ -27,9 +27,65 @@ pub enum AlignError {
     Degenerate(usize),
 }
 
-/// Σ over points of f(point), per component, with the rounding errors carried.
-fn sum3(n: usize, f: impl Fn(usize) -> [f64; 3]) -> [f64; 3] {
-    std::array::from_fn(|k| super::compensated_sum((0..n).map(|i| f(i)[k])))
+/// The sums over pairs of points (x, y) that an alignment needs, taken one pair at a time so that a
+/// trajectory need not be held: about the first pair (which takes the trajectories' distance from
+/// the origin out of the products), each sum carried with its rounding errors.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Moments {
+    n: usize,
+    /// The first pair, the origin of the sums.
+    origin: ([f64; 3], [f64; 3]),
+    /// Σ (x − x₀) and Σ (y − y₀).
+    x: [Sum; 3],
+    y: [Sum; 3],
+    /// Σ (y − y₀)(x − x₀)ᵀ, row by row.
+    yx: [[Sum; 3]; 3],
+    /// Σ ‖x − x₀‖².
+    xx: Sum,
+}
+
+impl Moments {
+    /// Takes in the pair (x, y).
+    pub fn add(&mut self, x: [f64; 3], y: [f64; 3]) {
+        if self.n == 0 {
+            self.origin = (x, y);
+        }
+        self.n += 1;
+        let dx: [f64; 3] = std::array::from_fn(|k| x[k] - self.origin.0[k]);
+        let dy: [f64; 3] = std::array::from_fn(|k| y[k] - self.origin.1[k]);
+        for k in 0..3 {
+            self.x[k].add(dx[k]);
+            self.y[k].add(dy[k]);
+            self.xx.add(dx[k] * dx[k]);
+            for (sum, d) in self.yx[k].iter_mut().zip(dx) {
+                sum.add(dy[k] * d);
+            }
+        }
+    }
+
+    /// How many pairs.
+    pub fn len(&self) -> usize {
+        self.n
+    }
+
+    /// Whether there are none.
+    pub fn is_empty(&self) -> bool {
+        self.n == 0
+    }
+
+    /// The means of x and y (eq. 34 and 35), the variance of x (eq. 36) and the covariance of y and
+    /// x (eq. 38).
+    fn central(&self) -> ([f64; 3], [f64; 3], f64, Matrix3<f64>) {
+        let count = self.n as f64;
+        let sx = self.x.map(|s| s.value());
+        let sy = self.y.map(|s| s.value());
+        let mean_x = std::array::from_fn(|k| self.origin.0[k] + sx[k] / count);
+        let mean_y = std::array::from_fn(|k| self.origin.1[k] + sy[k] / count);
+        let sigma_x =
+            (self.xx.value() - (sx[0] * sx[0] + sx[1] * sx[1] + sx[2] * sx[2]) / count) / count;
+        let cov = Matrix3::from_fn(|r, c| (self.yx[r][c].value() - sy[r] * sx[c] / count) / count);
+        (mean_x, mean_y, sigma_x, cov)
+    }
 }
 
 /// The similarity (with `with_scale`, else the rigid motion) that best maps the points `x` onto `y`:
@@ -52,66 +108,88 @@ fn sum3(n: usize, f: impl Fn(usize) -> [f64; 3]) -> [f64; 3] {
 /// # Ok::<(), rot::rotation::RotationError>(())
 /// ```
 pub fn umeyama(x: &[[f64; 3]], y: &[[f64; 3]], with_scale: bool) -> Result<Similarity, AlignError> {
-    let n = x.len();
-    if n != y.len() || n < 2 {
-        return Err(AlignError::TooFew(n.min(y.len())));
+    if x.len() != y.len() {
+        return Err(AlignError::TooFew(x.len().min(y.len())));
     }
-    let count = n as f64;
-    // Means, eq. 34 and 35.
-    let mean_x = sum3(n, |i| x[i]).map(|s| s / count);
-    let mean_y = sum3(n, |i| y[i]).map(|s| s / count);
-    let dx = |i: usize| -> [f64; 3] { std::array::from_fn(|k| x[i][k] - mean_x[k]) };
-    let dy = |i: usize| -> [f64; 3] { std::array::from_fn(|k| y[i][k] - mean_y[k]) };
-    // Variance, eq. 36, and covariance, eq. 38.
-    let sigma_x = sum3(n, |i| {
-        let d = dx(i);
-        [d[0] * d[0], d[1] * d[1], d[2] * d[2]]
-    })
-    .iter()
-    .sum::<f64>()
-        / count;
-    let rows: [[f64; 3]; 3] = std::array::from_fn(|r| {
-        sum3(n, |i| {
-            let (a, b) = (dy(i)[r], dx(i));
-            [a * b[0], a * b[1], a * b[2]]
-        })
-        .map(|s| s / count)
-    });
-    let cov = Matrix3::from_fn(|r, c| rows[r][c]);
-    let svd = cov.svd(true, true);
-    let (u, v_t, d) = (
-        svd.u.expect("computed"),
-        svd.v_t.expect("computed"),
-        svd.singular_values,
-    );
-    if d.iter().filter(|&&s| s > f64::EPSILON).count() < 2 {
-        return Err(AlignError::Degenerate(n));
+    let mut m = Moments::default();
+    for (a, b) in x.iter().zip(y) {
+        m.add(*a, *b);
     }
-    // S, eq. 43: a right-handed result (Kabsch).
-    let mut s = Vector3::new(1.0, 1.0, 1.0);
-    if u.determinant() * v_t.determinant() < 0.0 {
-        s[2] = -1.0;
+    m.similarity(with_scale)
+}
+
+impl Moments {
+    /// The similarity (with `with_scale`, else the rigid motion) that best maps the points x onto
+    /// the y: y ≈ c R x + t (Umeyama).
+    pub fn similarity(&self, with_scale: bool) -> Result<Similarity, AlignError> {
+        let n = self.n;
+        if n < 2 {
+            return Err(AlignError::TooFew(n));
+        }
+        let (mean_x, mean_y, sigma_x, cov) = self.central();
+        let svd = cov.svd(true, true);
+        let (u, v_t, d) = (
+            svd.u.expect("computed"),
+            svd.v_t.expect("computed"),
+            svd.singular_values,
+        );
+        // Spread across a line of less than 1e-10 of the spread along it is rounding, not a
+        // direction (the variances' ratio 1e-20).
+        if d.iter().filter(|&&s| s > 1e-20 * d.max()).count() < 2 {
+            return Err(AlignError::Degenerate(n));
+        }
+        // S, eq. 43: a right-handed result (Kabsch).
+        let mut s = Vector3::new(1.0, 1.0, 1.0);
+        if u.determinant() * v_t.determinant() < 0.0 {
+            s[2] = -1.0;
+        }
+        // Rotation, eq. 40; scale and translation, eq. 42 and 41.
+        let r = u * Matrix3::from_diagonal(&s) * v_t;
+        let scale = if with_scale {
+            d.component_mul(&s).sum() / sigma_x
+        } else {
+            1.0
+        };
+        let rotation = Rotation::from_matrix(
+            std::array::from_fn(|i| std::array::from_fn(|j| r[(i, j)])),
+            f64::INFINITY,
+        )
+        .map_err(|_| AlignError::Degenerate(n))?
+        .rotation;
+        Ok(Similarity::moving(rotation, scale, mean_x, mean_y))
     }
-    // Rotation, eq. 40; scale and translation, eq. 42 and 41.
-    let r = u * Matrix3::from_diagonal(&s) * v_t;
-    let scale = if with_scale {
-        d.component_mul(&s).sum() / sigma_x
-    } else {
-        1.0
-    };
-    let rotation = Rotation::from_matrix(
-        std::array::from_fn(|i| std::array::from_fn(|j| r[(i, j)])),
-        f64::INFINITY,
-    )
-    .map_err(|_| AlignError::Degenerate(n))?
-    .rotation;
-    let rx = rotation.apply(mean_x);
-    let translation = std::array::from_fn(|k| mean_y[k] - scale * rx[k]);
-    Ok(Similarity {
-        rotation,
-        translation,
-        scale,
-    })
+
+    /// The turn about z and the translation that best map the points x onto the y (the "posyaw"
+    /// alignment of visual-inertial odometry, whose gravity fixes roll and pitch: Zhang and
+    /// Scaramuzza 2018): the angle θ maximising trace(R_z(θ) Σ (x − x̄)(y − ȳ)ᵀ).
+    pub fn yaw(&self) -> Result<Similarity, AlignError> {
+        let n = self.n;
+        if n < 2 {
+            return Err(AlignError::TooFew(n));
+        }
+        let (mean_x, mean_y, _, cov) = self.central();
+        // cov is Σ (y − ȳ)(x − x̄)ᵀ / n, the transpose of the matrix C maximised: trace(R_z C) is
+        // cos θ (C₀₀ + C₁₁) + sin θ (C₀₁ − C₁₀).
+        let (a, b) = (cov[(1, 0)] - cov[(0, 1)], cov[(0, 0)] + cov[(1, 1)]);
+        if a == 0.0 && b == 0.0 {
+            return Err(AlignError::Degenerate(n));
+        }
+        let rotation = yaw_rotation(a.atan2(b));
+        Ok(Similarity::moving(rotation, 1.0, mean_x, mean_y))
+    }
+}
+
+/// The turn by `theta` radians about z.
+fn yaw_rotation(theta: f64) -> Rotation {
+    Rotation::from_axis_angle([0.0, 0.0, 1.0], Angle::radians(theta)).expect("a unit axis")
+}
+
+/// The turn about z that best maps the rotation `from` onto `to` (the yaw of to·fromᵀ, as the
+/// posyaw alignment by one pose takes it): θ maximising trace(R_z(θ) R_from R_toᵀ).
+pub fn yaw_between(from: &Rotation, to: &Rotation) -> Rotation {
+    let (f, t) = (from.to_matrix(), to.to_matrix());
+    let c = |r: usize, k: usize| (0..3).map(|i| f[r][i] * t[k][i]).sum::<f64>();
+    yaw_rotation((c(0, 1) - c(1, 0)).atan2(c(0, 0) + c(1, 1)))
 }
 
 impl Similarity {
@@ -121,6 +199,16 @@ impl Similarity {
             rotation: Rotation::identity(),
             translation: [0.0; 3],
             scale: 1.0,
+        }
+    }
+
+    /// The similarity of rotation R and scale c that takes the point `from` to `to`: t = to − c R from.
+    pub fn moving(rotation: Rotation, scale: f64, from: [f64; 3], to: [f64; 3]) -> Similarity {
+        let r = rotation.apply(from);
+        Similarity {
+            rotation,
+            translation: std::array::from_fn(|k| to[k] - scale * r[k]),
+            scale,
         }
     }
 

@@ -1,19 +1,20 @@
-//! Trajectories compared: two files of poses read whole, paired by time or by index
-//! ([`associate`]), an estimate aligned to a reference (Umeyama 1991, as evo), and the statistics of
-//! the errors ([`stats`]), all as evo defines them.
+//! Trajectories compared: two files of poses paired by time or by index ([`associate`]) and walked
+//! pair by pair ([`paired`]), an estimate aligned to a reference (Umeyama 1991, as evo), the steps of
+//! relative errors ([`relative`]) and the statistics of the errors ([`stats`]), all as evo defines
+//! them.
 
 pub mod associate;
+pub mod paired;
 pub mod relative;
 pub mod stats;
 
-use crate::cli::OnError;
 use crate::diag::{Diagnostics, Error, Location};
 use crate::form::{Form, FormOptions};
 use crate::io::stamp::StampUnit;
 use crate::io::Format;
-use crate::plan::{Holds, ReadSpec, Source};
+use crate::plan::{Holds, Input, ReadSpec, Source};
 use crate::rotation::Pose;
-use crate::stream::{reduce, Run};
+use crate::value::Value;
 
 /// A trajectory read whole.
 #[derive(Clone, Debug, Default)]
@@ -24,7 +25,9 @@ pub struct Trajectory {
     pub format: Option<Format>,
     /// The form its poses were read in.
     pub form: Option<Form>,
-    /// Its poses, in the order read.
+    /// How many poses it has.
+    pub count: usize,
+    /// Its poses, in the order read (none where it was too long to hold: [`Reading::hold`]).
     pub poses: Vec<Pose>,
     /// Its timestamps in seconds, as evo reads them (a double of the decimal, nanoseconds over 1e9),
     /// where the file has them.
@@ -38,19 +41,31 @@ pub struct Trajectory {
 impl Trajectory {
     /// How many poses it has.
     pub fn len(&self) -> usize {
-        self.poses.len()
+        self.count
     }
 
     /// Whether it has no poses.
     pub fn is_empty(&self) -> bool {
-        self.poses.is_empty()
+        self.count == 0
+    }
+
+    /// Whether its poses are held (else only their count and times).
+    pub fn is_held(&self) -> bool {
+        self.poses.len() == self.count
+    }
+
+    /// Lets go of its poses and timestamps as written.
+    fn release(&mut self) {
+        self.poses = Vec::new();
+        self.stamp_text = Vec::new();
+        self.stamp_ends = Vec::new();
     }
 
     /// The timestamp of pose `i` as written, and its unit.
     pub fn stamp_text(&self, i: usize) -> Option<(&[u8], StampUnit)> {
         let unit = self.stamp_unit?;
         let start = if i == 0 { 0 } else { self.stamp_ends[i - 1] };
-        Some((&self.stamp_text[start..self.stamp_ends[i]], unit))
+        Some((&self.stamp_text[start..*self.stamp_ends.get(i)?], unit))
     }
 
     /// The unit of its timestamps as written.
@@ -94,62 +109,79 @@ pub fn load(
     options: &FormOptions,
     diag: &mut Diagnostics,
 ) -> Result<Trajectory, Error> {
-    let mut input = spec.open(Source::Stream, Holds::given(from))?;
-    let trajectory = Trajectory {
+    read(spec, from, options, Reading::WHOLE, Some(diag))
+}
+
+/// How a trajectory is read by [`read`].
+#[derive(Clone, Copy, Debug)]
+pub struct Reading {
+    /// Keep its poses and timestamps as written where it has no more poses than this (else only
+    /// their count and times in seconds: what pairing needs).
+    pub hold: usize,
+    /// It is the second of two inputs, as its messages say.
+    pub second: bool,
+}
+
+impl Reading {
+    /// All of it, its warnings reported.
+    pub const WHOLE: Reading = Reading {
+        hold: usize::MAX,
+        second: false,
+    };
+}
+
+/// Reads the trajectory `spec` opens as `how` says, every record checked: poses in the form its
+/// format or names say (or `from`), with `options`; a bad record ends the run. Its warnings go to
+/// `diag` (none where it is read again).
+pub fn read(
+    spec: &ReadSpec,
+    from: Option<Form>,
+    options: &FormOptions,
+    how: Reading,
+    mut diag: Option<&mut Diagnostics>,
+) -> Result<Trajectory, Error> {
+    let (format, poses) = Poses::open(spec, from, options, how.second)?;
+    let mut t = Trajectory {
         name: spec.what(),
-        format: Some(input.format),
+        format: Some(format),
         ..Trajectory::default()
     };
-    let Some(form) = input.form else {
-        return Ok(trajectory); // an empty input
+    let Some(mut poses) = poses else {
+        return Ok(t); // an empty input
     };
-    let trajectory = Trajectory {
-        form: Some(form),
-        ..trajectory
-    };
-    if !form.is_pose() {
-        return Err(Error::usage(format!(
-            "{} holds rotations ({form}), not poses: trajectories are compared as poses (a TUM, \
-             KITTI or EuRoC file, or CSV or JSON of a pose form: tq, pose34, pose, t-euler)",
-            trajectory.name
-        )));
-    }
-    let mut run = Run::new(diag, OnError::Fail);
+    t.form = Some(poses.form);
     let mut stamps: Vec<f64> = Vec::new();
     let mut missing: Option<Location> = None;
-    let mut t = reduce(
-        &mut run,
-        &mut input.reader,
-        trajectory,
-        |t, values, record, at, diag| {
-            let mut read = form
-                .read(values, options)
-                .map_err(|e| crate::codec::form_error(e, at))?;
-            diag.warn_if(at, read.warning.take())?;
-            match record.stamp {
-                Some((text, unit)) => {
-                    let s = seconds(text, unit).ok_or_else(|| {
-                        Error::input(
-                            at,
-                            format!(
-                                "the timestamp '{}' is not a number",
-                                String::from_utf8_lossy(text)
-                            ),
-                        )
-                    })?;
-                    stamps.push(s);
+    while let Some(at) = poses.next(diag.as_deref_mut())? {
+        match poses.stamp() {
+            Some((text, unit)) => {
+                let s = seconds(text, unit).ok_or_else(|| {
+                    Error::input(
+                        at,
+                        format!(
+                            "the timestamp '{}' is not a number",
+                            String::from_utf8_lossy(text)
+                        ),
+                    )
+                })?;
+                stamps.push(s);
+                if t.count < how.hold {
                     t.stamp_text.extend_from_slice(text);
                     t.stamp_ends.push(t.stamp_text.len());
-                    t.stamp_unit = Some(unit);
                 }
-                None => {
-                    missing.get_or_insert(at);
-                }
+                t.stamp_unit = Some(unit);
             }
-            t.poses.push(read.pose);
-            Ok(())
-        },
-    )?;
+            None => {
+                missing.get_or_insert(at);
+            }
+        }
+        if t.count < how.hold {
+            t.poses.push(*poses.pose());
+        } else if t.count == how.hold {
+            t.release();
+        }
+        t.count += 1;
+    }
     match (missing, stamps.len()) {
         (_, 0) => {}
         (None, _) => t.stamps = Some(stamps),
@@ -161,4 +193,107 @@ pub fn load(
         }
     }
     Ok(t)
+}
+
+/// The poses of a trajectory input, read one at a time.
+pub struct Poses {
+    input: Input,
+    form: Form,
+    options: FormOptions,
+    second: bool,
+    values: Vec<Value>,
+    pose: Pose,
+}
+
+impl Poses {
+    /// Opens the trajectory `spec` names (the `second` of two inputs, as its messages say): its
+    /// format, and its poses (none where it is empty).
+    pub fn open(
+        spec: &ReadSpec,
+        from: Option<Form>,
+        options: &FormOptions,
+        second: bool,
+    ) -> Result<(Format, Option<Poses>), Error> {
+        let input = spec.open(Source::Stream, Holds::given(from))?;
+        let format = input.format;
+        let Some(form) = input.form else {
+            return Ok((format, None));
+        };
+        if !form.is_pose() {
+            return Err(Error::usage(format!(
+                "{} holds rotations ({form}), not poses: trajectories are compared as poses (a \
+                 TUM, KITTI or EuRoC file, or CSV or JSON of a pose form: tq, pose34, pose, \
+                 t-euler)",
+                spec.what()
+            )));
+        }
+        let poses = Poses {
+            input,
+            form,
+            options: *options,
+            second,
+            values: Vec::with_capacity(16),
+            pose: Pose::identity(),
+        };
+        Ok((format, Some(poses)))
+    }
+
+    /// Goes to the next record: its location, or none at the end.
+    fn advance(&mut self) -> Result<Option<Location>, Error> {
+        let second = self.second;
+        let place = |at: Location| match at {
+            Location::Line(n) if second => Location::Second(n),
+            at => at,
+        };
+        let at = self
+            .input
+            .reader
+            .next_record(&mut ())
+            .map_err(|e| e.relocated(place))?;
+        Ok(at.map(place))
+    }
+
+    /// Goes past the next pose without reading it (where it was read before): false at the end.
+    pub fn skip(&mut self) -> Result<bool, Error> {
+        Ok(self.advance()?.is_some())
+    }
+
+    /// Reads the next pose, its warnings given to `diag` (none where it was read before): its
+    /// location, or none at the end.
+    pub fn next(&mut self, mut diag: Option<&mut Diagnostics>) -> Result<Option<Location>, Error> {
+        let Some(at) = self.advance()? else {
+            return Ok(None);
+        };
+        let reader = &mut self.input.reader;
+        reader.values(&mut self.values).map_err(|e| e.at(at))?;
+        while let Some(w) = reader.warning() {
+            if let Some(diag) = diag.as_deref_mut() {
+                diag.warn(at, w)?;
+            }
+        }
+        let mut read = self
+            .form
+            .read(&self.values, &self.options)
+            .map_err(|e| crate::codec::form_error(e, at))?;
+        if let Some(diag) = diag {
+            diag.warn_if(at, read.warning.take())?;
+        }
+        self.pose = read.pose;
+        Ok(Some(at))
+    }
+
+    /// The pose read last.
+    pub fn pose(&self) -> &Pose {
+        &self.pose
+    }
+
+    /// The timestamp of the record read last, as written, and its unit.
+    pub fn stamp(&self) -> Option<(&[u8], StampUnit)> {
+        self.input.reader.record().stamp
+    }
+
+    /// The form of its poses.
+    pub fn form(&self) -> Form {
+        self.form
+    }
 }

@@ -20,79 +20,117 @@ pub enum Delta {
 /// evo's tolerance of a step in metres or radians, in all-pairs mode: a tenth of it.
 const REL_TOL: f64 = 0.1;
 
-/// The index pairs (i, j) of `poses` a step `delta` apart; consecutive steps, or with `all_pairs`
-/// one from every pose.
-pub fn pairs(poses: &[Pose], delta: Delta, all_pairs: bool) -> Vec<(usize, usize)> {
-    let n = poses.len();
-    match delta {
-        Delta::Frames(d) if all_pairs => (0..n).filter(|i| d < n - i).map(|i| (i, i + d)).collect(),
-        Delta::Frames(d) => {
-            let ids: Vec<usize> = (0..n).step_by(d.max(1)).collect();
-            ids.windows(2).map(|w| (w[0], w[1])).collect()
+/// The steps along a trajectory, found pose by pose (all of them but the all-pairs steps of path
+/// and angle, which look ahead: [`all_pairs`]): each pose is pushed with an item (the poses it
+/// stands for), and a push that ends a step gives back the item of the pose it started at.
+pub struct Steps<T> {
+    delta: Delta,
+    all_pairs: bool,
+    /// The items a step may still start at: the last start, or with all pairs the last `d` poses.
+    window: std::collections::VecDeque<T>,
+    /// Poses since the last start.
+    since: usize,
+    /// The path or angle since the last start.
+    travelled: f64,
+    last: Option<Pose>,
+}
+
+impl<T: Copy> Steps<T> {
+    /// The steps `delta` apart, consecutive or (`all_pairs`) one from every pose; none where they
+    /// cannot be found pose by pose (all pairs by path or angle).
+    pub fn new(delta: Delta, all_pairs: bool) -> Option<Steps<T>> {
+        if all_pairs && !matches!(delta, Delta::Frames(_)) {
+            return None;
         }
+        Some(Steps {
+            delta,
+            all_pairs,
+            // (Grown to its size by the first steps: no allocation after them.)
+            window: std::collections::VecDeque::new(),
+            since: 0,
+            travelled: 0.0,
+            last: None,
+        })
+    }
+
+    /// Takes the next pose, standing for `item`: the item of the pose its step started at, where
+    /// it ends one.
+    pub fn push(&mut self, pose: &Pose, item: T) -> Option<T> {
+        let Some(last) = self.last.replace(*pose) else {
+            self.window.push_back(item);
+            return None;
+        };
+        self.since += 1;
+        let ended = match self.delta {
+            Delta::Frames(d) if self.all_pairs => {
+                self.window.push_back(item);
+                return (self.window.len() > d)
+                    .then(|| self.window.pop_front())
+                    .flatten();
+            }
+            Delta::Frames(d) => self.since == d,
+            Delta::Path(d) => {
+                self.travelled += distance(&last, pose);
+                self.travelled >= d
+            }
+            Delta::Angle(d) => {
+                self.travelled += last.rotation.angle_to(&pose.rotation).0;
+                self.travelled >= d
+            }
+        };
+        if !ended {
+            return None;
+        }
+        self.since = 0;
+        self.travelled = 0.0;
+        self.window
+            .pop_front()
+            .inspect(|_| self.window.push_back(item))
+    }
+}
+
+/// The all-pairs steps by path or angle, as evo finds them: from every pose, the pose whose path
+/// from it is nearest `delta` (within a tenth of it), or every later pose within a tenth of the
+/// angle `delta` of it. Frames are stepped by [`Steps`].
+pub fn all_pairs(poses: &[Pose], delta: Delta) -> Vec<(usize, usize)> {
+    let n = poses.len();
+    let mut out = Vec::new();
+    match delta {
+        Delta::Frames(_) => {}
         Delta::Path(d) => {
-            let step = |a: &Pose, b: &Pose| {
-                norm3(std::array::from_fn(|k| b.translation[k] - a.translation[k]))
-            };
-            if all_pairs {
-                // Accumulated distances, as numpy's cumsum of the steps.
-                let mut acc = vec![0.0];
-                for w in poses.windows(2) {
-                    let last = *acc.last().expect("one");
-                    acc.push(last + step(&w[0], &w[1]));
+            // Accumulated distances, as numpy's cumsum of the steps.
+            let mut acc = vec![0.0];
+            for w in poses.windows(2) {
+                let last = *acc.last().expect("one");
+                acc.push(last + distance(&w[0], &w[1]));
+            }
+            for i in 0..n.saturating_sub(1) {
+                let (best, gap) = (i + 1..n)
+                    .map(|j| (j, ((acc[j] - acc[i]) - d).abs()))
+                    .fold((i + 1, f64::INFINITY), |b, c| if c.1 < b.1 { c } else { b });
+                if gap <= d * REL_TOL {
+                    out.push((i, best));
                 }
-                let mut out = Vec::new();
-                for i in 0..n.saturating_sub(1) {
-                    let (best, gap) = (i + 1..n)
-                        .map(|j| (j, ((acc[j] - acc[i]) - d).abs()))
-                        .fold((i + 1, f64::INFINITY), |b, c| if c.1 < b.1 { c } else { b });
-                    if gap <= d * REL_TOL {
-                        out.push((i, best));
-                    }
-                }
-                out
-            } else {
-                let mut ids = vec![0];
-                let mut path = 0.0;
-                for i in 1..n {
-                    path += step(&poses[i - 1], &poses[i]);
-                    if path >= d {
-                        ids.push(i);
-                        path = 0.0;
-                    }
-                }
-                ids.windows(2).map(|w| (w[0], w[1])).collect()
             }
         }
         Delta::Angle(d) => {
-            let angle = |a: &Pose, b: &Pose| a.rotation.angle_to(&b.rotation).0;
-            if all_pairs {
-                let (low, high) = (d - d * REL_TOL, d + d * REL_TOL);
-                let mut out = Vec::new();
-                for i in 0..n.saturating_sub(1) {
-                    for j in i + 1..n {
-                        let a = angle(&poses[i], &poses[j]);
-                        if low <= a && a <= high {
-                            out.push((i, j));
-                        }
+            let (low, high) = (d - d * REL_TOL, d + d * REL_TOL);
+            for i in 0..n.saturating_sub(1) {
+                for j in i + 1..n {
+                    let a = poses[i].rotation.angle_to(&poses[j].rotation).0;
+                    if low <= a && a <= high {
+                        out.push((i, j));
                     }
                 }
-                out
-            } else {
-                let mut out = Vec::new();
-                let (mut acc, mut start) = (0.0, 0);
-                for i in 0..n.saturating_sub(1) {
-                    acc += angle(&poses[i], &poses[i + 1]);
-                    if acc >= d {
-                        out.push((start, i + 1));
-                        acc = 0.0;
-                        start = i + 1;
-                    }
-                }
-                out
             }
         }
     }
+    out
+}
+
+/// The distance between the positions of two poses, as numpy's norm of their difference.
+fn distance(a: &Pose, b: &Pose) -> f64 {
+    norm3(std::array::from_fn(|k| b.translation[k] - a.translation[k]))
 }
 
 /// ‖v‖ as numpy's norm of three numbers: the square root of their sum of squares, in order.
@@ -103,6 +141,16 @@ fn norm3(v: [f64; 3]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The index pairs of `poses` a step `delta` apart, as RPE takes them.
+    fn pairs(poses: &[Pose], delta: Delta, all: bool) -> Vec<(usize, usize)> {
+        let Some(mut steps) = Steps::new(delta, all) else {
+            return all_pairs(poses, delta);
+        };
+        (0..poses.len())
+            .filter_map(|j| steps.push(&poses[j], j).map(|i| (i, j)))
+            .collect()
+    }
 
     fn line(n: usize) -> Vec<Pose> {
         (0..n)

@@ -26,8 +26,8 @@ pub const NAMES: [&str; 8] = [
 ];
 
 impl Statistics {
-    /// The statistics of `errors` (none for an empty list).
-    pub fn of(errors: &[f64]) -> Option<Statistics> {
+    /// The statistics of `errors` (none for an empty list), which are sorted on the way.
+    pub fn of(errors: &mut [f64]) -> Option<Statistics> {
         let n = errors.len();
         if n == 0 {
             return None;
@@ -36,8 +36,8 @@ impl Statistics {
         let mean = sum(errors.iter().copied()) / count;
         let sse = sum(errors.iter().map(|e| e * e));
         let variance = sum(errors.iter().map(|e| (e - mean) * (e - mean))) / count;
-        let mut sorted = errors.to_vec();
-        sorted.sort_by(f64::total_cmp);
+        errors.sort_unstable_by(f64::total_cmp);
+        let sorted = errors;
         let median = if n % 2 == 1 {
             sorted[n / 2]
         } else {
@@ -76,14 +76,14 @@ mod tests {
 
     #[test]
     fn numpys_statistics() {
-        let s = Statistics::of(&[1.0, 2.0, 3.0, 4.0]).unwrap();
+        let s = Statistics::of(&mut [1.0, 2.0, 3.0, 4.0]).unwrap();
         assert_eq!(s.mean, 2.5);
         assert_eq!(s.median, 2.5);
         assert_eq!(s.sse, 30.0);
         assert_eq!(s.rmse, 7.5f64.sqrt());
         assert_eq!(s.std, 1.25f64.sqrt());
         assert_eq!((s.min, s.max, s.pairs), (1.0, 4.0, 4));
-        assert_eq!(Statistics::of(&[3.0, 1.0, 2.0]).unwrap().median, 2.0);
-        assert!(Statistics::of(&[]).is_none());
+        assert_eq!(Statistics::of(&mut [3.0, 1.0, 2.0]).unwrap().median, 2.0);
+        assert!(Statistics::of(&mut []).is_none());
     }
 }

@@ -1,0 +1,432 @@
+//! Two trajectories paired pose by pose, and walked pair by pair in order as often as a command needs
+//! (once to align, once to measure). Trajectories of up to [`HOLD`] poses are read once and held;
+//! longer files are read again for each walk, so that only their timestamps and the pairs' indices
+//! are held. They are held whatever their length where they cannot be read again (standard input,
+//! a pipe), where `--interpolate` needs each pose's neighbours, where timestamps out of order pair
+//! poses out of order, or where the command asks (all pairs of RPE by path or angle).
+
+use super::associate::{by_index, by_time, Pairs};
+use super::{pose_at_time, read, Poses, Reading, Trajectory};
+use crate::diag::{Diagnostics, Error, Location};
+use crate::form::{Form, FormOptions};
+use crate::format::shortest;
+use crate::io::stamp::{plus_seconds, StampUnit};
+use crate::io::Format;
+use crate::plan::ReadSpec;
+use crate::rotation::Pose;
+
+/// The most poses of a trajectory read once and held: longer ones (from files) are read again for
+/// each walk, holding only their timestamps and the pairs' indices, so that memory stays flat.
+pub const HOLD: usize = 1 << 16;
+
+/// How two trajectories are paired.
+#[derive(Clone, Copy, Debug)]
+pub struct Pairing {
+    /// Poses further apart in time are not paired, in seconds.
+    pub max_dt: f64,
+    /// Seconds added to EST's timestamps before pairing.
+    pub offset: f64,
+    /// Pair by place in the files rather than by time.
+    pub by_index: bool,
+    /// Pair each pose of the shorter with the longer interpolated at its time.
+    pub interpolate: bool,
+}
+
+/// One pair of poses.
+#[derive(Clone, Copy)]
+pub struct Pair<'a> {
+    /// GT's pose.
+    pub gt: &'a Pose,
+    /// EST's pose.
+    pub est: &'a Pose,
+    /// The time of the pair as written, and its unit: GT's, or where GT was interpolated at EST's
+    /// times, EST's plus the offset (the time of GT the pose was compared at).
+    pub time: Option<(&'a [u8], StampUnit)>,
+}
+
+/// Two trajectories paired.
+pub struct Paired {
+    /// What GT is called in messages.
+    pub gt_name: String,
+    /// What EST is called.
+    pub est_name: String,
+    /// GT's format.
+    pub gt_format: Format,
+    /// The form of GT's poses.
+    pub gt_form: Form,
+    len: usize,
+    unit: Option<StampUnit>,
+    how: How,
+}
+
+enum How {
+    /// The paired poses, held.
+    Held {
+        gt: Vec<Pose>,
+        est: Vec<Pose>,
+        times: Option<Times>,
+    },
+    /// The files, read again for each walk, and the indices of the pairs (both increasing).
+    Files {
+        specs: Box<[ReadSpec; 2]>,
+        pairs: Pairs,
+        options: FormOptions,
+    },
+}
+
+/// The times of the pairs as written, one after another, with the end of each.
+struct Times {
+    text: Vec<u8>,
+    ends: Vec<usize>,
+}
+
+impl Times {
+    fn get(&self, k: usize) -> &[u8] {
+        let start = if k == 0 { 0 } else { self.ends[k - 1] };
+        &self.text[start..self.ends[k]]
+    }
+}
+
+impl Paired {
+    /// Reads GT and EST from `specs` and pairs them as `pairing` says, noting on `diag` what was
+    /// left out; with `hold`, holds the paired poses (else only where they must be).
+    pub fn new(
+        specs: [ReadSpec; 2],
+        pairing: Pairing,
+        options: &FormOptions,
+        hold: bool,
+        diag: &mut Diagnostics,
+    ) -> Result<Paired, Error> {
+        // Held whole where they must be, else up to HOLD poses each.
+        let rereadable = !hold && !pairing.interpolate && specs.iter().all(ReadSpec::rereadable);
+        let reading = |second| Reading {
+            hold: if rereadable { HOLD } else { usize::MAX },
+            second,
+        };
+        let gt = read(&specs[0], None, options, reading(false), Some(diag))?;
+        let est = read(&specs[1], None, options, reading(true), Some(diag))?;
+        for t in [&gt, &est] {
+            if t.is_empty() {
+                return Err(Error::input(
+                    Location::Arguments,
+                    format!("{} has no poses to compare", t.name),
+                ));
+            }
+        }
+        let pairs = pair(&gt, &est, pairing, diag)?;
+        if gt.is_held() && est.is_held() {
+            return Paired::held(gt, est, pairs, pairing);
+        }
+        let increasing = |ids: &[usize]| ids.windows(2).all(|w| w[0] <= w[1]);
+        if increasing(&pairs.first) && increasing(&pairs.second) {
+            return Ok(Paired {
+                len: pairs.len(),
+                unit: gt.stamp_unit(),
+                how: How::Files {
+                    specs: Box::new(specs),
+                    pairs,
+                    options: *options,
+                },
+                ..Paired::named(&gt, &est)
+            });
+        }
+        // Timestamps out of order pair poses out of order: read again whole (the warnings were
+        // given the first time).
+        let again = |spec, second| {
+            let how = Reading {
+                hold: usize::MAX,
+                second,
+            };
+            read(spec, None, options, how, None)
+        };
+        let (gt, est) = (again(&specs[0], false)?, again(&specs[1], true)?);
+        Paired::held(gt, est, pairs, pairing)
+    }
+
+    /// The names, formats and form of GT and EST, with no pairs.
+    fn named(gt: &Trajectory, est: &Trajectory) -> Paired {
+        Paired {
+            gt_name: gt.name.clone(),
+            est_name: est.name.clone(),
+            gt_format: gt.format.expect("read"),
+            gt_form: gt.form.expect("poses"),
+            len: 0,
+            unit: None,
+            how: How::Held {
+                gt: Vec::new(),
+                est: Vec::new(),
+                times: None,
+            },
+        }
+    }
+
+    /// The paired poses of `gt` and `est` held, the longer's interpolated with `--interpolate`.
+    fn held(
+        gt: Trajectory,
+        est: Trajectory,
+        pairs: Pairs,
+        pairing: Pairing,
+    ) -> Result<Paired, Error> {
+        let mut gt_poses: Vec<Pose> = pairs.first.iter().map(|&i| gt.poses[i]).collect();
+        let mut est_poses: Vec<Pose> = pairs.second.iter().map(|&i| est.poses[i]).collect();
+        // Where GT is the one interpolated, at EST's times (evo's interpolation sync interpolates the
+        // longer, the first where they are as long).
+        let gt_interpolated = pairing.interpolate && est.len() <= gt.len();
+        if pairing.interpolate {
+            interpolate_longer(
+                &gt,
+                &est,
+                &pairs,
+                pairing.offset,
+                &mut gt_poses,
+                &mut est_poses,
+            )?;
+        }
+        let (t, ids) = if gt_interpolated {
+            (&est, &pairs.second)
+        } else {
+            (&gt, &pairs.first)
+        };
+        let unit = t.stamp_unit();
+        let times = unit.map(|unit| {
+            let mut times = Times {
+                text: Vec::new(),
+                ends: Vec::new(),
+            };
+            for &i in ids {
+                let (text, _) = t.stamp_text(i).expect("every pose has its timestamp");
+                match (gt_interpolated && pairing.offset != 0.0)
+                    .then(|| plus_seconds(text, unit, pairing.offset))
+                    .flatten()
+                {
+                    Some(moved) => times.text.extend_from_slice(moved.as_bytes()),
+                    None => times.text.extend_from_slice(text),
+                }
+                times.ends.push(times.text.len());
+            }
+            times
+        });
+        Ok(Paired {
+            len: pairs.len(),
+            unit,
+            how: How::Held {
+                gt: gt_poses,
+                est: est_poses,
+                times,
+            },
+            ..Paired::named(&gt, &est)
+        })
+    }
+
+    /// How many pairs.
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    /// Whether there are none.
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// The unit of the pairs' times, where they have them.
+    pub fn stamp_unit(&self) -> Option<StampUnit> {
+        self.unit
+    }
+
+    /// The paired poses of GT and EST, where they are held.
+    pub fn held_poses(&self) -> Option<(&[Pose], &[Pose])> {
+        match &self.how {
+            How::Held { gt, est, .. } => Some((gt, est)),
+            How::Files { .. } => None,
+        }
+    }
+
+    /// The time of pair `k`, where the pairs are held.
+    pub fn held_time(&self, k: usize) -> Option<(&[u8], StampUnit)> {
+        match &self.how {
+            How::Held { times, .. } => Some((times.as_ref()?.get(k), self.unit?)),
+            How::Files { .. } => None,
+        }
+    }
+
+    /// Walks the first `first` pairs (all of them where none is given) in order, `each` called on
+    /// every one. (The files' warnings were given when they were first read.)
+    pub fn walk(
+        &self,
+        first: Option<usize>,
+        mut each: impl FnMut(Pair) -> Result<(), Error>,
+    ) -> Result<(), Error> {
+        let n = first.map_or(self.len, |k| k.min(self.len));
+        match &self.how {
+            How::Held { gt, est, .. } => {
+                for k in 0..n {
+                    let pair = Pair {
+                        gt: &gt[k],
+                        est: &est[k],
+                        time: self.held_time(k),
+                    };
+                    each(pair)?;
+                }
+                Ok(())
+            }
+            How::Files {
+                specs,
+                pairs,
+                options,
+            } => {
+                let again = |spec, second| -> Result<Cursor, Error> {
+                    let (_, poses) = Poses::open(spec, None, options, second)?;
+                    Ok(Cursor {
+                        poses: poses.ok_or_else(|| changed(spec))?,
+                        next: 0,
+                    })
+                };
+                let mut gt = again(&specs[0], false)?;
+                let mut est = again(&specs[1], true)?;
+                for k in 0..n {
+                    gt.to(pairs.first[k], &specs[0])?;
+                    est.to(pairs.second[k], &specs[1])?;
+                    let pair = Pair {
+                        gt: gt.poses.pose(),
+                        est: est.poses.pose(),
+                        time: gt.poses.stamp(),
+                    };
+                    each(pair)?;
+                }
+                Ok(())
+            }
+        }
+    }
+}
+
+/// A trajectory read again, and the index of the pose it reads next.
+struct Cursor {
+    poses: Poses,
+    next: usize,
+}
+
+impl Cursor {
+    /// Reads on to pose `i` (the one read last where it is that).
+    fn to(&mut self, i: usize, spec: &ReadSpec) -> Result<(), Error> {
+        if i + 1 == self.next {
+            return Ok(());
+        }
+        while self.next < i {
+            if !self.poses.skip()? {
+                return Err(changed(spec));
+            }
+            self.next += 1;
+        }
+        if self.poses.next(None)?.is_none() {
+            return Err(changed(spec));
+        }
+        self.next += 1;
+        Ok(())
+    }
+}
+
+fn changed(spec: &ReadSpec) -> Error {
+    Error::input(
+        Location::Arguments,
+        format!(
+            "{} changed while it was read: it has fewer poses than the first time",
+            spec.what()
+        ),
+    )
+}
+
+/// Pairs the poses of GT and EST by time, or by index where asked or where either has no
+/// timestamps; notes where fewer than half of the shorter's poses paired, and fails where none did.
+fn pair(
+    gt: &Trajectory,
+    est: &Trajectory,
+    pairing: Pairing,
+    diag: &mut Diagnostics,
+) -> Result<Pairs, Error> {
+    if pairing.interpolate && (gt.stamps.is_none() || est.stamps.is_none()) {
+        return Err(Error::usage(
+            "--interpolate pairs by time, which needs timestamps in both files",
+        ));
+    }
+    let pairs = match (&gt.stamps, &est.stamps, pairing.by_index) {
+        (Some(a), Some(b), false) => by_time(a, b, pairing.max_dt, pairing.offset),
+        (a, b, by_index_asked) => {
+            if !by_index_asked && a.is_some() != b.is_some() {
+                let without = if a.is_none() { &gt.name } else { &est.name };
+                diag.note(&format!(
+                    "{without} has no timestamps: the poses are paired by their place in the files"
+                ))?;
+            }
+            if gt.len() != est.len() {
+                diag.note(&format!(
+                    "paired by index, {} has {} poses and {} has {}: the last {} of the longer are left out",
+                    gt.name,
+                    gt.len(),
+                    est.name,
+                    est.len(),
+                    gt.len().abs_diff(est.len())
+                ))?;
+            }
+            by_index(gt.len(), est.len())
+        }
+    };
+    let shorter = gt.len().min(est.len());
+    if pairs.is_empty() {
+        return Err(Error::input(
+            Location::Arguments,
+            format!(
+                "no poses of {} and {} are within --max-dt {} s of each other (with --offset {} s); \
+                 check the timestamps' unit (--stamp-unit) or their offset",
+                gt.name,
+                est.name,
+                shortest(pairing.max_dt),
+                shortest(pairing.offset)
+            ),
+        ));
+    }
+    if pairs.len() * 2 < shorter {
+        diag.note(&format!(
+            "only {} of the {shorter} poses of the shorter trajectory paired within --max-dt {} s; \
+             check --offset and the timestamps' unit",
+            pairs.len(),
+            shortest(pairing.max_dt)
+        ))?;
+    }
+    Ok(pairs)
+}
+
+/// evo's interpolation sync: the longer trajectory's poses (the first's where they are as long)
+/// replaced by those interpolated at the shorter's paired times (EST's less the offset, GT's plus it).
+fn interpolate_longer(
+    gt: &Trajectory,
+    est: &Trajectory,
+    pairs: &Pairs,
+    offset: f64,
+    gt_poses: &mut [Pose],
+    est_poses: &mut [Pose],
+) -> Result<(), Error> {
+    let (Some(gt_stamps), Some(est_stamps)) = (&gt.stamps, &est.stamps) else {
+        return Err(Error::usage(
+            "--interpolate pairs by time, which needs timestamps in both files",
+        ));
+    };
+    let second_longer = est.len() > gt.len();
+    let (long, long_stamps, short_stamps, short_ids, long_poses, shift) = if second_longer {
+        (est, est_stamps, gt_stamps, &pairs.first, est_poses, -offset)
+    } else {
+        (gt, gt_stamps, est_stamps, &pairs.second, gt_poses, offset)
+    };
+    if long_stamps.windows(2).any(|w| w[1] < w[0]) {
+        return Err(Error::input(
+            Location::Arguments,
+            format!(
+                "--interpolate needs {}'s timestamps in order, which they are not",
+                long.name
+            ),
+        ));
+    }
+    for (k, &i) in short_ids.iter().enumerate() {
+        long_poses[k] = pose_at_time(&long.poses, long_stamps, short_stamps[i] + shift);
+    }
+    Ok(())
+}
