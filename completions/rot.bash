@@ -459,12 +459,20 @@ _rot() {
             return 0
             ;;
         rot__subcmd__compose)
-            opts="-f -t -d -q -i -o -h --from --to --rotation-only --seq --scalar-last --degrees --angle-order --passive --tolerance --world --body --axes --gimbal-tolerance --quat-sign --precision --strict --quiet --input --output --format --file --out --columns --key --no-header --delimiter --stamp-unit --keep-input --on-error --help"
+            opts="-f -t -d -q -i -o -h --max-dt --offset --by-index --interpolate --from --to --rotation-only --seq --scalar-last --degrees --angle-order --passive --tolerance --world --body --axes --gimbal-tolerance --quat-sign --precision --strict --quiet --input --output --format --file --out --columns --key --no-header --delimiter --stamp-unit --keep-input --on-error --help"
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
                 return 0
             fi
             case "${prev}" in
+                --max-dt)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --offset)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
                 --from)
                     COMPREPLY=($(compgen -W "matrix mat dcm quat quaternion q wxyz xyzw axis-angle aa rotvec rv euler ypr rpy pose transform pose34 kitti tq t-euler XYX XYZ XZX XZY YXY YXZ YZX YZY ZXY ZXZ ZYX ZYZ xyx xyz xzx xzy yxy yxz yzx yzy zxy zxz zyx zyz" -- "${cur}"))
                     return 0
@@ -687,12 +695,20 @@ _rot() {
             return 0
             ;;
         rot__subcmd__diff)
-            opts="-f -d -q -i -o -h --max-angle --max --max-distance --from --seq --scalar-last --degrees --angle-order --passive --tolerance --world --body --axes --precision --strict --quiet --input --output --format --file --out --columns --key --no-header --delimiter --stamp-unit --keep-input --on-error --help"
+            opts="-f -d -q -i -o -h --max-dt --offset --by-index --interpolate --max-angle --max --max-distance --from --seq --scalar-last --degrees --angle-order --passive --tolerance --world --body --axes --precision --strict --quiet --input --output --format --file --out --columns --key --no-header --delimiter --stamp-unit --keep-input --on-error --help"
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
                 return 0
             fi
             case "${prev}" in
+                --max-dt)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --offset)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
                 --max-angle)
                     COMPREPLY=($(compgen -f "${cur}"))
                     return 0

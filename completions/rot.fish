@@ -167,7 +167,7 @@ complete -c rot -n "__fish_rot_using_subcommand convert" -l quat-sign -d 'Sign o
 continuous\t'Each quaternion takes the sign nearer to the previous one: no jumps, as plots and interpolation need'
 keep\t'The sign the input had, where the input is a quaternion (otherwise as positive)'"
 complete -c rot -n "__fish_rot_using_subcommand convert" -l precision -d 'Round output to N decimals, for people (default: shortest exact round-trip)' -r
-complete -c rot -n "__fish_rot_using_subcommand convert" -s i -l input -d 'Input format [default: what the input says: JSON where it starts with { or [, CSV where its first line is a header of names, TUM or EuRoC where it has their header; else from the --file extension, else text]' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
+complete -c rot -n "__fish_rot_using_subcommand convert" -s i -l input -d 'Input format [default: what the input says: JSON where it starts with { or [, CSV where its first line is a header of names, TUM or EuRoC where it has their header; else from the --file extension, else text]; for two trajectory files (rot diff GT EST), one for both or one each (-i euroc,tum)' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
 csv\t'CSV with a header naming the columns'
 json\t'JSON: objects one after another (JSON Lines, or pretty-printed), or one top-level array of them'
 tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
@@ -204,6 +204,8 @@ complete -c rot -n "__fish_rot_using_subcommand convert" -s q -l quiet -d 'Do no
 complete -c rot -n "__fish_rot_using_subcommand convert" -l no-header -d 'CSV without a header: the values read are the first fields, and no header is written'
 complete -c rot -n "__fish_rot_using_subcommand convert" -l keep-input -d 'Keep the input\'s columns (members) of the values read, and add the output\'s after them'
 complete -c rot -n "__fish_rot_using_subcommand convert" -s h -l help -d 'Print help (see more with \'--help\')'
+complete -c rot -n "__fish_rot_using_subcommand compose" -l max-dt -d 'Pair each pose with the one of the other trajectory nearest in time, within this many seconds (as evo) [default: 0.01]' -r
+complete -c rot -n "__fish_rot_using_subcommand compose" -l offset -d 'Seconds added to EST\'s timestamps before they are paired [default: 0]' -r
 complete -c rot -n "__fish_rot_using_subcommand compose" -s f -l from -d 'The form of the input (forms below) [default: the form the input names: CSV columns, JSON keys, a trajectory format; for text, quat where - is an operand]' -r -f -a "matrix\t''
 mat\t''
 dcm\t''
@@ -331,7 +333,7 @@ complete -c rot -n "__fish_rot_using_subcommand compose" -l quat-sign -d 'Sign o
 continuous\t'Each quaternion takes the sign nearer to the previous one: no jumps, as plots and interpolation need'
 keep\t'The sign the input had, where the input is a quaternion (otherwise as positive)'"
 complete -c rot -n "__fish_rot_using_subcommand compose" -l precision -d 'Round output to N decimals, for people (default: shortest exact round-trip)' -r
-complete -c rot -n "__fish_rot_using_subcommand compose" -s i -l input -d 'Input format [default: what the input says: JSON where it starts with { or [, CSV where its first line is a header of names, TUM or EuRoC where it has their header; else from the --file extension, else text]' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
+complete -c rot -n "__fish_rot_using_subcommand compose" -s i -l input -d 'Input format [default: what the input says: JSON where it starts with { or [, CSV where its first line is a header of names, TUM or EuRoC where it has their header; else from the --file extension, else text]; for two trajectory files (rot diff GT EST), one for both or one each (-i euroc,tum)' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
 csv\t'CSV with a header naming the columns'
 json\t'JSON: objects one after another (JSON Lines, or pretty-printed), or one top-level array of them'
 tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
@@ -359,6 +361,8 @@ ns\t'Nanoseconds, an integer (EuRoC)'"
 complete -c rot -n "__fish_rot_using_subcommand compose" -l on-error -d 'What to do with a bad record' -r -f -a "fail\t'Stop with status 1, after writing every earlier record'
 skip\t'Drop the record (with a message), and go on'
 pass\t'Write the record with empty (CSV, text) or null (JSON) results, so no row is lost'"
+complete -c rot -n "__fish_rot_using_subcommand compose" -l by-index -d 'Pair the poses by their place in the files rather than by time (as files without timestamps are: KITTI)'
+complete -c rot -n "__fish_rot_using_subcommand compose" -l interpolate -d 'Pair each pose of the shorter trajectory with the longer\'s interpolated at its time (slerp and linear, between the two poses around it) rather than with its nearest pose (evo\'s interpolation sync)'
 complete -c rot -n "__fish_rot_using_subcommand compose" -l rotation-only -d 'Write a pose in a rotation form, dropping its translation'
 complete -c rot -n "__fish_rot_using_subcommand compose" -l scalar-last -d 'Quaternions of the forms quat and tq are x y z w (ROS, TUM, scipy) rather than w x y z, on input and output alike (wxyz and xyzw are quaternions in one order, whatever this says)'
 complete -c rot -n "__fish_rot_using_subcommand compose" -s d -l degrees -d 'Angles in degrees, for input and output (a value\'s own suffix still wins)'
@@ -495,7 +499,7 @@ complete -c rot -n "__fish_rot_using_subcommand invert" -l quat-sign -d 'Sign of
 continuous\t'Each quaternion takes the sign nearer to the previous one: no jumps, as plots and interpolation need'
 keep\t'The sign the input had, where the input is a quaternion (otherwise as positive)'"
 complete -c rot -n "__fish_rot_using_subcommand invert" -l precision -d 'Round output to N decimals, for people (default: shortest exact round-trip)' -r
-complete -c rot -n "__fish_rot_using_subcommand invert" -s i -l input -d 'Input format [default: what the input says: JSON where it starts with { or [, CSV where its first line is a header of names, TUM or EuRoC where it has their header; else from the --file extension, else text]' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
+complete -c rot -n "__fish_rot_using_subcommand invert" -s i -l input -d 'Input format [default: what the input says: JSON where it starts with { or [, CSV where its first line is a header of names, TUM or EuRoC where it has their header; else from the --file extension, else text]; for two trajectory files (rot diff GT EST), one for both or one each (-i euroc,tum)' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
 csv\t'CSV with a header naming the columns'
 json\t'JSON: objects one after another (JSON Lines, or pretty-printed), or one top-level array of them'
 tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
@@ -562,7 +566,7 @@ complete -c rot -n "__fish_rot_using_subcommand apply" -l world -d 'Re-express t
 complete -c rot -n "__fish_rot_using_subcommand apply" -l body -d 'Re-express the moving frame: from one axis convention to another (flu:frd, opencv:opengl)' -r
 complete -c rot -n "__fish_rot_using_subcommand apply" -l axes -d 'Re-express both frames at once: the same as --world FROM:TO --body FROM:TO (unity:ros)' -r
 complete -c rot -n "__fish_rot_using_subcommand apply" -l precision -d 'Round output to N decimals, for people (default: shortest exact round-trip)' -r
-complete -c rot -n "__fish_rot_using_subcommand apply" -s i -l input -d 'Input format [default: what the input says: JSON where it starts with { or [, CSV where its first line is a header of names, TUM or EuRoC where it has their header; else from the --file extension, else text]' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
+complete -c rot -n "__fish_rot_using_subcommand apply" -s i -l input -d 'Input format [default: what the input says: JSON where it starts with { or [, CSV where its first line is a header of names, TUM or EuRoC where it has their header; else from the --file extension, else text]; for two trajectory files (rot diff GT EST), one for both or one each (-i euroc,tum)' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
 csv\t'CSV with a header naming the columns'
 json\t'JSON: objects one after another (JSON Lines, or pretty-printed), or one top-level array of them'
 tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
@@ -675,7 +679,7 @@ complete -c rot -n "__fish_rot_using_subcommand check" -l world -d 'Re-express t
 complete -c rot -n "__fish_rot_using_subcommand check" -l body -d 'Re-express the moving frame: from one axis convention to another (flu:frd, opencv:opengl)' -r
 complete -c rot -n "__fish_rot_using_subcommand check" -l axes -d 'Re-express both frames at once: the same as --world FROM:TO --body FROM:TO (unity:ros)' -r
 complete -c rot -n "__fish_rot_using_subcommand check" -l precision -d 'Round output to N decimals, for people (default: shortest exact round-trip)' -r
-complete -c rot -n "__fish_rot_using_subcommand check" -s i -l input -d 'Input format [default: what the input says: JSON where it starts with { or [, CSV where its first line is a header of names, TUM or EuRoC where it has their header; else from the --file extension, else text]' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
+complete -c rot -n "__fish_rot_using_subcommand check" -s i -l input -d 'Input format [default: what the input says: JSON where it starts with { or [, CSV where its first line is a header of names, TUM or EuRoC where it has their header; else from the --file extension, else text]; for two trajectory files (rot diff GT EST), one for both or one each (-i euroc,tum)' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
 csv\t'CSV with a header naming the columns'
 json\t'JSON: objects one after another (JSON Lines, or pretty-printed), or one top-level array of them'
 tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
@@ -712,6 +716,8 @@ complete -c rot -n "__fish_rot_using_subcommand check" -s q -l quiet -d 'Do not 
 complete -c rot -n "__fish_rot_using_subcommand check" -l no-header -d 'CSV without a header: the values read are the first fields, and no header is written'
 complete -c rot -n "__fish_rot_using_subcommand check" -l keep-input -d 'Keep the input\'s columns (members) of the values read, and add the output\'s after them'
 complete -c rot -n "__fish_rot_using_subcommand check" -s h -l help -d 'Print help (see more with \'--help\')'
+complete -c rot -n "__fish_rot_using_subcommand diff" -l max-dt -d 'Pair each pose with the one of the other trajectory nearest in time, within this many seconds (as evo) [default: 0.01]' -r
+complete -c rot -n "__fish_rot_using_subcommand diff" -l offset -d 'Seconds added to EST\'s timestamps before they are paired [default: 0]' -r
 complete -c rot -n "__fish_rot_using_subcommand diff" -l max-angle -d 'Exit with status 1 when an angle exceeds this (radians unless --degrees or a suffix)' -r
 complete -c rot -n "__fish_rot_using_subcommand diff" -l max -d 'The same as --max-angle' -r
 complete -c rot -n "__fish_rot_using_subcommand diff" -l max-distance -d 'Exit with status 1 when the distance between two poses\' translations exceeds this' -r
@@ -790,7 +796,7 @@ complete -c rot -n "__fish_rot_using_subcommand diff" -l world -d 'Re-express th
 complete -c rot -n "__fish_rot_using_subcommand diff" -l body -d 'Re-express the moving frame: from one axis convention to another (flu:frd, opencv:opengl)' -r
 complete -c rot -n "__fish_rot_using_subcommand diff" -l axes -d 'Re-express both frames at once: the same as --world FROM:TO --body FROM:TO (unity:ros)' -r
 complete -c rot -n "__fish_rot_using_subcommand diff" -l precision -d 'Round output to N decimals, for people (default: shortest exact round-trip)' -r
-complete -c rot -n "__fish_rot_using_subcommand diff" -s i -l input -d 'Input format [default: what the input says: JSON where it starts with { or [, CSV where its first line is a header of names, TUM or EuRoC where it has their header; else from the --file extension, else text]' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
+complete -c rot -n "__fish_rot_using_subcommand diff" -s i -l input -d 'Input format [default: what the input says: JSON where it starts with { or [, CSV where its first line is a header of names, TUM or EuRoC where it has their header; else from the --file extension, else text]; for two trajectory files (rot diff GT EST), one for both or one each (-i euroc,tum)' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
 csv\t'CSV with a header naming the columns'
 json\t'JSON: objects one after another (JSON Lines, or pretty-printed), or one top-level array of them'
 tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
@@ -818,6 +824,8 @@ ns\t'Nanoseconds, an integer (EuRoC)'"
 complete -c rot -n "__fish_rot_using_subcommand diff" -l on-error -d 'What to do with a bad record' -r -f -a "fail\t'Stop with status 1, after writing every earlier record'
 skip\t'Drop the record (with a message), and go on'
 pass\t'Write the record with empty (CSV, text) or null (JSON) results, so no row is lost'"
+complete -c rot -n "__fish_rot_using_subcommand diff" -l by-index -d 'Pair the poses by their place in the files rather than by time (as files without timestamps are: KITTI)'
+complete -c rot -n "__fish_rot_using_subcommand diff" -l interpolate -d 'Pair each pose of the shorter trajectory with the longer\'s interpolated at its time (slerp and linear, between the two poses around it) rather than with its nearest pose (evo\'s interpolation sync)'
 complete -c rot -n "__fish_rot_using_subcommand diff" -l scalar-last -d 'Quaternions of the forms quat and tq are x y z w (ROS, TUM, scipy) rather than w x y z, on input and output alike (wxyz and xyzw are quaternions in one order, whatever this says)'
 complete -c rot -n "__fish_rot_using_subcommand diff" -s d -l degrees -d 'Angles in degrees, for input and output (a value\'s own suffix still wins)'
 complete -c rot -n "__fish_rot_using_subcommand diff" -l passive -d 'Matrices are frame transformations C = Rᵀ (passive, as DCMs), and pose matrices the transformation of coordinates [C, −C t]; quaternions and Euler angles are the same numbers'
@@ -827,7 +835,7 @@ complete -c rot -n "__fish_rot_using_subcommand diff" -l no-header -d 'CSV witho
 complete -c rot -n "__fish_rot_using_subcommand diff" -l keep-input -d 'Keep the input\'s columns (members) of the values read, and add the output\'s after them'
 complete -c rot -n "__fish_rot_using_subcommand diff" -s h -l help -d 'Print help (see more with \'--help\')'
 complete -c rot -n "__fish_rot_using_subcommand hat" -l precision -d 'Round output to N decimals, for people (default: shortest exact round-trip)' -r
-complete -c rot -n "__fish_rot_using_subcommand hat" -s i -l input -d 'Input format [default: what the input says: JSON where it starts with { or [, CSV where its first line is a header of names, TUM or EuRoC where it has their header; else from the --file extension, else text]' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
+complete -c rot -n "__fish_rot_using_subcommand hat" -s i -l input -d 'Input format [default: what the input says: JSON where it starts with { or [, CSV where its first line is a header of names, TUM or EuRoC where it has their header; else from the --file extension, else text]; for two trajectory files (rot diff GT EST), one for both or one each (-i euroc,tum)' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
 csv\t'CSV with a header naming the columns'
 json\t'JSON: objects one after another (JSON Lines, or pretty-printed), or one top-level array of them'
 tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
@@ -911,7 +919,7 @@ complete -c rot -n "__fish_rot_using_subcommand identify" -l world -d 'Re-expres
 complete -c rot -n "__fish_rot_using_subcommand identify" -l body -d 'Re-express the moving frame: from one axis convention to another (flu:frd, opencv:opengl)' -r
 complete -c rot -n "__fish_rot_using_subcommand identify" -l axes -d 'Re-express both frames at once: the same as --world FROM:TO --body FROM:TO (unity:ros)' -r
 complete -c rot -n "__fish_rot_using_subcommand identify" -l precision -d 'Round output to N decimals, for people (default: shortest exact round-trip)' -r
-complete -c rot -n "__fish_rot_using_subcommand identify" -s i -l input -d 'Input format [default: what the input says: JSON where it starts with { or [, CSV where its first line is a header of names, TUM or EuRoC where it has their header; else from the --file extension, else text]' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
+complete -c rot -n "__fish_rot_using_subcommand identify" -s i -l input -d 'Input format [default: what the input says: JSON where it starts with { or [, CSV where its first line is a header of names, TUM or EuRoC where it has their header; else from the --file extension, else text]; for two trajectory files (rot diff GT EST), one for both or one each (-i euroc,tum)' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
 csv\t'CSV with a header naming the columns'
 json\t'JSON: objects one after another (JSON Lines, or pretty-printed), or one top-level array of them'
 tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
@@ -957,8 +965,8 @@ kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
 euroc\t'EuRoC (ASL) CSV: timestamp in ns, p x y z, q w x y z'"
 complete -c rot -n "__fish_rot_using_subcommand ape" -l stamp-unit -d 'The unit of TUM or EuRoC timestamps, where a file does not hold its format\'s' -r -f -a "s\t'Seconds, a decimal (TUM)'
 ns\t'Nanoseconds, an integer (EuRoC)'"
-complete -c rot -n "__fish_rot_using_subcommand ape" -l max-dt -d 'Pair each pose with the one of the other trajectory nearest in time, within this many seconds (as evo)' -r
-complete -c rot -n "__fish_rot_using_subcommand ape" -l offset -d 'Seconds added to EST\'s timestamps before they are paired' -r
+complete -c rot -n "__fish_rot_using_subcommand ape" -l max-dt -d 'Pair each pose with the one of the other trajectory nearest in time, within this many seconds (as evo) [default: 0.01]' -r
+complete -c rot -n "__fish_rot_using_subcommand ape" -l offset -d 'Seconds added to EST\'s timestamps before they are paired [default: 0]' -r
 complete -c rot -n "__fish_rot_using_subcommand ape" -l align -d 'Align EST to GT before comparing: se3 (rotation and translation, Umeyama), sim3 (and scale), posyaw (a turn about z and a translation, for visual-inertial odometry), origin (the first poses made one), none' -r -f -a "none\t'Not at all'
 se3\t'By the rotation and translation that best map EST\'s positions onto GT\'s (Umeyama)'
 sim3\t'And by a scale (Umeyama)'
@@ -997,8 +1005,8 @@ kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
 euroc\t'EuRoC (ASL) CSV: timestamp in ns, p x y z, q w x y z'"
 complete -c rot -n "__fish_rot_using_subcommand rpe" -l stamp-unit -d 'The unit of TUM or EuRoC timestamps, where a file does not hold its format\'s' -r -f -a "s\t'Seconds, a decimal (TUM)'
 ns\t'Nanoseconds, an integer (EuRoC)'"
-complete -c rot -n "__fish_rot_using_subcommand rpe" -l max-dt -d 'Pair each pose with the one of the other trajectory nearest in time, within this many seconds (as evo)' -r
-complete -c rot -n "__fish_rot_using_subcommand rpe" -l offset -d 'Seconds added to EST\'s timestamps before they are paired' -r
+complete -c rot -n "__fish_rot_using_subcommand rpe" -l max-dt -d 'Pair each pose with the one of the other trajectory nearest in time, within this many seconds (as evo) [default: 0.01]' -r
+complete -c rot -n "__fish_rot_using_subcommand rpe" -l offset -d 'Seconds added to EST\'s timestamps before they are paired [default: 0]' -r
 complete -c rot -n "__fish_rot_using_subcommand rpe" -l align -d 'Align EST to GT before comparing: se3 (rotation and translation, Umeyama), sim3 (and scale), posyaw (a turn about z and a translation, for visual-inertial odometry), origin (the first poses made one), none' -r -f -a "none\t'Not at all'
 se3\t'By the rotation and translation that best map EST\'s positions onto GT\'s (Umeyama)'
 sim3\t'And by a scale (Umeyama)'
@@ -1039,8 +1047,8 @@ kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
 euroc\t'EuRoC (ASL) CSV: timestamp in ns, p x y z, q w x y z'"
 complete -c rot -n "__fish_rot_using_subcommand align" -l stamp-unit -d 'The unit of TUM or EuRoC timestamps, where a file does not hold its format\'s' -r -f -a "s\t'Seconds, a decimal (TUM)'
 ns\t'Nanoseconds, an integer (EuRoC)'"
-complete -c rot -n "__fish_rot_using_subcommand align" -l max-dt -d 'Pair each pose with the one of the other trajectory nearest in time, within this many seconds (as evo)' -r
-complete -c rot -n "__fish_rot_using_subcommand align" -l offset -d 'Seconds added to EST\'s timestamps before they are paired' -r
+complete -c rot -n "__fish_rot_using_subcommand align" -l max-dt -d 'Pair each pose with the one of the other trajectory nearest in time, within this many seconds (as evo) [default: 0.01]' -r
+complete -c rot -n "__fish_rot_using_subcommand align" -l offset -d 'Seconds added to EST\'s timestamps before they are paired [default: 0]' -r
 complete -c rot -n "__fish_rot_using_subcommand align" -l align -d 'Align EST to GT before comparing: se3 (rotation and translation, Umeyama), sim3 (and scale), posyaw (a turn about z and a translation, for visual-inertial odometry), origin (the first poses made one), none' -r -f -a "none\t'Not at all'
 se3\t'By the rotation and translation that best map EST\'s positions onto GT\'s (Umeyama)'
 sim3\t'And by a scale (Umeyama)'

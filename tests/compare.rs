@@ -1050,3 +1050,181 @@ fn long_files_read_again_give_what_held_ones_give() {
     );
     assert!(long.lines().count() > 60_000);
 }
+
+fn csv_numbers(line: &str) -> Vec<f64> {
+    line.split(',').map(|x| x.parse().unwrap()).collect()
+}
+
+/// `rot diff GT EST`: every pair's timestamp, angle, axis and distance, the same angles and distances
+/// as `rot ape`'s per-pose errors (which match evo's), its limits naming the pose that went furthest,
+/// and what it refuses.
+#[test]
+fn diff_two_trajectories_pose_by_pose() {
+    let dir = fixtures();
+    let tmp = tempdir();
+    let out = stdout(&rot_in(&dir, &["diff", "gt.tum", "est.txt"]).success());
+    let mut lines = out.lines();
+    assert_eq!(lines.next(), Some("timestamp,angle,ax,ay,az,distance"));
+    let rows: Vec<Vec<f64>> = lines.map(csv_numbers).collect();
+    assert_eq!(rows.len(), 520);
+    for (relation, column) in [("angle", 1), ("trans", 5)] {
+        let per = tmp.join(format!("{relation}.csv"));
+        rot_in(
+            &dir,
+            &[
+                "ape",
+                "gt.tum",
+                "est.txt",
+                "-r",
+                relation,
+                "-q",
+                "--per-pose",
+                per.to_str().unwrap(),
+            ],
+        )
+        .success();
+        let text = std::fs::read_to_string(&per).unwrap();
+        let errors: Vec<Vec<f64>> = text.lines().skip(1).map(csv_numbers).collect();
+        assert_eq!(errors.len(), rows.len());
+        for (e, row) in errors.iter().zip(&rows) {
+            assert_eq!(e[0], row[0], "the timestamps");
+            assert_eq!(e[1], row[column], "{relation}");
+        }
+    }
+    for row in &rows {
+        let axis = (row[2] * row[2] + row[3] * row[3] + row[4] * row[4]).sqrt();
+        assert!((axis - 1.0).abs() < 1e-15, "{row:?}");
+    }
+    // JSON, degrees, the timestamps as written.
+    let out = stdout(&rot_in(&dir, &["diff", "gt.tum", "est.txt", "-d", "-o", "json"]).success());
+    let first = stats(out.lines().next().unwrap());
+    assert_eq!(first["timestamp"].to_string(), "1317384500.000000");
+    assert!((number(&first["angle"]) - rows[0][1].to_degrees()).abs() < 1e-12);
+    // Limits: exit 1, how many went over, and the worst with GT's time (or its pair's number).
+    let e = stderr(&rot_in(&dir, &["diff", "gt.tum", "est.txt", "--max", "39", "-d"]).code(1));
+    assert!(
+        e.contains(" of 520 angles exceed --max 39; the largest, "),
+        "{e}"
+    );
+    assert!(e.contains("°), at gt.tum's pose at 13173845"), "{e}");
+    rot_in(&dir, &["diff", "gt.tum", "est.txt", "--max", "41", "-d"]).success();
+    let e = stderr(
+        &rot_in(
+            &dir,
+            &[
+                "diff",
+                "gt.kitti",
+                "est.kitti",
+                "-i",
+                "kitti",
+                "--max-distance",
+                "0.3",
+            ],
+        )
+        .code(1),
+    );
+    assert!(
+        e.contains("distances exceed --max-distance 0.3; the largest, "),
+        "{e}"
+    );
+    assert!(e.contains(", at pair "), "{e}");
+    // Each file its own format, and GT interpolated at EST's times: as many pairs as ape finds.
+    let out = stdout(
+        &rot_in(
+            &dir,
+            &[
+                "diff",
+                "gt_euroc.csv",
+                "est_euroc.txt",
+                "-i",
+                "euroc,tum",
+                "--interpolate",
+            ],
+        )
+        .success(),
+    );
+    let ape = stdout(
+        &rot_in(
+            &dir,
+            &[
+                "ape",
+                "gt_euroc.csv",
+                "est_euroc.txt",
+                "-i",
+                "euroc,tum",
+                "--interpolate",
+                "-q",
+            ],
+        )
+        .success(),
+    );
+    assert!(
+        ape.starts_with(&format!("pairs={} ", out.lines().count() - 1)),
+        "{ape}"
+    );
+    // Text has no place for the timestamps: said.
+    let a = rot_in(&dir, &["diff", "gt.tum", "est.txt", "-o", "text"]).success();
+    assert!(stderr(&a).contains("the pairs' timestamps are dropped"));
+    assert_eq!(stdout(&a).lines().next().map(|l| numbers(l).len()), Some(5));
+    // Refused: a file with a literal or a stream, options of one stream, pairing without files, two
+    // formats for one stream.
+    for (args, says) in [
+        (
+            &["diff", "gt.tum", "-"][..],
+            "trajectory files are compared two at a time",
+        ),
+        (
+            &["diff", "gt.tum", "quat:1,0,0,0"],
+            "literals and - (a stream) do not mix",
+        ),
+        (
+            &["diff", "gt.tum", "nofile.txt"],
+            "('nofile.txt' is no file)",
+        ),
+        (
+            &["diff", "gt.tum", "est.txt", "--file", "x"],
+            "--file is for one stream",
+        ),
+        (
+            &["diff", "gt.tum", "est.txt", "--columns", "a"],
+            "--columns is for one stream",
+        ),
+        (
+            &["diff", "quat:1,0,0,0", "rz:1", "--offset", "1"],
+            "--offset pairs the poses of two",
+        ),
+        (
+            &["diff", "-", "rz:1", "-i", "csv,tum"],
+            "-i takes one format for one stream",
+        ),
+        (
+            &["compose", "rz:1", "rz:2", "--by-index"],
+            "--by-index pairs the poses of two",
+        ),
+    ] {
+        let e = stderr(&rot_in(&dir, args).code(2));
+        assert!(e.contains(says), "{args:?}: {e}");
+    }
+    // compose pairs as diff and ape do: -i for each, --max-dt.
+    let out = stdout(
+        &rot_in(
+            &dir,
+            &[
+                "compose",
+                "gt_euroc.csv",
+                "est_euroc.txt",
+                "-i",
+                "euroc,tum",
+            ],
+        )
+        .success(),
+    );
+    assert!(out.starts_with("#timestamp [ns],"), "{out}");
+    let a = rot_in(&dir, &["compose", "gt.tum", "est.txt", "--max-dt", "0.002"]).success();
+    assert_eq!(stdout(&a).lines().count(), 1 + 253);
+    assert!(
+        stderr(&a).contains("only 253 of the 520 poses"),
+        "{}",
+        stderr(&a)
+    );
+}

@@ -189,14 +189,21 @@ pub enum OnError {
 }
 
 /// Streams: formats, files, CSV columns, and what to do with bad records.
-#[derive(Args, Debug)]
+#[derive(Args, Clone, Debug)]
 #[command(next_help_heading = "Streams")]
 pub struct StreamArgs {
     /// Input format [default: what the input says: JSON where it starts with { or [, CSV where its
     /// first line is a header of names, TUM or EuRoC where it has their header; else from the --file
-    /// extension, else text]
-    #[arg(long = "input", short = 'i', value_name = "FORMAT", value_enum)]
-    pub input: Option<Format>,
+    /// extension, else text]; for two trajectory files (rot diff GT EST), one for both or one each
+    /// (-i euroc,tum)
+    #[arg(
+        long = "input",
+        short = 'i',
+        value_name = "FORMAT",
+        value_enum,
+        value_delimiter = ','
+    )]
+    pub input: Vec<Format>,
 
     /// Output format [default: from the --out extension, else the input's]
     #[arg(long = "output", short = 'o', value_name = "FORMAT", value_enum)]

@@ -26,25 +26,8 @@ pub struct CompareArgs {
     #[arg(long, value_name = "UNIT", value_enum)]
     pub stamp_unit: Option<StampUnit>,
 
-    /// Pair each pose with the one of the other trajectory nearest in time, within this many
-    /// seconds (as evo)
-    #[arg(long, value_name = "SECONDS", default_value = "0.01", value_parser = parse_tolerance)]
-    pub max_dt: f64,
-
-    /// Seconds added to EST's timestamps before they are paired
-    #[arg(long, value_name = "SECONDS", default_value = "0", value_parser = parse_number)]
-    pub offset: f64,
-
-    /// Pair the poses by their place in the files rather than by time (as files without timestamps
-    /// are: KITTI)
-    #[arg(long)]
-    pub by_index: bool,
-
-    /// Pair each pose of the shorter trajectory with the longer's interpolated at its time (slerp
-    /// and linear, between the two poses around it) rather than with its nearest pose (evo's
-    /// interpolation sync)
-    #[arg(long, conflicts_with = "by_index")]
-    pub interpolate: bool,
+    #[command(flatten)]
+    pub pair: PairArgs,
 
     /// Align EST to GT before comparing: se3 (rotation and translation, Umeyama), sim3 (and scale),
     /// posyaw (a turn about z and a translation, for visual-inertial odometry), origin (the first
@@ -63,6 +46,56 @@ pub struct CompareArgs {
     /// Align with only the first N pairs (posyaw with 1: by the yaw of the first poses)
     #[arg(long, value_name = "N")]
     pub align_first: Option<usize>,
+}
+
+/// How two trajectories are paired pose by pose: `rot ape`, and `rot diff`, `rot compose` of two
+/// files.
+#[derive(Args, Clone, Debug, Default)]
+#[command(next_help_heading = "Trajectories")]
+pub struct PairArgs {
+    /// Pair each pose with the one of the other trajectory nearest in time, within this many
+    /// seconds (as evo) [default: 0.01]
+    #[arg(long, value_name = "SECONDS", value_parser = parse_tolerance)]
+    pub max_dt: Option<f64>,
+
+    /// Seconds added to EST's timestamps before they are paired [default: 0]
+    #[arg(long, value_name = "SECONDS", value_parser = parse_number)]
+    pub offset: Option<f64>,
+
+    /// Pair the poses by their place in the files rather than by time (as files without timestamps
+    /// are: KITTI)
+    #[arg(long)]
+    pub by_index: bool,
+
+    /// Pair each pose of the shorter trajectory with the longer's interpolated at its time (slerp
+    /// and linear, between the two poses around it) rather than with its nearest pose (evo's
+    /// interpolation sync)
+    #[arg(long, conflicts_with = "by_index")]
+    pub interpolate: bool,
+}
+
+impl PairArgs {
+    /// How the trajectories are paired.
+    pub fn pairing(&self) -> crate::traj::paired::Pairing {
+        crate::traj::paired::Pairing {
+            max_dt: self.max_dt.unwrap_or(0.01),
+            offset: self.offset.unwrap_or(0.0),
+            by_index: self.by_index,
+            interpolate: self.interpolate,
+        }
+    }
+
+    /// The first option given, where any is: for commands of one stream, which pair nothing.
+    pub fn given(&self) -> Option<&'static str> {
+        [
+            (self.max_dt.is_some(), "--max-dt"),
+            (self.offset.is_some(), "--offset"),
+            (self.by_index, "--by-index"),
+            (self.interpolate, "--interpolate"),
+        ]
+        .into_iter()
+        .find_map(|(given, flag)| given.then_some(flag))
+    }
 }
 
 impl Default for CompareArgs {
@@ -102,16 +135,6 @@ pub enum Align {
 }
 
 impl CompareArgs {
-    /// How the trajectories are paired.
-    pub fn pairing(&self) -> crate::traj::paired::Pairing {
-        crate::traj::paired::Pairing {
-            max_dt: self.max_dt,
-            offset: self.offset,
-            by_index: self.by_index,
-            interpolate: self.interpolate,
-        }
-    }
-
     /// The alignment asked for, -a and -s included.
     pub fn alignment(&self) -> Align {
         match (self.se3, self.correct_scale) {

@@ -9,8 +9,8 @@ pub use args::{
     ToArgs,
 };
 pub use compare::{
-    Align, AlignArgs, ApeArgs, CompareArgs, DeltaUnit, EvalArgs, Relation, ResampleArgs, RpeArgs,
-    WriteArgs,
+    Align, AlignArgs, ApeArgs, CompareArgs, DeltaUnit, EvalArgs, PairArgs, Relation, ResampleArgs,
+    RpeArgs, WriteArgs,
 };
 
 use crate::form::layout::forms_help;
@@ -307,9 +307,12 @@ pub struct ConvertArgs {
 /// `rot compose`.
 #[derive(Args, Debug)]
 pub struct ComposeArgs {
-    /// Rotation literals, left to right, or - for each rotation of the stream
+    /// Rotation literals, left to right, or - for each rotation of the stream; or two trajectory
+    /// files A B, composed pose by pose
     #[arg(value_name = "LITERAL", required = true)]
     pub operands: Vec<String>,
+    #[command(flatten)]
+    pub pair: PairArgs,
     #[command(flatten)]
     pub from: FromArg,
     #[command(flatten)]
@@ -399,9 +402,12 @@ pub struct CheckArgs {
 /// `rot diff`.
 #[derive(Args, Debug)]
 pub struct DiffArgs {
-    /// The two rotations A and B, as literals; one may be - for each rotation of the stream
+    /// The two rotations A and B, as literals; one may be - for each rotation of the stream; or two
+    /// trajectory files GT EST, compared pose by pose
     #[arg(value_name = "LITERAL", num_args = 2, required = true)]
     pub operands: Vec<String>,
+    #[command(flatten)]
+    pub pair: PairArgs,
 
     /// Exit with status 1 when an angle exceeds this (radians unless --degrees or a suffix)
     #[arg(

@@ -80,6 +80,80 @@ pub fn specs(
     Ok([spec(&files[0], gt_format)?, spec(&files[1], est_format)?])
 }
 
+/// Two trajectory files given as operands, as `rot diff GT EST` and `rot compose A B` take them.
+pub struct TwoFiles {
+    /// GT (A) and EST (B).
+    pub files: [std::path::PathBuf; 2],
+    /// How they are read and paired.
+    pub compare: crate::cli::CompareArgs,
+    /// The stream options left for the output.
+    pub output: StreamArgs,
+}
+
+/// Whether an operand names a trajectory file rather than a literal: no `FORM:` and a file there.
+fn names_file(operand: &str) -> bool {
+    !operand.contains(':') && operand != "-" && Path::new(operand).is_file()
+}
+
+/// The two trajectory files `operands` name, read with `-i` (one format, or one each) and
+/// `--stamp-unit` of `stream` and paired as `pair` says; none where they are literals (which
+/// `pair` must then leave alone). `what` is what the command does with them ("composed").
+pub fn two_files(
+    operands: &[String],
+    stream: &StreamArgs,
+    pair: &crate::cli::PairArgs,
+    what: &str,
+) -> Result<Option<TwoFiles>, Error> {
+    if !operands.iter().any(|o| names_file(o)) {
+        if let Some(flag) = pair.given() {
+            return Err(Error::usage(format!(
+                "{flag} pairs the poses of two trajectory files, and no operand names a file"
+            )));
+        }
+        return Ok(None);
+    }
+    if operands.len() != 2 || !operands.iter().all(|o| names_file(o)) {
+        let missing = operands
+            .iter()
+            .find(|o| !names_file(o) && !o.contains(':') && *o != "-")
+            .map(|o| format!(" ('{o}' is no file)"))
+            .unwrap_or_default();
+        return Err(Error::usage(format!(
+            "trajectory files are {what} two at a time, as two files{missing}; literals and - \
+             (a stream) do not mix with them"
+        )));
+    }
+    let one_stream = [
+        (stream.file.is_some(), "--file"),
+        (stream.format.is_some(), "--format"),
+        (!stream.columns.is_empty(), "--columns"),
+        (stream.key.is_some(), "--key"),
+        (stream.no_header, "--no-header"),
+        (stream.keep_input, "--keep-input"),
+        (stream.on_error != crate::cli::OnError::Fail, "--on-error"),
+    ];
+    if let Some((_, flag)) = one_stream.iter().find(|(given, _)| *given) {
+        return Err(Error::usage(format!(
+            "{flag} is for one stream; two trajectory files are read as they say, or as -i names \
+             (-i tum, or -i euroc,tum for each its own)"
+        )));
+    }
+    Ok(Some(TwoFiles {
+        files: [operands[0].clone().into(), operands[1].clone().into()],
+        compare: crate::cli::CompareArgs {
+            input: stream.input.clone(),
+            stamp_unit: stream.stamp_unit,
+            pair: pair.clone(),
+            ..crate::cli::CompareArgs::default()
+        },
+        output: StreamArgs {
+            input: Vec::new(),
+            stamp_unit: None,
+            ..stream.clone()
+        },
+    }))
+}
+
 /// GT and EST of `files` read and paired as `compare` says (held with `hold`, else where they must
 /// be).
 pub fn paired(
@@ -94,7 +168,7 @@ pub fn paired(
     };
     Paired::new(
         specs(files, compare)?,
-        compare.pairing(),
+        compare.pair.pairing(),
         &options,
         hold,
         diag,

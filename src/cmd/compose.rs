@@ -2,6 +2,7 @@
 //! as the seed's T₂T₁, §2.3); with one `-` among the operands, the product for each record of the
 //! stream.
 
+use super::compare::{two_files, TwoFiles};
 use crate::cli::ComposeArgs;
 use crate::codec::{map_poses, Codec};
 use crate::diag::{Diagnostics, Error, Location};
@@ -52,24 +53,11 @@ fn operands(texts: &[String], plan: &Plan, diag: &mut Diagnostics) -> Result<Ope
     Ok(ops)
 }
 
-/// Whether an operand names a trajectory file rather than a literal: no `FORM:` and a file there.
-fn is_file(operand: &str) -> bool {
-    !operand.contains(':') && operand != "-" && std::path::Path::new(operand).is_file()
-}
-
 /// `rot compose A B` of two trajectory files: the product Aᵢ·Bⱼ of each pair of poses (paired by
 /// time as `rot ape` pairs them, or by index), written in A's format with A's timestamps.
-fn trajectories(args: &ComposeArgs, plan: &Plan, diag: &mut Diagnostics) -> Result<(), Error> {
-    let files = [
-        std::path::PathBuf::from(&args.operands[0]),
-        std::path::PathBuf::from(&args.operands[1]),
-    ];
-    let compare = crate::cli::CompareArgs {
-        input: args.stream.input.into_iter().collect(),
-        stamp_unit: args.stream.stamp_unit,
-        ..crate::cli::CompareArgs::default()
-    };
-    let paired = super::compare::paired(&files, &compare, false, diag)?;
+fn trajectories(args: &ComposeArgs, two: TwoFiles, diag: &mut Diagnostics) -> Result<(), Error> {
+    let plan = Plan::new(&args.rotations, &args.output, &args.report, &two.output)?;
+    let paired = super::compare::paired(&two.files, &two.compare, false, diag)?;
     let (form, format) = (paired.gt_form, paired.gt_format);
     let to = match &args.to.to[..] {
         [] => form,
@@ -107,16 +95,10 @@ fn trajectories(args: &ComposeArgs, plan: &Plan, diag: &mut Diagnostics) -> Resu
 
 /// Runs `rot compose`.
 pub fn run(args: &ComposeArgs, diag: &mut Diagnostics) -> Result<(), Error> {
-    let plan = Plan::new(&args.rotations, &args.output, &args.report, &args.stream)?;
-    if args.operands.iter().any(|o| is_file(o)) {
-        if args.operands.len() != 2 || !args.operands.iter().all(|o| is_file(o)) {
-            return Err(Error::usage(
-                "trajectory files are composed two at a time, A B, record by record; compose \
-                 literals with one stream with -",
-            ));
-        }
-        return trajectories(args, &plan, diag);
+    if let Some(two) = two_files(&args.operands, &args.stream, &args.pair, "composed")? {
+        return trajectories(args, two, diag);
     }
+    let plan = Plan::new(&args.rotations, &args.output, &args.report, &args.stream)?;
     let ops = operands(&args.operands, &plan, diag)?;
     let quat = Some(Output::Form(plan.quat()));
     if !ops.stream {

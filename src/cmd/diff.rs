@@ -2,12 +2,13 @@
 //! and the axis of A⁻¹B, and for poses the distance ‖t_B − t_A‖; with `--max-angle` and
 //! `--max-distance`, a check for Makefiles.
 
+use super::compare::{two_files, TwoFiles};
 use crate::cli::{DiffArgs, OutputArgs};
 use crate::codec::form_error;
 use crate::diag::{Diagnostics, Error, Location};
-use crate::form::angle_of;
+use crate::form::{angle_of, FormOptions};
 use crate::format::shortest;
-use crate::io::Item;
+use crate::io::{Fields, Format, Item, Record};
 use crate::literal::{parse_operand, Operand};
 use crate::plan::{Holds, Plan, Source};
 use crate::rotation::{from_radians, AngleUnit, Pose};
@@ -41,8 +42,149 @@ impl Over {
     }
 }
 
+/// The limits `--max-angle` (or `--max`) and `--max-distance` of `args`.
+fn limits(
+    args: &DiffArgs,
+    options: &FormOptions,
+    diag: &mut Diagnostics,
+) -> Result<(Option<Limit>, Option<Limit>), Error> {
+    let max_angle = match (&args.max, &args.max_angle) {
+        (Some(text), _) => Some(("--max", text)),
+        (None, Some(text)) => Some(("--max-angle", text)),
+        (None, None) => None,
+    };
+    let max_angle = match max_angle {
+        None => None,
+        Some((flag, text)) => {
+            let v = parse_value(text).map_err(|e| Error::usage(format!("{flag}: {e}")))?;
+            let (angle, warning) = angle_of(v, options);
+            diag.warn_if(Location::Arguments, warning)?;
+            Some(Limit {
+                flag,
+                value: angle.to_radians(),
+                text: text.clone(),
+            })
+        }
+    };
+    let max_distance = match &args.max_distance {
+        None => None,
+        Some(text) => Some(Limit {
+            flag: "--max-distance",
+            value: parse_plain(text).map_err(|e| Error::usage(format!("--max-distance: {e}")))?,
+            text: text.clone(),
+        }),
+    };
+    Ok((max_angle, max_distance))
+}
+
+/// A value past its limit as a message shows it: an angle in radians and degrees.
+fn shown(value: f64, angle: bool) -> String {
+    if angle {
+        let degrees = shortest(from_radians(value, AngleUnit::Degrees));
+        format!("{} rad ({degrees}°)", shortest(value))
+    } else {
+        shortest(value)
+    }
+}
+
+/// `rot diff GT EST` of two trajectory files: for each pair of poses (paired by time as `rot ape`
+/// pairs them, or by index), GT's timestamp, the angle and axis of GTᵢ⁻¹·ESTⱼ and the distance
+/// between their positions; CSV unless `-o` or `--out` say otherwise.
+fn trajectories(args: &DiffArgs, two: TwoFiles, diag: &mut Diagnostics) -> Result<(), Error> {
+    let plan = Plan::new(
+        &args.rotations,
+        &OutputArgs::default(),
+        &args.report,
+        &two.output,
+    )?;
+    let options = plan.options;
+    let limits = limits(args, &options, diag)?;
+    let paired = super::compare::paired(&two.files, &two.compare, false, diag)?;
+    let items = vec![Item::ANGLE, Item::AXIS, DISTANCE];
+    let mut writer = plan
+        .write
+        .open_stamped(paired.stamp_unit(), Format::Csv, items)?;
+    let format = plan.write.named_format().unwrap_or(Format::Csv);
+    let mut run = plan.run(diag, None);
+    if paired.stamp_unit().is_some() && !matches!(format, Format::Csv | Format::Json) {
+        run.notes.push(format!(
+            "the pairs' timestamps are dropped: {} output has none (write CSV or JSON to keep them)",
+            format.name()
+        ));
+    }
+    // For each limit, how many went over, and the largest with its pair and its time as written.
+    let mut over = [
+        (0usize, None::<(f64, usize)>, Vec::new()),
+        (0, None, Vec::new()),
+    ];
+    let mut out = [0.0; 7];
+    let mut k = 0;
+    let walked = paired.walk(None, |p| {
+        let (gt, est) = (plan.frames.pose(p.gt), plan.frames.pose(p.est));
+        let (angle, axis) = gt.rotation.angle_to(&est.rotation);
+        let distance = gt.distance_to(&est);
+        for ((limit, x), (count, worst, time)) in [(&limits.0, angle), (&limits.1, distance)]
+            .into_iter()
+            .zip(&mut over)
+        {
+            if limit.as_ref().is_some_and(|l| x > l.value) {
+                *count += 1;
+                if worst.is_none_or(|(w, _)| x > w) {
+                    *worst = Some((x, k));
+                    time.clear();
+                    time.extend_from_slice(p.time.map_or(&b""[..], |(t, _)| t));
+                }
+            }
+        }
+        k += 1;
+        out[0] = from_radians(angle, options.unit);
+        out[1..4].copy_from_slice(&axis);
+        out[4] = distance;
+        let record = Record {
+            fields: Fields::None,
+            stamp: p.time,
+        };
+        run.write(&record, &mut writer, Location::Arguments, Some(&out[..5]))
+    });
+    run.end(Some(&mut writer), walked)?;
+    let mut problems = Vec::new();
+    for ((limit, what, angle), (count, worst, time)) in
+        [(&limits.0, "angle", true), (&limits.1, "distance", false)]
+            .into_iter()
+            .zip(&over)
+    {
+        let (Some(limit), Some((worst, k))) = (limit, worst) else {
+            continue;
+        };
+        let at = if time.is_empty() {
+            format!("pair {}", k + 1)
+        } else {
+            format!(
+                "{}'s pose at {}",
+                paired.gt_name,
+                String::from_utf8_lossy(time)
+            )
+        };
+        problems.push(format!(
+            "{count} of {} {what}s exceed {} {}; the largest, {}, at {at}",
+            paired.len(),
+            limit.flag,
+            limit.text,
+            shown(*worst, angle)
+        ));
+    }
+    if problems.is_empty() {
+        Ok(())
+    } else {
+        Err(Error::input(Location::Arguments, problems.join("; ")))
+    }
+}
+
 /// Runs `rot diff`.
 pub fn run(args: &DiffArgs, diag: &mut Diagnostics) -> Result<(), Error> {
+    if let Some(two) = two_files(&args.operands, &args.stream, &args.pair, "compared")? {
+        return trajectories(args, two, diag);
+    }
     let plan = Plan::new(
         &args.rotations,
         &OutputArgs::default(),
@@ -64,32 +206,7 @@ pub fn run(args: &DiffArgs, diag: &mut Diagnostics) -> Result<(), Error> {
             diag.warn_if(Location::Arguments, l.warning.clone())?;
         }
     }
-    let max_angle = match (&args.max, &args.max_angle) {
-        (Some(text), _) => Some(("--max", text)),
-        (None, Some(text)) => Some(("--max-angle", text)),
-        (None, None) => None,
-    };
-    let max_angle = match max_angle {
-        None => None,
-        Some((flag, text)) => {
-            let v = parse_value(text).map_err(|e| Error::usage(format!("{flag}: {e}")))?;
-            let (angle, warning) = angle_of(v, &options);
-            diag.warn_if(Location::Arguments, warning)?;
-            Some(Limit {
-                flag,
-                value: angle.to_radians(),
-                text: text.clone(),
-            })
-        }
-    };
-    let max_distance = match &args.max_distance {
-        None => None,
-        Some(text) => Some(Limit {
-            flag: "--max-distance",
-            value: parse_plain(text).map_err(|e| Error::usage(format!("--max-distance: {e}")))?,
-            text: text.clone(),
-        }),
-    };
+    let (max_angle, max_distance) = limits(args, &options, diag)?;
     let stream = matches!(a, Operand::Stream) || matches!(b, Operand::Stream);
     if matches!((&a, &b), (Operand::Stream, Operand::Stream)) {
         return Err(Error::usage("- may stand for one of A and B, not both"));
@@ -171,7 +288,6 @@ pub fn run(args: &DiffArgs, diag: &mut Diagnostics) -> Result<(), Error> {
         }
     }?;
     let mut problems = Vec::new();
-    let degrees = |r: f64| shortest(from_radians(r, AngleUnit::Degrees));
     for (limit, over, what, unit) in [
         (&max_angle, &over_angle, "angle", true),
         (&max_distance, &over_distance, "distance", false),
@@ -179,11 +295,7 @@ pub fn run(args: &DiffArgs, diag: &mut Diagnostics) -> Result<(), Error> {
         let (Some(limit), Some((worst, at))) = (limit, over.worst) else {
             continue;
         };
-        let value = if unit {
-            format!("{} rad ({}°)", shortest(worst), degrees(worst))
-        } else {
-            shortest(worst)
-        };
+        let value = shown(worst, unit);
         problems.push(match at {
             Location::Arguments => format!(
                 "the {what} between the {}, {value}, exceeds {} {}",

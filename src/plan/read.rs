@@ -67,9 +67,17 @@ impl ReadSpec {
     /// How `stream` says to open the input, with quaternions x y z w where `scalar_last`; what does
     /// not fit the format named is refused at once.
     pub fn new(stream: &StreamArgs, scalar_last: bool) -> Result<ReadSpec, Error> {
+        let input = match stream.input[..] {
+            [] => None,
+            [format] => Some(format),
+            _ => return Err(Error::usage(
+                "-i takes one format for one stream; two (-i euroc,tum) are for two trajectory \
+                     files (rot diff GT EST, rot compose A B)",
+            )),
+        };
         let spec = ReadSpec {
             file: stream.file.clone(),
-            format: stream.input.or(stream.format),
+            format: input.or(stream.format),
             columns: stream.columns.clone(),
             key: stream.key.clone(),
             header: !stream.no_header,
