@@ -185,7 +185,7 @@ _rot() {
             return 0
             ;;
         rot__subcmd__ape)
-            opts="-r -d -i -a -s -o -q -h --relation --degrees --input --stamp-unit --max-dt --offset --by-index --interpolate --align --align-first --max-rmse --max-mean --max --output --out --precision --strict --quiet --per-pose --help"
+            opts="-r -d -i -a -s -o -q -h --relation --degrees --input --stamp-unit --max-dt --offset --by-index --interpolate --align --align-first --max-rmse --max-mean --max --output --out --precision --strict --quiet --per-pose --plot --help"
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
                 return 0
@@ -256,6 +256,10 @@ _rot() {
                     return 0
                     ;;
                 --per-pose)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --plot)
                     COMPREPLY=($(compgen -f "${cur}"))
                     return 0
                     ;;
@@ -1333,7 +1337,7 @@ _rot() {
             return 0
             ;;
         rot__subcmd__rpe)
-            opts="-r -d -i -a -s -o -q -h --relation --degrees --input --stamp-unit --max-dt --offset --by-index --interpolate --align --align-first --max-rmse --max-mean --max --output --out --precision --strict --quiet --per-pose --delta --delta-unit --all-pairs --help"
+            opts="-r -d -i -a -s -o -q -h --relation --degrees --input --stamp-unit --max-dt --offset --by-index --interpolate --align --align-first --max-rmse --max-mean --max --output --out --precision --strict --quiet --per-pose --plot --delta --delta-unit --all-pairs --help"
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
                 return 0
@@ -1404,6 +1408,10 @@ _rot() {
                     return 0
                     ;;
                 --per-pose)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --plot)
                     COMPREPLY=($(compgen -f "${cur}"))
                     return 0
                     ;;

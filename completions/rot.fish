@@ -985,6 +985,7 @@ euroc\t'EuRoC (ASL) CSV: timestamp in ns, p x y z, q w x y z'"
 complete -c rot -n "__fish_rot_using_subcommand ape" -l out -d 'Write to this file rather than standard output' -r -F
 complete -c rot -n "__fish_rot_using_subcommand ape" -l precision -d 'Round output to N decimals, for people (default: shortest exact round-trip)' -r
 complete -c rot -n "__fish_rot_using_subcommand ape" -l per-pose -d 'Write each pair\'s error to this file too, with GT\'s timestamp as written (CSV, or JSON for a .json file), for plotting elsewhere' -r -F
+complete -c rot -n "__fish_rot_using_subcommand ape" -l plot -d 'Draw the trajectories from above (EST coloured by its error) and the error over time, with its rmse, mean and median, into this SVG file' -r -F
 complete -c rot -n "__fish_rot_using_subcommand ape" -s d -l degrees -d 'Angles in degrees: of --relation angle, and of --max and the other limits'
 complete -c rot -n "__fish_rot_using_subcommand ape" -l by-index -d 'Pair the poses by their place in the files rather than by time (as files without timestamps are: KITTI)'
 complete -c rot -n "__fish_rot_using_subcommand ape" -l interpolate -d 'Pair each pose of the shorter trajectory with the longer\'s interpolated at its time (slerp and linear, between the two poses around it) rather than with its nearest pose (evo\'s interpolation sync)'
@@ -1025,6 +1026,7 @@ euroc\t'EuRoC (ASL) CSV: timestamp in ns, p x y z, q w x y z'"
 complete -c rot -n "__fish_rot_using_subcommand rpe" -l out -d 'Write to this file rather than standard output' -r -F
 complete -c rot -n "__fish_rot_using_subcommand rpe" -l precision -d 'Round output to N decimals, for people (default: shortest exact round-trip)' -r
 complete -c rot -n "__fish_rot_using_subcommand rpe" -l per-pose -d 'Write each pair\'s error to this file too, with GT\'s timestamp as written (CSV, or JSON for a .json file), for plotting elsewhere' -r -F
+complete -c rot -n "__fish_rot_using_subcommand rpe" -l plot -d 'Draw the trajectories from above (EST coloured by its error) and the error over time, with its rmse, mean and median, into this SVG file' -r -F
 complete -c rot -n "__fish_rot_using_subcommand rpe" -l delta -d 'The step between the poses of a relative motion, in --delta-unit' -r
 complete -c rot -n "__fish_rot_using_subcommand rpe" -l delta-unit -d 'The unit of --delta: frames (poses), m (path length), rad or deg (accumulated rotation)' -r -f -a "frames\t'A number of poses'
 m\t'Metres of path'

@@ -1228,3 +1228,126 @@ fn diff_two_trajectories_pose_by_pose() {
         stderr(&a)
     );
 }
+
+/// `--plot FILE.svg`: a self-contained SVG of the trajectories from above and the error over time,
+/// labelled with the metric, the files, the units and the statistics; every pose's error drawn.
+#[test]
+fn plots_of_ape_and_rpe() {
+    let dir = fixtures();
+    let tmp = tempdir();
+    let svg = tmp.join("ape.svg");
+    let out = stdout(
+        &rot_in(
+            &dir,
+            &[
+                "ape",
+                "gt.tum",
+                "est.txt",
+                "-as",
+                "-q",
+                "--plot",
+                svg.to_str().unwrap(),
+            ],
+        )
+        .success(),
+    );
+    assert!(out.starts_with("pairs=520 rmse=0.0209189"), "{out}");
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(text.starts_with("<svg"), "{}", &text[..80]);
+    assert!(text.trim_end().ends_with("</svg>"));
+    for label in [
+        "APE (trans, aligned sim3): est.txt against gt.tum, 520 pairs",
+        "from above (x-y)",
+        "x [m]",
+        "y [m]",
+        "error [m]",
+        "time since the first pair [s]",
+        "rmse 0.02092",
+        "mean 0.01906",
+        "median 0.01810",
+        "GT",
+    ] {
+        assert!(text.contains(label), "{label}");
+    }
+    // Each pair's error a dot where EST was; nothing from outside the file.
+    assert_eq!(text.matches("<circle").count(), 520);
+    assert!(!text.contains("href"));
+    // RPE in degrees; KITTI by pair rather than by time.
+    let svg = tmp.join("rpe.svg");
+    rot_in(
+        &dir,
+        &[
+            "rpe",
+            "gt.tum",
+            "est.txt",
+            "-r",
+            "angle",
+            "-d",
+            "--delta",
+            "10",
+            "-q",
+            "--plot",
+            svg.to_str().unwrap(),
+        ],
+    )
+    .success();
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(
+        text.contains("RPE (angle): est.txt against gt.tum, 51 pairs"),
+        "{text:.300}"
+    );
+    assert!(text.contains("error [°]"));
+    let svg = tmp.join("k.svg");
+    rot_in(
+        &dir,
+        &[
+            "ape",
+            "gt.kitti",
+            "est.kitti",
+            "-i",
+            "kitti",
+            "-r",
+            "full",
+            "-q",
+            "--plot",
+            svg.to_str().unwrap(),
+        ],
+    )
+    .success();
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(
+        text.contains(">\npair\n<") || text.contains(">pair<"),
+        "the x axis: pairs"
+    );
+    assert!(!text.contains("error ["), "full is a number without a unit");
+    // Written even where a limit fails, so that CI keeps the picture of what went wrong.
+    let svg = tmp.join("over.svg");
+    rot_in(
+        &dir,
+        &[
+            "ape",
+            "gt.tum",
+            "est.txt",
+            "-q",
+            "--max",
+            "0.1",
+            "--plot",
+            svg.to_str().unwrap(),
+        ],
+    )
+    .code(1);
+    assert!(std::fs::read_to_string(&svg)
+        .unwrap()
+        .contains("APE (trans)"));
+    for (plot, says) in [
+        (
+            "a.png",
+            "--plot draws SVG into a file named .svg, not a.png",
+        ),
+        ("-", "--plot draws SVG"),
+        ("/no/such/dir/a.svg", "there is no directory /no/such/dir"),
+    ] {
+        let e = stderr(&rot_in(&dir, &["ape", "gt.tum", "est.txt", "--plot", plot]).code(2));
+        assert!(e.contains(says), "{plot}: {e}");
+    }
+}

@@ -192,6 +192,11 @@ pub struct EvalArgs {
     /// .json file), for plotting elsewhere
     #[arg(long, value_name = "PATH", help_heading = "Output")]
     pub per_pose: Option<std::path::PathBuf>,
+
+    /// Draw the trajectories from above (EST coloured by its error) and the error over time, with
+    /// its rmse, mean and median, into this SVG file
+    #[arg(long, value_name = "FILE.svg", help_heading = "Output")]
+    pub plot: Option<std::path::PathBuf>,
 }
 
 /// Where the commands that compare trajectories write: `-o`, `--out`, and how they report.

@@ -14,6 +14,7 @@ use crate::rotation::{
 };
 use crate::stream::{self, Run};
 use crate::traj::paired::Paired;
+use crate::traj::plot::{Labels, Plot};
 use crate::traj::stats::Statistics;
 use std::path::Path;
 
@@ -381,17 +382,69 @@ impl PerPose<'_> {
     }
 }
 
-/// Writes the statistics of `errors` (which it sorts), and fails where they exceed the limits of
-/// `args`.
+/// Checks the file of `--plot`, before anything is read: whether a picture is asked for.
+pub fn wants_plot(args: &EvalArgs) -> Result<bool, Error> {
+    let Some(path) = &args.plot else {
+        return Ok(false);
+    };
+    if path.as_os_str() == "-"
+        || !path
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("svg"))
+    {
+        return Err(Error::usage(format!(
+            "--plot draws SVG into a file named .svg, not {}",
+            path.display()
+        )));
+    }
+    let dir = path.parent().filter(|d| !d.as_os_str().is_empty());
+    if let Some(dir) = dir.filter(|d| !d.is_dir()) {
+        return Err(Error::usage(format!(
+            "--plot {}: there is no directory {}",
+            path.display(),
+            dir.display()
+        )));
+    }
+    Ok(true)
+}
+
+/// Writes the statistics of `errors` (which it sorts) and the picture of `--plot` (of the metric
+/// `metric`), and fails where they exceed the limits of `args`.
 pub fn report(
     args: &EvalArgs,
     c: &Compared,
     errors: &mut [f64],
+    (metric, plot): (&str, Option<Plot>),
     diag: &mut Diagnostics,
 ) -> Result<(), Error> {
     let plan = &c.plan;
     let stats = Statistics::of(errors)
         .ok_or_else(|| Error::input(Location::Arguments, "no pairs of poses to compare"))?;
+    if let (Some(plot), Some(path)) = (plot, &args.plot) {
+        let relation = match args.relation {
+            Relation::Trans => "trans",
+            Relation::Angle => "angle",
+            Relation::Full => "full",
+            Relation::Rot => "rot",
+        };
+        let align = match args.compare.alignment() {
+            Align::None => String::new(),
+            a => format!(", aligned {}", format!("{a:?}").to_lowercase()),
+        };
+        let labels = Labels {
+            title: format!(
+                "{metric} ({relation}{align}): {} against {}, {} pairs",
+                c.paired.est_name, c.paired.gt_name, stats.pairs
+            ),
+            unit: match args.relation {
+                Relation::Trans => "m",
+                Relation::Angle if c.unit == AngleUnit::Degrees => "°",
+                Relation::Angle => "rad",
+                Relation::Full | Relation::Rot => "",
+            },
+        };
+        plot.write(path, &labels, &stats)?;
+    }
     let (mut writer, _) = plan.writer(None, STATISTICS.to_vec(), true)?;
     let mut run = plan.run(diag, None);
     stream::generate(&mut run, &mut writer, 1, STATISTICS.len(), |_, _, out| {

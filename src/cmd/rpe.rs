@@ -1,10 +1,11 @@
 //! `rot rpe GT EST`: the relative pose error of an estimate against a reference, as evo_rpe defines
 //! it: for each pair of steps, E = (GTᵢ⁻¹·GTⱼ)⁻¹·(ESTᵢ⁻¹·ESTⱼ), and the statistics of its errors.
 
-use super::compare::{error, evaluated, report, PerPose};
+use super::compare::{error, evaluated, report, wants_plot, PerPose};
 use crate::cli::{DeltaUnit, RpeArgs};
 use crate::diag::{Diagnostics, Error, Location};
 use crate::rotation::Pose;
+use crate::traj::plot::Plot;
 use crate::traj::relative::{all_pairs, Delta, Steps};
 
 /// Runs `rot rpe`.
@@ -29,7 +30,9 @@ pub fn run(args: &RpeArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     let eval = &args.eval;
     // The all-pairs steps by path or angle look ahead: they need the poses held.
     let steps = Steps::new(delta, args.all_pairs);
+    let plot = wants_plot(eval)?;
     let c = evaluated(eval, steps.is_none(), diag)?;
+    let mut plot = plot.then(|| Plot::new(c.paired.len()));
     let relative = |(gt_i, est_i): (Pose, Pose), gt_j: &Pose, est_j: &Pose| {
         let q = gt_i.inverse().compose(gt_j);
         let p = est_i.inverse().compose(est_j);
@@ -42,9 +45,15 @@ pub fn run(args: &RpeArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     match steps {
         Some(mut steps) => c.paired.walk(None, |p| {
             let est = c.aligned(p.est);
+            if let Some(plot) = plot.as_mut() {
+                plot.pose(p.gt, &est);
+            }
             if let Some(start) = steps.push(&est, (*p.gt, est)) {
                 let e = relative(start, p.gt, &est);
                 errors.push(e);
+                if let Some(plot) = plot.as_mut() {
+                    plot.error(p.time, e, &est);
+                }
                 if let Some(w) = per_pose.as_mut() {
                     w.write(p.time, e)?;
                 }
@@ -54,9 +63,15 @@ pub fn run(args: &RpeArgs, diag: &mut Diagnostics) -> Result<(), Error> {
         None => {
             let (gt, est) = c.paired.held_poses().expect("held where asked");
             let est: Vec<Pose> = est.iter().map(|p| c.aligned(p)).collect();
+            if let Some(plot) = plot.as_mut() {
+                gt.iter().zip(&est).for_each(|(g, e)| plot.pose(g, e));
+            }
             for (i, j) in all_pairs(&est, delta) {
                 let e = relative((gt[i], est[i]), &gt[j], &est[j]);
                 errors.push(e);
+                if let Some(plot) = plot.as_mut() {
+                    plot.error(c.paired.held_time(j), e, &est[j]);
+                }
                 if let Some(w) = per_pose.as_mut() {
                     w.write(c.paired.held_time(j), e)?;
                 }
@@ -80,5 +95,5 @@ pub fn run(args: &RpeArgs, diag: &mut Diagnostics) -> Result<(), Error> {
             ),
         ));
     }
-    report(eval, &c, &mut errors, diag)
+    report(eval, &c, &mut errors, ("RPE", plot), diag)
 }

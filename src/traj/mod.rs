@@ -5,6 +5,7 @@
 
 pub mod associate;
 pub mod paired;
+pub mod plot;
 pub mod relative;
 pub mod stats;
 
