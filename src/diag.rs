@@ -405,6 +405,14 @@ impl Diagnostics {
         Ok(())
     }
 
+    /// Says what a run did that its user may want to know and may not expect (how many poses of a
+    /// trajectory found a partner): not a warning, so never an error; silenced with `--quiet`.
+    pub fn inform(&mut self, text: &str) {
+        if !self.quiet {
+            message(text);
+        }
+    }
+
     /// Reports a bad record that the run goes on past (`--on-error skip|pass`).
     pub fn record_error(&mut self, error: &Error) {
         let kind = error.kind();

@@ -167,11 +167,21 @@ fn pairing_by_time_and_by_index_and_its_messages() {
     let few = tum(&dir, "few.txt", &["1.0", "5.0", "6.0", "7.0"]);
     let a = run(&["ape", &gt, &few]).success();
     assert!(
-        stderr(&a).contains("only 1 of the 4 poses of the shorter trajectory paired"),
+        stderr(&a).contains("only 1 of the 4 poses of the shorter trajectory (")
+            && stderr(&a).contains("few.txt) paired within --max-dt 0.01 s"),
         "{}",
         stderr(&a)
     );
     run(&["ape", &gt, &few, "--strict"]).code(1);
+    // More than half: said, not warned (not an error under --strict), and silenced by -q.
+    let most = tum(&dir, "most.txt", &["1.0", "1.1", "1.2", "7.0"]);
+    let a = run(&["ape", &gt, &most, "--strict"]).success();
+    assert!(
+        stderr(&a).contains("rot: 3 of the 4 poses of ") && stderr(&a).contains("1 found none"),
+        "{}",
+        stderr(&a)
+    );
+    assert_eq!(stderr(&run(&["ape", &gt, &most, "-q"]).success()), "");
     // By index: the first n of each, with a note of what is left out.
     let a = run(&["ape", &gt, &est, "--by-index"]).success();
     assert!(stdout(&a).starts_with("pairs=3 "));
@@ -1350,4 +1360,64 @@ fn plots_of_ape_and_rpe() {
         let e = stderr(&rot_in(&dir, &["ape", "gt.tum", "est.txt", "--plot", plot]).code(2));
         assert!(e.contains(says), "{plot}: {e}");
     }
+}
+
+/// Every stream format that carries poses, as GT and as EST: the same pairs and, to rounding, the
+/// same statistics as the TUM files they were converted from (KITTI, which has no timestamps, pairs
+/// by index, with itself).
+#[test]
+fn every_stream_format_as_gt_and_as_est() {
+    let dir = fixtures();
+    let tmp = tempdir();
+    let mut files: Vec<(String, [String; 2])> = Vec::new();
+    for (name, args) in [
+        ("tum", &["-o", "tum"][..]),
+        ("euroc", &["-o", "euroc"]),
+        ("csv", &["-o", "csv", "--to", "tq"]),
+        ("json", &["-o", "json", "--to", "tq"]),
+        ("csv34", &["-o", "csv", "--to", "pose34"]),
+        ("jsonypr", &["-o", "json", "--to", "t-euler"]),
+    ] {
+        let mut paths = [String::new(), String::new()];
+        for (k, source) in ["gt.tum", "est.txt"].iter().enumerate() {
+            let ext = match name {
+                "tum" => "tum",
+                "euroc" => "csv",
+                n if n.starts_with("csv") => "csv",
+                _ => "json",
+            };
+            let path = tmp.join(format!("{k}_{name}.{ext}"));
+            let mut all = vec![
+                "convert",
+                "-i",
+                "tum",
+                "--file",
+                source,
+                "--out",
+                path.to_str().unwrap(),
+            ];
+            all.extend(args);
+            rot_in(&dir, &all).success();
+            paths[k] = path.to_str().unwrap().to_string();
+        }
+        files.push((name.to_string(), paths));
+    }
+    let ape = |gt: &str, est: &str| {
+        let out =
+            stdout(&run(&["ape", gt, est, "-as", "-r", "full", "-o", "json", "-q"]).success());
+        stats(&out)
+    };
+    let reference = ape(&files[0].1[0], &files[0].1[1]);
+    for (a, gt) in &files {
+        for (b, est) in &files {
+            let got = ape(&gt[0], &est[1]);
+            assert_eq!(got["pairs"], reference["pairs"], "{a} against {b}");
+            for key in ["rmse", "mean", "median", "std", "min", "max"] {
+                let (g, w) = (number(&got[key]), number(&reference[key]));
+                assert!((g - w).abs() <= 1e-12 * w, "{a} against {b}: {key} {g} {w}");
+            }
+        }
+    }
+    let kitti = stdout(&rot_in(&dir, &["ape", "gt.kitti", "est.kitti", "-q"]).success());
+    assert!(kitti.starts_with("pairs=300 "), "{kitti}");
 }

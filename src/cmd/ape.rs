@@ -2,9 +2,10 @@
 //! it: the trajectories paired by time (or index), EST aligned to GT, one error per pair, and their
 //! statistics; with limits, a check.
 
-use super::compare::{error, evaluated, report, wants_plot, PerPose};
+use super::compare::{evaluated, report, wants_plot, PerPose};
 use crate::cli::ApeArgs;
 use crate::diag::{Diagnostics, Error};
+use crate::traj::error;
 use crate::traj::plot::Plot;
 
 /// Runs `rot ape`.

@@ -9,9 +9,7 @@ use crate::format::shortest;
 use crate::io::stamp::StampUnit;
 use crate::io::{Fields, Format, Item, Record, Writer};
 use crate::plan::{Plan, ReadSpec};
-use crate::rotation::{
-    from_radians, yaw_between, AlignError, AngleUnit, Moments, Pose, Similarity,
-};
+use crate::rotation::{yaw_between, AlignError, AngleUnit, Moments, Pose, Similarity};
 use crate::stream::{self, Run};
 use crate::traj::paired::Paired;
 use crate::traj::plot::{Labels, Plot};
@@ -222,30 +220,6 @@ pub fn alignment(align: Align, paired: &Paired, first: Option<usize>) -> Result<
             ))
         }
         Align::Posyaw => moments()?.yaw().map_err(failed),
-    }
-}
-
-/// The error of one pair, as evo's pose relation: of E = EST⁻¹·GT (`est` and `gt` may be relative
-/// poses themselves, as RPE's).
-pub fn error(relation: Relation, gt: &Pose, est: &Pose, unit: AngleUnit) -> f64 {
-    match relation {
-        Relation::Trans => gt.distance_to(est),
-        Relation::Angle => from_radians(gt.rotation.angle_to(&est.rotation).0, unit),
-        Relation::Full | Relation::Rot => {
-            let e = est.inverse().compose(gt);
-            let r = e.rotation.to_matrix();
-            let mut sum = 0.0;
-            for (i, row) in r.iter().enumerate() {
-                for (j, x) in row.iter().enumerate() {
-                    let d = x - if i == j { 1.0 } else { 0.0 };
-                    sum += d * d;
-                }
-            }
-            if relation == Relation::Full {
-                sum += e.translation.iter().map(|t| t * t).sum::<f64>();
-            }
-            sum.sqrt()
-        }
     }
 }
 

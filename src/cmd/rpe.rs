@@ -1,10 +1,11 @@
 //! `rot rpe GT EST`: the relative pose error of an estimate against a reference, as evo_rpe defines
 //! it: for each pair of steps, E = (GTᵢ⁻¹·GTⱼ)⁻¹·(ESTᵢ⁻¹·ESTⱼ), and the statistics of its errors.
 
-use super::compare::{error, evaluated, report, wants_plot, PerPose};
+use super::compare::{evaluated, report, wants_plot, PerPose};
 use crate::cli::{DeltaUnit, RpeArgs};
 use crate::diag::{Diagnostics, Error, Location};
 use crate::rotation::Pose;
+use crate::traj::error;
 use crate::traj::plot::Plot;
 use crate::traj::relative::{all_pairs, Delta, Steps};
 

@@ -9,12 +9,13 @@ pub mod plot;
 pub mod relative;
 pub mod stats;
 
+use crate::cli::Relation;
 use crate::diag::{Diagnostics, Error, Location};
 use crate::form::{Form, FormOptions};
 use crate::io::stamp::StampUnit;
 use crate::io::Format;
 use crate::plan::{Holds, Input, ReadSpec, Source};
-use crate::rotation::Pose;
+use crate::rotation::{from_radians, AngleUnit, Pose};
 use crate::value::Value;
 
 /// A trajectory read whole.
@@ -72,6 +73,30 @@ impl Trajectory {
     /// The unit of its timestamps as written.
     pub fn stamp_unit(&self) -> Option<StampUnit> {
         self.stamp_unit
+    }
+}
+
+/// The error of one pair, as evo's pose relation: of E = EST⁻¹·GT (`est` and `gt` may be relative
+/// poses themselves, as RPE's).
+pub fn error(relation: Relation, gt: &Pose, est: &Pose, unit: AngleUnit) -> f64 {
+    match relation {
+        Relation::Trans => gt.distance_to(est),
+        Relation::Angle => from_radians(gt.rotation.angle_to(&est.rotation).0, unit),
+        Relation::Full | Relation::Rot => {
+            let e = est.inverse().compose(gt);
+            let r = e.rotation.to_matrix();
+            let mut sum = 0.0;
+            for (i, row) in r.iter().enumerate() {
+                for (j, x) in row.iter().enumerate() {
+                    let d = x - if i == j { 1.0 } else { 0.0 };
+                    sum += d * d;
+                }
+            }
+            if relation == Relation::Full {
+                sum += e.translation.iter().map(|t| t * t).sum::<f64>();
+            }
+            sum.sqrt()
+        }
     }
 }
 

@@ -384,13 +384,23 @@ fn pair(
             ),
         ));
     }
+    let short = if est.len() < gt.len() { est } else { gt };
     if pairs.len() * 2 < shorter {
         diag.note(&format!(
-            "only {} of the {shorter} poses of the shorter trajectory paired within --max-dt {} s; \
-             check --offset and the timestamps' unit",
+            "only {} of the {shorter} poses of the shorter trajectory ({}) paired within --max-dt \
+             {} s; check --offset and the timestamps' unit",
             pairs.len(),
+            short.name,
             shortest(pairing.max_dt)
         ))?;
+    } else if pairs.len() < shorter {
+        diag.inform(&format!(
+            "{} of the {shorter} poses of {} paired within --max-dt {} s; {} found none",
+            pairs.len(),
+            short.name,
+            shortest(pairing.max_dt),
+            shorter - pairs.len()
+        ));
     }
     Ok(pairs)
 }
