@@ -8,10 +8,12 @@ use crate::cli::{CheckArgs, OutputArgs};
 use crate::diag::{Diagnostics, Error, ErrorKind, Location};
 use crate::form::{Checks, Defects, Form, FormOptions};
 use crate::format::{short, shortest};
+use crate::io::stamp::{seconds_between, StampUnit};
 use crate::io::{Item, Shape};
 use crate::plan::{Holds, Plan, Source};
-use crate::rotation::{from_radians, AngleUnit, EulerSequence, Rotation};
+use crate::rotation::{from_radians, AngleUnit, EulerSequence, Pose, Rotation};
 use crate::stream;
+use crate::traj::Poses;
 
 const VALID: Item = Item {
     shape: Shape::Flag,
@@ -167,43 +169,72 @@ const GAPS: Item = Item::number(&["gaps"]);
 const REPEATED: Item = Item::number(&["repeated"]);
 const BACKWARDS: Item = Item::number(&["backwards"]);
 
-/// `rot check --trajectory`: the stream as a trajectory, in one record.
+/// `rot check --trajectory`: the stream as a trajectory, in one record, read pose by pose (in
+/// constant memory).
 fn trajectory(args: &CheckArgs, plan: &Plan, diag: &mut Diagnostics) -> Result<(), Error> {
     if !args.values.is_empty() {
         return Err(Error::usage("--trajectory checks a stream, not VALUES"));
     }
     let from = args.from.from.map(|n| plan.form(n));
-    let t = crate::traj::load(&plan.read, from, &plan.options, diag)?;
-    let name = &t.name;
-    let Some(stamps) = &t.stamps else {
-        return Err(Error::input(
+    let name = plan.read.what();
+    let no_stamps = || {
+        Error::input(
             Location::Arguments,
             format!("{name} has no timestamps to check as a trajectory"),
-        ));
+        )
     };
-    let n = stamps.len();
+    let (_, poses) = Poses::open(&plan.read, from, &plan.options, false)?;
+    let mut poses = poses.ok_or_else(no_stamps)?;
+    // The first timestamp and the one before, as written; the first that repeats or goes back.
+    let (mut first, mut before, mut unit) = (Vec::new(), Vec::new(), StampUnit::Seconds);
+    let mut first_bad: Option<(usize, Vec<u8>)> = None;
+    let (mut n, mut repeated, mut backwards, mut gaps) = (0usize, 0usize, 0usize, 0usize);
+    let (mut gap_at, mut gap, mut path) = (0usize, 0.0f64, 0.0f64);
+    let mut last = Pose::identity();
     // Times between poses from the timestamps as written, exactly (a double of 1.3·10⁹ s keeps
-    // only microseconds); from the doubles where a timestamp is no plain decimal.
-    let between = |i: usize, j: usize| {
-        match (t.stamp_text(i), t.stamp_text(j)) {
-            (Some((a, unit)), Some((b, _))) => crate::io::stamp::seconds_between(a, b, unit),
-            _ => None,
-        }
-        .unwrap_or(stamps[j] - stamps[i])
+    // only microseconds); from their doubles where a timestamp is no plain decimal.
+    let between = |a: &[u8], b: &[u8], unit: StampUnit| {
+        seconds_between(a, b, unit).unwrap_or_else(|| {
+            let s = |t: &[u8]| crate::traj::seconds(t, unit).unwrap_or(f64::NAN);
+            s(b) - s(a)
+        })
     };
-    let steps: Vec<f64> = (1..n).map(|i| between(i - 1, i)).collect();
-    let repeated = steps.iter().filter(|&&d| d == 0.0).count();
-    let backwards = steps.iter().filter(|&&d| d < 0.0).count();
-    let (gap_at, gap) =
-        steps.iter().copied().enumerate().fold(
-            (0, 0.0f64),
-            |best, (i, d)| if d > best.1 { (i, d) } else { best },
-        );
-    let gaps = args
-        .max_gap
-        .map_or(0, |limit| steps.iter().filter(|&&d| d > limit).count());
-    let duration = between(0, n - 1);
-    let path: f64 = t.poses.windows(2).map(|w| w[0].distance_to(&w[1])).sum();
+    while let Some(at) = poses.next(Some(diag))? {
+        let Some((text, u)) = poses.stamp() else {
+            return Err(if n == 0 {
+                no_stamps()
+            } else {
+                Error::input(
+                    at,
+                    format!("{name}: this pose has no timestamp, and others do"),
+                )
+            });
+        };
+        if n == 0 {
+            first.extend_from_slice(text);
+            unit = u;
+        } else {
+            let d = between(&before, text, unit);
+            repeated += usize::from(d == 0.0);
+            backwards += usize::from(d < 0.0);
+            if d <= 0.0 && first_bad.is_none() {
+                first_bad = Some((n, text.to_vec()));
+            }
+            if d > gap {
+                (gap_at, gap) = (n - 1, d);
+            }
+            gaps += usize::from(args.max_gap.is_some_and(|limit| d > limit));
+            path += last.distance_to(poses.pose());
+        }
+        before.clear();
+        before.extend_from_slice(text);
+        last = *poses.pose();
+        n += 1;
+    }
+    if n == 0 {
+        return Err(no_stamps());
+    }
+    let duration = between(&first, &before, unit);
     let rate = if duration > 0.0 {
         (n - 1) as f64 / duration
     } else {
@@ -227,11 +258,11 @@ fn trajectory(args: &CheckArgs, plan: &Plan, diag: &mut Diagnostics) -> Result<(
         Ok(())
     })?;
     let mut problems = Vec::new();
-    if let Some(i) = steps.iter().position(|&d| d <= 0.0) {
+    if let Some((i, text)) = first_bad {
         problems.push(format!(
             "{repeated} timestamps repeat the one before and {backwards} go back; the first at pose {} ({})",
-            i + 2,
-            String::from_utf8_lossy(t.stamp_text(i + 1).map_or(&b""[..], |s| s.0))
+            i + 1,
+            String::from_utf8_lossy(&text)
         ));
     }
     if let Some(limit) = args.max_gap.filter(|_| gaps > 0) {

@@ -119,7 +119,7 @@ pub fn pose_at_time(poses: &[Pose], stamps: &[f64], time: f64) -> Pose {
 }
 
 /// A timestamp as evo reads it: the decimal as a double, in seconds (nanoseconds divided by 1e9).
-fn seconds(text: &[u8], unit: StampUnit) -> Option<f64> {
+pub fn seconds(text: &[u8], unit: StampUnit) -> Option<f64> {
     let x: f64 = std::str::from_utf8(text).ok()?.trim().parse().ok()?;
     Some(match unit {
         StampUnit::Seconds => x,
