@@ -679,6 +679,28 @@ fn resample_interpolates_and_never_extrapolates() {
     assert!(e.contains("resampling needs two"), "{e}");
     let e = stderr(&run(&["resample", traj.to_str().unwrap()]).code(2));
     assert!(e.contains("--rate") || e.contains("--at"), "{e}");
+    // The times are taken in order; the trajectory may come on standard input.
+    std::fs::write(&times, "11\n10.5\n").unwrap();
+    let a = run(&[
+        "resample",
+        traj.to_str().unwrap(),
+        "--at",
+        times.to_str().unwrap(),
+    ])
+    .code(1);
+    assert!(
+        stderr(&a).contains("the time 10.5 is before the one before it"),
+        "{}",
+        stderr(&a)
+    );
+    assert_eq!(
+        stdout(&a).lines().count(),
+        2,
+        "the poses before it are written"
+    );
+    let text = std::fs::read_to_string(&traj).unwrap();
+    let out = stdout(&piped(&["resample", "-", "--rate", "2", "-q"], &text).success());
+    assert_eq!(out.lines().count(), 6, "{out}");
 }
 
 #[test]

@@ -1,214 +1,333 @@
 //! `rot resample FILE --at TIMES | --rate HZ`: a trajectory's poses at other times, each between
 //! the two poses around it (slerp of the rotation, linear translation, as evo interpolates), never
-//! extrapolated.
+//! extrapolated. The trajectory and the times are both read once, in time order, holding only the
+//! two poses around the time.
 
 use super::compare::output_plan;
 use crate::cli::ResampleArgs;
 use crate::codec::Codec;
 use crate::diag::{Diagnostics, Error, Location};
-use crate::form::{FormOptions, Output};
+use crate::form::{Form, FormOptions, Output};
 use crate::format::shortest;
-use crate::io::stamp::StampUnit;
+use crate::io::stamp::{plus_seconds, StampUnit};
 use crate::io::{Fields, Record};
 use crate::plan::ReadSpec;
 use crate::rotation::Pose;
-use crate::stream;
-use crate::traj::{load, pose_at_time, Trajectory};
+use crate::traj::{seconds, Poses};
+use std::io::BufRead;
 use std::path::Path;
 
-/// The times to resample at: each as written, with its unit, and in seconds.
-struct Times {
-    text: Vec<String>,
-    unit: StampUnit,
-    seconds: Vec<f64>,
-}
-
-/// The times of `path`: a trajectory's, or the first number of each line of a file of timestamps.
-fn times_of(path: &Path, stamp_unit: Option<StampUnit>) -> Result<Times, Error> {
-    let spec = ReadSpec::of_file(path.to_path_buf(), None, stamp_unit, false)?;
-    let name = spec.what();
-    if let Ok(t) = load(
-        &spec,
-        None,
-        &FormOptions::default(),
-        &mut Diagnostics::silent(),
-    ) {
-        if let (Some(seconds), Some(unit)) = (&t.stamps, t.stamp_unit()) {
-            let text = (0..t.len())
-                .map(|i| String::from_utf8_lossy(t.stamp_text(i).expect("stamped").0).into_owned())
-                .collect();
-            return Ok(Times {
-                text,
-                unit,
-                seconds: seconds.clone(),
-            });
-        }
-    }
-    let content = std::fs::read_to_string(path).map_err(|source| Error::Read {
-        what: name.clone(),
-        source,
-    })?;
-    let mut times = Times {
-        text: Vec::new(),
-        unit: stamp_unit.unwrap_or(StampUnit::Seconds),
-        seconds: Vec::new(),
-    };
-    for (n, line) in content.lines().enumerate() {
-        let line = line.trim();
-        if line.is_empty() || line.starts_with('#') {
-            continue;
-        }
-        let first = line
-            .split(|c: char| c.is_whitespace() || c == ',')
-            .next()
-            .unwrap_or("");
-        let Ok(x) = first.parse::<f64>() else {
-            return Err(Error::input(
-                Location::Line(n as u64 + 1),
-                format!("{name}: '{first}' is not a timestamp: --at takes a trajectory, or a file of timestamps (one a line)"),
-            ));
-        };
-        times.text.push(first.to_string());
-        times.seconds.push(match times.unit {
-            StampUnit::Seconds => x,
-            StampUnit::Nanoseconds => x / 1e9,
-        });
-    }
-    Ok(times)
-}
-
 /// The most times `--rate` may make.
-const MOST_TIMES: f64 = 1e8;
+const MOST_TIMES: u64 = 100_000_000;
 
-/// Evenly spaced times from the first pose's to the last's, `rate` a second: each written as the
-/// first pose's timestamp plus k/rate seconds, exactly (the first is the first pose's as written).
-fn times_at_rate(t: &Trajectory, stamps: &[f64], rate: f64) -> Result<Times, Error> {
-    let (first, last) = (stamps[0], stamps[stamps.len() - 1]);
-    let count = ((last - first) * rate).floor() + 1.0;
-    let (first_text, unit) = t.stamp_text(0).expect("stamped");
-    if count.is_nan() || count > MOST_TIMES {
-        let (last_text, _) = t.stamp_text(t.len() - 1).expect("stamped");
-        let span =
-            crate::io::stamp::seconds_between(first_text, last_text, unit).unwrap_or(last - first);
-        return Err(Error::usage(format!(
-            "--rate {} makes {} times over the {} s of the trajectory; at most {}",
-            shortest(rate),
-            shortest(count),
-            shortest(span),
-            shortest(MOST_TIMES)
-        )));
-    }
-    let mut times = Times {
-        text: Vec::new(),
-        unit,
-        seconds: Vec::new(),
-    };
-    for k in 0..count as u64 {
-        let offset = k as f64 / rate;
-        let s = first + offset;
-        if s > last {
-            break;
-        }
-        times.text.push(match k {
-            0 => String::from_utf8_lossy(first_text).into_owned(),
-            _ => crate::io::stamp::plus_seconds(first_text, unit, offset)
-                .unwrap_or_else(|| shortest(s)),
-        });
-        times.seconds.push(s);
-    }
-    Ok(times)
+/// Where the times to resample at come from.
+enum Times {
+    /// Another trajectory's timestamps (its first record read, and not yet taken where `pending`).
+    Trajectory { poses: Box<Poses>, pending: bool },
+    /// A file of timestamps, the first number of each line (lines starting with # skipped).
+    Lines {
+        lines: Box<dyn BufRead>,
+        line: String,
+        number: u64,
+    },
+    /// Evenly spaced, from the first pose's timestamp as written.
+    Rate { first: Vec<u8>, rate: f64, k: u64 },
 }
 
-/// The pose of `t` at time `time`; none outside its time span.
-fn pose_at(t: &Trajectory, stamps: &[f64], time: f64) -> Option<Pose> {
-    let inside = stamps[0] <= time && time <= stamps[stamps.len() - 1];
-    inside.then(|| pose_at_time(&t.poses, stamps, time))
+/// One time: as written, and in seconds.
+struct Time {
+    text: Vec<u8>,
+    seconds: f64,
+}
+
+impl Times {
+    /// The times of `path`: a trajectory's, or a file of timestamps; and their unit.
+    fn of(path: &Path, stamp_unit: Option<StampUnit>) -> Result<(Times, StampUnit), Error> {
+        let spec = ReadSpec::of_file(path.to_path_buf(), None, stamp_unit, false)?;
+        if let Ok((_, Some(mut poses))) = Poses::open(&spec, None, &FormOptions::default(), false) {
+            let first = poses.next(None).ok().flatten().and(poses.stamp());
+            if let Some((_, unit)) = first {
+                let times = Times::Trajectory {
+                    poses: Box::new(poses),
+                    pending: true,
+                };
+                return Ok((times, unit));
+            }
+        }
+        let file = std::fs::File::open(path).map_err(|source| Error::Read {
+            what: spec.what(),
+            source,
+        })?;
+        let times = Times::Lines {
+            lines: Box::new(std::io::BufReader::new(file)),
+            line: String::new(),
+            number: 0,
+        };
+        Ok((times, stamp_unit.unwrap_or(StampUnit::Seconds)))
+    }
+
+    /// The next time into `time`: false after the last.
+    fn next(&mut self, name: &str, unit: StampUnit, time: &mut Time) -> Result<bool, Error> {
+        time.text.clear();
+        match self {
+            Times::Trajectory { poses, pending } => {
+                if !std::mem::take(pending) && poses.next(None)?.is_none() {
+                    return Ok(false);
+                }
+                let (text, _) = poses.stamp().ok_or_else(|| {
+                    Error::input(
+                        Location::Arguments,
+                        format!("{name}: a pose has no timestamp, and others do"),
+                    )
+                })?;
+                time.text.extend_from_slice(text);
+            }
+            Times::Lines {
+                lines,
+                line,
+                number,
+            } => loop {
+                line.clear();
+                let read = lines.read_line(line).map_err(|source| Error::Read {
+                    what: name.to_string(),
+                    source,
+                })?;
+                if read == 0 {
+                    return Ok(false);
+                }
+                *number += 1;
+                let trimmed = line.trim();
+                if trimmed.is_empty() || trimmed.starts_with('#') {
+                    continue;
+                }
+                let first = trimmed
+                    .split(|c: char| c.is_whitespace() || c == ',')
+                    .next()
+                    .unwrap_or("");
+                if first.parse::<f64>().is_err() {
+                    return Err(Error::input(
+                        Location::Line(*number),
+                        format!(
+                            "{name}: '{first}' is not a timestamp: --at takes a trajectory, or a \
+                             file of timestamps (one a line)"
+                        ),
+                    ));
+                }
+                time.text.extend_from_slice(first.as_bytes());
+                break;
+            },
+            Times::Rate { first, rate, k } => {
+                if *k == MOST_TIMES {
+                    return Err(Error::usage(format!(
+                        "--rate {} makes more than {MOST_TIMES} times over the trajectory: give a \
+                         lower rate",
+                        shortest(*rate)
+                    )));
+                }
+                let offset = *k as f64 / *rate;
+                match (*k, plus_seconds(first, unit, offset)) {
+                    (0, _) => time.text.extend_from_slice(first),
+                    (_, Some(moved)) => time.text.extend_from_slice(moved.as_bytes()),
+                    (_, None) => {
+                        let s = seconds(first, unit).unwrap_or(f64::NAN) + offset;
+                        time.text.extend_from_slice(shortest(s).as_bytes());
+                    }
+                }
+                *k += 1;
+            }
+        }
+        time.seconds = seconds(&time.text, unit).unwrap_or(f64::NAN);
+        Ok(true)
+    }
+}
+
+/// The trajectory, read on as the times go: the two poses around the time, with their times.
+struct Around {
+    poses: Poses,
+    name: String,
+    /// The pose before (or at) the time, and the one after it.
+    a: (f64, Pose),
+    b: (f64, Pose),
+    /// How many poses were read.
+    read: usize,
+    ended: bool,
+}
+
+impl Around {
+    /// Reads the next pose into `b` (the old `b` into `a`): false at the end.
+    fn step(&mut self, diag: &mut Diagnostics) -> Result<bool, Error> {
+        let Some(at) = self.poses.next(Some(diag))? else {
+            self.ended = true;
+            return Ok(false);
+        };
+        let t = self
+            .poses
+            .stamp()
+            .and_then(|(text, unit)| seconds(text, unit))
+            .ok_or_else(|| {
+                Error::input(
+                    at,
+                    format!("{}: this pose has no timestamp to resample by", self.name),
+                )
+            })?;
+        if self.read > 0 && t <= self.b.0 {
+            return Err(Error::input(
+                at,
+                format!(
+                    "{}: pose {} is not after the one before it: resampling needs increasing \
+                     timestamps",
+                    self.name,
+                    self.read + 1
+                ),
+            ));
+        }
+        self.a = self.b;
+        self.b = (t, *self.poses.pose());
+        self.read += 1;
+        Ok(true)
+    }
+
+    /// The pose at `time` (seconds, not before the first pose's), as evo interpolates: between the
+    /// first pose at or after it and the one before; none past the last pose.
+    fn at(&mut self, time: f64, diag: &mut Diagnostics) -> Result<Option<Pose>, Error> {
+        while self.b.0 < time {
+            if self.ended || !self.step(diag)? {
+                return Ok(None);
+            }
+        }
+        let ((t0, p0), (t1, p1)) = (self.a, self.b);
+        let fraction = if t1 > t0 {
+            (time - t0) / (t1 - t0)
+        } else {
+            0.0
+        };
+        Ok(Some(p0.interpolate(&p1, fraction.clamp(0.0, 1.0))))
+    }
 }
 
 /// Runs `rot resample`.
 pub fn run(args: &ResampleArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     let spec = ReadSpec::of_file(args.file.clone(), args.input, args.stamp_unit, false)?;
-    let t = load(&spec, None, &FormOptions::default(), diag)?;
-    let name = t.name.clone();
-    let Some(stamps) = t.stamps.clone() else {
+    let name = spec.what();
+    if args.rate.is_some_and(|r| r <= 0.0) {
+        return Err(Error::usage(
+            "--rate is a number of poses a second, above 0",
+        ));
+    }
+    let (format, poses) = Poses::open(&spec, None, &FormOptions::default(), false)?;
+    let too_few = |n: usize| {
+        Error::input(
+            Location::Arguments,
+            format!("{name} has {n} pose: resampling needs two to go between"),
+        )
+    };
+    let Some(poses) = poses else {
+        return Err(too_few(0));
+    };
+    let form = poses.form();
+    let mut around = Around {
+        poses,
+        name: name.clone(),
+        a: (0.0, Pose::identity()),
+        b: (0.0, Pose::identity()),
+        read: 0,
+        ended: false,
+    };
+    if !around.step(diag)? {
+        return Err(too_few(0));
+    }
+    let Some((first_text, unit)) = around.poses.stamp() else {
         return Err(Error::usage(format!(
             "{name} has no timestamps to resample between"
         )));
     };
-    if t.len() < 2 {
-        return Err(Error::input(
-            Location::Arguments,
-            format!(
-                "{name} has {} pose: resampling needs two to go between",
-                t.len()
-            ),
-        ));
+    let (first_text, first_time) = (first_text.to_vec(), around.b.0);
+    if !around.step(diag)? {
+        return Err(too_few(1));
     }
-    if let Some(i) = stamps.windows(2).position(|w| w[1] <= w[0]) {
-        return Err(Error::input(
-            Location::Arguments,
-            format!("{name}: pose {} is not after the one before it: resampling needs increasing timestamps", i + 2),
-        ));
-    }
-    let times = match (&args.at, args.rate) {
-        (Some(path), _) => times_of(path, args.stamp_unit)?,
-        (None, Some(rate)) if rate > 0.0 => times_at_rate(&t, &stamps, rate)?,
-        _ => {
-            return Err(Error::usage(
-                "--rate is a number of poses a second, above 0",
-            ))
-        }
+    let (mut times, times_unit) = match (&args.at, args.rate) {
+        (Some(path), _) => Times::of(path, args.stamp_unit)?,
+        (None, Some(rate)) => (
+            Times::Rate {
+                first: first_text,
+                rate,
+                k: 0,
+            },
+            unit,
+        ),
+        (None, None) => return Err(Error::usage("give --at TIMES or --rate HZ")),
     };
-    let format = t.format.expect("read");
-    let form = t.form.expect("poses");
+    let times_name = args
+        .at
+        .as_ref()
+        .map_or(String::new(), |p| p.display().to_string());
     let plan = output_plan(&args.write, None)?;
-    let poses: Vec<(usize, Pose)> = times
-        .seconds
-        .iter()
-        .enumerate()
-        .filter_map(|(i, &s)| pose_at(&t, &stamps, s).map(|p| (i, p)))
-        .collect();
-    if times.seconds.is_empty() {
-        diag.note("there are no times to resample at: nothing is written")?;
-    }
-    let outside = times.seconds.len() - poses.len();
-    if outside > 0 {
-        diag.note(&format!(
-            "{outside} of the {} times are outside {name}'s ({} to {} s) and are left out: poses are never extrapolated",
-            times.seconds.len(),
-            shortest(stamps[0]),
-            shortest(stamps[stamps.len() - 1])
-        ))?;
-    }
     // Another trajectory format (-o euroc) writes its own form of the poses.
     let out_form = plan
         .write
         .named_format()
-        .and_then(crate::form::Form::of_trajectory)
+        .and_then(Form::of_trajectory)
         .unwrap_or(form);
     let mut codec = Codec::new(form, vec![Output::Form(out_form)], plan.options, plan.sign);
     let mut writer = plan
         .write
-        .open_stamped(Some(times.unit), format, codec.items())?;
-    let mut run = plan.run(diag, None);
-    let record = |k: u64| Record {
-        fields: Fields::None,
-        stamp: Some((times.text[poses[k as usize].0].as_bytes(), times.unit)),
+        .open_stamped(Some(times_unit), format, codec.items())?;
+    let mut out = vec![0.0; codec.width()];
+    let (mut count, mut before, mut after, mut last) = (0u64, 0u64, 0u64, f64::NEG_INFINITY);
+    let mut time = Time {
+        text: Vec::new(),
+        seconds: 0.0,
     };
-    stream::emit(
-        &mut run,
-        &mut writer,
-        poses.len() as u64,
-        codec.width(),
-        record,
-        |k, diag, out| {
-            codec.write(
-                &poses[k as usize].1,
-                f64::EPSILON,
-                Location::Arguments,
-                diag,
-                out,
-            )
-        },
-    )
+    let mut run = plan.run(diag, None);
+    let walked = (|| -> Result<(), Error> {
+        while times.next(&times_name, times_unit, &mut time)? {
+            count += 1;
+            if time.seconds < last {
+                return Err(Error::input(
+                    Location::Arguments,
+                    format!(
+                        "{times_name}: the time {} is before the one before it: the times are \
+                         resampled at in order (sort them: sort -n)",
+                        String::from_utf8_lossy(&time.text)
+                    ),
+                ));
+            }
+            last = time.seconds;
+            if time.seconds < first_time {
+                before += 1;
+                continue;
+            }
+            let Some(pose) = around.at(time.seconds, run.diag)? else {
+                if matches!(times, Times::Rate { .. }) {
+                    count -= 1; // evenly spaced times end with the trajectory
+                    break;
+                }
+                after += 1;
+                continue;
+            };
+            codec.write(&pose, f64::EPSILON, Location::Arguments, run.diag, &mut out)?;
+            let record = Record {
+                fields: Fields::None,
+                stamp: Some((&time.text, times_unit)),
+            };
+            run.write(&record, &mut writer, Location::Arguments, Some(&out))?;
+        }
+        Ok(())
+    })();
+    run.end(Some(&mut writer), walked)?;
+    if count == 0 {
+        diag.note("there are no times to resample at: nothing is written")?;
+    }
+    if before + after > 0 {
+        // The last pose's time, where the times ended before it was read.
+        while !around.ended && around.step(diag)? {}
+        diag.note(&format!(
+            "{} of the {count} times are outside {name}'s ({} to {} s) and are left out: poses \
+             are never extrapolated",
+            before + after,
+            shortest(first_time),
+            shortest(around.b.0)
+        ))?;
+    }
+    Ok(())
 }
