@@ -850,6 +850,15 @@ fn review_findings_stay_fixed() {
         e.contains("times over the 19.966667 s of the trajectory; at most 100000000"),
         "{e}"
     );
+    // On standard input, which is read once, as soon as the poses read say so: nothing written.
+    let text = std::fs::read_to_string(dir.join("gt.tum")).unwrap();
+    let a = piped(&["resample", "-", "--rate", "1e300"], &text).code(2);
+    assert!(
+        stderr(&a).contains("times over the first 0.033333 s of the trajectory"),
+        "{}",
+        stderr(&a)
+    );
+    assert_eq!(stdout(&a), "");
     // Evenly spaced times start at the first pose's timestamp as written, and stay exact in ns.
     let out = stdout(&rot_in(&dir, &["resample", "gt_euroc.csv", "--rate", "7", "-q"]).success());
     let stamps: Vec<&str> = out

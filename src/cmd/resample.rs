@@ -117,13 +117,6 @@ impl Times {
                 break;
             },
             Times::Rate { first, rate, k } => {
-                if *k == MOST_TIMES {
-                    return Err(Error::usage(format!(
-                        "--rate {} makes more than {MOST_TIMES} times over the trajectory: give a \
-                         lower rate",
-                        shortest(*rate)
-                    )));
-                }
                 let offset = *k as f64 / *rate;
                 match (*k, plus_seconds(first, unit, offset)) {
                     (0, _) => time.text.extend_from_slice(first),
@@ -205,6 +198,45 @@ impl Around {
     }
 }
 
+/// Refuses a `rate` that makes more than [`MOST_TIMES`] times from the timestamp `first` to `last`
+/// (as written, in `unit`; of `name`, or of its first part where `whole` is false).
+fn check_rate(
+    rate: f64,
+    (first, last): (&[u8], &[u8]),
+    unit: StampUnit,
+    whole: bool,
+) -> Result<(), Error> {
+    let s = |t: &[u8]| seconds(t, unit).unwrap_or(f64::NAN);
+    let span = crate::io::stamp::seconds_between(first, last, unit).unwrap_or(s(last) - s(first));
+    let count = (span * rate).floor() + 1.0;
+    if count.is_nan() || count > MOST_TIMES as f64 {
+        return Err(Error::usage(format!(
+            "--rate {} makes {} times over the {}{} s of the trajectory; at most {MOST_TIMES}",
+            shortest(rate),
+            shortest(count),
+            if whole { "" } else { "first " },
+            shortest(span)
+        )));
+    }
+    Ok(())
+}
+
+/// The first and the last timestamp of the trajectory `spec` opens, as written, read through.
+fn span_of(spec: &ReadSpec) -> Result<Option<(Vec<u8>, Vec<u8>, StampUnit)>, Error> {
+    let (_, Some(mut poses)) = Poses::open(spec, None, &FormOptions::default(), false)? else {
+        return Ok(None);
+    };
+    let mut span: Option<(Vec<u8>, Vec<u8>, StampUnit)> = None;
+    while poses.next(None)?.is_some() {
+        if let Some((text, unit)) = poses.stamp() {
+            let (_, last, _) = span.get_or_insert_with(|| (text.to_vec(), Vec::new(), unit));
+            last.clear();
+            last.extend_from_slice(text);
+        }
+    }
+    Ok(span)
+}
+
 /// Runs `rot resample`.
 pub fn run(args: &ResampleArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     let spec = ReadSpec::of_file(args.file.clone(), args.input, args.stamp_unit, false)?;
@@ -213,6 +245,13 @@ pub fn run(args: &ResampleArgs, diag: &mut Diagnostics) -> Result<(), Error> {
         return Err(Error::usage(
             "--rate is a number of poses a second, above 0",
         ));
+    }
+    // Too high a rate is refused before anything is written: a file is read through for its span
+    // first (standard input is checked as it is read).
+    if let Some(rate) = args.rate.filter(|_| spec.rereadable()) {
+        if let Some((first, last, unit)) = span_of(&spec)? {
+            check_rate(rate, (&first, &last), unit, true)?;
+        }
     }
     let (format, poses) = Poses::open(&spec, None, &FormOptions::default(), false)?;
     let too_few = |n: usize| {
@@ -245,6 +284,7 @@ pub fn run(args: &ResampleArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     if !around.step(diag)? {
         return Err(too_few(1));
     }
+    let mut checked = 0;
     let (mut times, times_unit) = match (&args.at, args.rate) {
         (Some(path), _) => Times::of(path, args.stamp_unit)?,
         (None, Some(rate)) => (
@@ -297,7 +337,16 @@ pub fn run(args: &ResampleArgs, diag: &mut Diagnostics) -> Result<(), Error> {
                 before += 1;
                 continue;
             }
-            let Some(pose) = around.at(time.seconds, run.diag)? else {
+            let pose = around.at(time.seconds, run.diag)?;
+            if let (Times::Rate { first, rate, .. }, Some((text, _))) =
+                (&times, around.poses.stamp())
+            {
+                if around.read != checked && !spec.rereadable() {
+                    check_rate(*rate, (first, text), unit, false)?;
+                    checked = around.read;
+                }
+            }
+            let Some(pose) = pose else {
                 if matches!(times, Times::Rate { .. }) {
                     count -= 1; // evenly spaced times end with the trajectory
                     break;

@@ -229,6 +229,7 @@ pub struct Poses {
     second: bool,
     values: Vec<Value>,
     pose: Pose,
+    ended: bool,
 }
 
 impl Poses {
@@ -260,6 +261,7 @@ impl Poses {
             second,
             values: Vec::with_capacity(16),
             pose: Pose::identity(),
+            ended: false,
         };
         Ok((format, Some(poses)))
     }
@@ -281,13 +283,16 @@ impl Poses {
 
     /// Goes past the next pose without reading it (where it was read before): false at the end.
     pub fn skip(&mut self) -> Result<bool, Error> {
-        Ok(self.advance()?.is_some())
+        let more = self.advance()?.is_some();
+        self.ended = !more;
+        Ok(more)
     }
 
     /// Reads the next pose, its warnings given to `diag` (none where it was read before): its
     /// location, or none at the end.
     pub fn next(&mut self, mut diag: Option<&mut Diagnostics>) -> Result<Option<Location>, Error> {
         let Some(at) = self.advance()? else {
+            self.ended = true;
             return Ok(None);
         };
         let reader = &mut self.input.reader;
@@ -313,8 +318,11 @@ impl Poses {
         &self.pose
     }
 
-    /// The timestamp of the record read last, as written, and its unit.
+    /// The timestamp of the record read last, as written, and its unit (none after the end).
     pub fn stamp(&self) -> Option<(&[u8], StampUnit)> {
+        if self.ended {
+            return None;
+        }
         self.input.reader.record().stamp
     }
 

@@ -77,8 +77,10 @@ impl TrajectoryReader {
         } else {
             self.first_record(before)?
         };
-        if at.is_some() {
-            self.split();
+        match at {
+            Some(_) => self.split(),
+            // No fields at the end: the last line is gone from the buffer.
+            None => self.fields.clear(),
         }
         Ok(at)
     }
