@@ -221,20 +221,25 @@ fn check_rate(
     Ok(())
 }
 
-/// The first and the last timestamp of the trajectory `spec` opens, as written, read through.
-fn span_of(spec: &ReadSpec) -> Result<Option<(Vec<u8>, Vec<u8>, StampUnit)>, Error> {
+/// Refuses a `rate` that makes too many times over the trajectory `spec` opens, read through for
+/// its first and last timestamps.
+fn check_rate_of(spec: &ReadSpec, rate: f64) -> Result<(), Error> {
     let (_, Some(mut poses)) = Poses::open(spec, None, &FormOptions::default(), false)? else {
-        return Ok(None);
+        return Ok(());
     };
-    let mut span: Option<(Vec<u8>, Vec<u8>, StampUnit)> = None;
+    let (mut first, mut last, mut unit) = (None, Vec::new(), StampUnit::Seconds);
     while poses.next(None)?.is_some() {
-        if let Some((text, unit)) = poses.stamp() {
-            let (_, last, _) = span.get_or_insert_with(|| (text.to_vec(), Vec::new(), unit));
+        if let Some((text, u)) = poses.stamp() {
+            first.get_or_insert_with(|| text.to_vec());
             last.clear();
             last.extend_from_slice(text);
+            unit = u;
         }
     }
-    Ok(span)
+    match first {
+        Some(first) => check_rate(rate, (&first, &last), unit, true),
+        None => Ok(()),
+    }
 }
 
 /// Runs `rot resample`.
@@ -249,9 +254,7 @@ pub fn run(args: &ResampleArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     // Too high a rate is refused before anything is written: a file is read through for its span
     // first (standard input is checked as it is read).
     if let Some(rate) = args.rate.filter(|_| spec.rereadable()) {
-        if let Some((first, last, unit)) = span_of(&spec)? {
-            check_rate(rate, (&first, &last), unit, true)?;
-        }
+        check_rate_of(&spec, rate)?;
     }
     let (format, poses) = Poses::open(&spec, None, &FormOptions::default(), false)?;
     let too_few = |n: usize| {
