@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Wall time of `rot ape -a` against `evo_ape tum -a` on the same 20 000-pose TUM pair, in one run, and
-rot's peak RSS on 10^6-pose files.
+the peak RSS and wall time of every command that reads trajectories on 10^6-pose files (the bar: under
+64 MiB).
 
 The files are made here: a smooth path as ground truth, and an estimate of it moved by a similarity,
 with noise and dropped poses (as tests/fixtures/evo/make.py makes its small ones). Both programs run
@@ -51,10 +52,13 @@ def timed(cmd):
     return time.perf_counter() - start
 
 
-def peak_rss_mib(cmd):
-    out = subprocess.run(["/usr/bin/time", "-f", "%M"] + cmd, stdout=subprocess.DEVNULL,
-                         stderr=subprocess.PIPE, text=True, check=True)
-    return int(out.stderr.strip().splitlines()[-1]) / 1024
+def peak_rss_mib(cmd, stdin=None):
+    """Peak RSS (MiB) and wall time (s) of one run."""
+    with open(stdin) if stdin else open(os.devnull) as source:
+        out = subprocess.run(["/usr/bin/time", "-f", "%M %e"] + cmd, stdin=source,
+                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, check=True)
+    rss, wall = out.stderr.strip().splitlines()[-1].split()
+    return int(rss) / 1024, float(wall)
 
 
 def main():
@@ -85,8 +89,22 @@ def main():
             print("evo_ape is not installed (pip install evo): no side-by-side time")
         if args.rss_poses:
             write_pair(args.rss_poses, gt, est)
-            rss = peak_rss_mib([rot, "ape", gt, est, "-a", "-q"])
-            print(f"peak RSS of rot ape -a on {args.rss_poses} poses: {rss:.1f} MiB")
+            print(f"\n{args.rss_poses} poses a file: peak RSS and wall time")
+            svg = os.path.join(tmp, "ape.svg")
+            for name, cmd, stdin in [
+                ("ape -a", ["ape", gt, est, "-a", "-q"], None),
+                ("ape -a --plot", ["ape", gt, est, "-a", "-q", "--plot", svg], None),
+                ("ape -a, GT on stdin", ["ape", "-", est, "-i", "tum", "-a", "-q"], gt),
+                ("rpe --delta 10", ["rpe", gt, est, "--delta", "10", "-q"], None),
+                ("rpe --delta 1 -u m", ["rpe", gt, est, "--delta", "1", "--delta-unit", "m", "-q"], None),
+                ("diff GT EST", ["diff", gt, est], None),
+                ("compose A B", ["compose", gt, est], None),
+                ("resample --rate 10", ["resample", gt, "--rate", "10"], None),
+                ("resample --at EST", ["resample", gt, "--at", est, "-q"], None),
+                ("check --trajectory", ["check", "--trajectory", "-i", "tum", "--file", gt], None),
+            ]:
+                rss, wall = peak_rss_mib([rot] + cmd, stdin)
+                print(f"rot {name:24} {rss:7.1f} MiB {wall:7.2f} s")
 
 
 if __name__ == "__main__":

@@ -17,6 +17,25 @@ pub enum Location {
     Line(u64),
     /// A line of the second of two input streams, from 1.
     Second(u64),
+    /// A line of a named file of several read (the two trajectories compared), from 1.
+    Of(u64, &'static str),
+}
+
+impl Location {
+    /// A line of the file `name`: the name kept for the rest of the run (once for each name).
+    pub fn of(line: u64, name: &str) -> Location {
+        static NAMES: std::sync::Mutex<Vec<&'static str>> = std::sync::Mutex::new(Vec::new());
+        let mut names = NAMES.lock().unwrap_or_else(|e| e.into_inner());
+        let name = match names.iter().find(|n| **n == name) {
+            Some(n) => *n,
+            None => {
+                let n: &'static str = Box::leak(name.to_string().into_boxed_str());
+                names.push(n);
+                n
+            }
+        };
+        Location::Of(line, name)
+    }
 }
 
 impl fmt::Display for Location {
@@ -25,6 +44,7 @@ impl fmt::Display for Location {
             Location::Arguments => Ok(()),
             Location::Line(n) => write!(f, "line {n}: "),
             Location::Second(n) => write!(f, "line {n} of the second input: "),
+            Location::Of(n, name) => write!(f, "line {n} of {name}: "),
         }
     }
 }

@@ -663,7 +663,8 @@ fn resample_interpolates_and_never_extrapolates() {
         .skip(1)
         .map(|l| l.split(' ').next().unwrap())
         .collect();
-    assert_eq!(stamps, ["10", "10.5", "11", "11.5", "12"]);
+    // Every time with as many decimals as the step needs (and the stamps have): a grid that lines up.
+    assert_eq!(stamps, ["10.0", "10.5", "11.0", "11.5", "12.0"]);
     // What it cannot do, said.
     let bad = tmp.join("bad.txt");
     std::fs::write(
@@ -1334,7 +1335,7 @@ fn plots_of_ape_and_rpe() {
     .success();
     let text = std::fs::read_to_string(&svg).unwrap();
     assert!(
-        text.contains("RPE (angle): est.txt against gt.tum, 51 pairs"),
+        text.contains("RPE, steps of 10 poses (angle): est.txt against gt.tum, 51 pairs"),
         "{text:.300}"
     );
     assert!(text.contains("error [°]"));

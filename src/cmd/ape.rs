@@ -27,5 +27,5 @@ pub fn run(args: &ApeArgs, diag: &mut Diagnostics) -> Result<(), Error> {
         per_pose.as_mut().map_or(Ok(()), |w| w.write(p.time, e))
     })?;
     per_pose.map_or(Ok(()), PerPose::finish)?;
-    report(args, &c, &mut errors, ("APE", plot), diag)
+    report(args, &c, &mut errors, ("APE".to_string(), plot), diag)
 }

@@ -176,14 +176,15 @@ fn trajectory(args: &CheckArgs, plan: &Plan, diag: &mut Diagnostics) -> Result<(
         return Err(Error::usage("--trajectory checks a stream, not VALUES"));
     }
     let from = args.from.from.map(|n| plan.form(n));
-    let name = plan.read.what();
+    let spec = plan.read.clone().as_trajectory();
+    let name = spec.what();
     let no_stamps = || {
         Error::input(
             Location::Arguments,
             format!("{name} has no timestamps to check as a trajectory"),
         )
     };
-    let (_, poses) = Poses::open(&plan.read, from, &plan.options, false)?;
+    let (_, poses) = Poses::open(&spec, from, &plan.options, false)?;
     let mut poses = poses.ok_or_else(no_stamps)?;
     // The first timestamp and the one before, as written; the first that repeats or goes back.
     let (mut first, mut before, mut unit) = (Vec::new(), Vec::new(), StampUnit::Seconds);

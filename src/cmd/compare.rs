@@ -27,30 +27,6 @@ const STATISTICS: [Item; 8] = [
     Item::number(&["sse"]),
 ];
 
-/// The trajectory format of a file of plain lines that says none (evo's TUM and KITTI files have no
-/// header): 8 numbers a line are TUM's, 12 KITTI's. None for anything else, which is then read as it
-/// says.
-fn poses_by_count(path: &Path) -> Option<Format> {
-    use std::io::BufRead;
-    if path.as_os_str() == "-" {
-        return None;
-    }
-    let file = std::io::BufReader::new(std::fs::File::open(path).ok()?);
-    let line = file
-        .lines()
-        .map_while(Result::ok)
-        .find(|l| !l.trim().is_empty() && !l.starts_with('#'))?;
-    let words: Vec<&str> = line.split_whitespace().collect();
-    if !words.iter().all(|w| w.parse::<f64>().is_ok()) {
-        return None;
-    }
-    match words.len() {
-        8 => Some(Format::Tum),
-        12 => Some(Format::Kitti),
-        _ => None,
-    }
-}
-
 /// How GT and EST are opened: in the formats `-i` gives (one for both, or one each), else as each
 /// says.
 pub fn specs(
@@ -73,7 +49,6 @@ pub fn specs(
         ));
     }
     let spec = |path: &std::path::PathBuf, format: Option<Format>| -> Result<_, Error> {
-        let format = format.or_else(|| poses_by_count(path));
         ReadSpec::of_file(path.clone(), format, compare.stamp_unit, false)
     };
     Ok([spec(&files[0], gt_format)?, spec(&files[1], est_format)?])
@@ -174,14 +149,42 @@ pub fn paired(
     )
 }
 
-/// The transform S with S·EST ≈ GT over the pairs (the first `first` of them, where given).
-pub fn alignment(align: Align, paired: &Paired, first: Option<usize>) -> Result<Similarity, Error> {
+/// Refuses an `--align-first` that the alignment `align` cannot take, before anything is read.
+fn check_alignment(align: Align, first: Option<usize>) -> Result<(), Error> {
+    match (align, first) {
+        (_, Some(0)) => Err(Error::usage("--align-first takes at least 1 pair")),
+        (Align::None, Some(_)) => Err(Error::usage(
+            "--align-first is the number of pairs an alignment uses, and --align is none",
+        )),
+        (Align::Se3 | Align::Sim3, Some(1)) => Err(Error::usage(format!(
+            "--align-first 1: --align {} needs at least 2 pairs (origin and posyaw align by one)",
+            if align == Align::Se3 { "se3" } else { "sim3" }
+        ))),
+        _ => Ok(()),
+    }
+}
+
+/// The transform S with S·EST ≈ GT over the pairs (the first `first` of them, where given), with a
+/// warning where the pairs fix it poorly.
+pub fn alignment(
+    align: Align,
+    paired: &Paired,
+    first: Option<usize>,
+    diag: &mut Diagnostics,
+) -> Result<Similarity, Error> {
     let failed = |e: AlignError| {
         Error::input(
             Location::Arguments,
             format!("cannot align the trajectories: {e}"),
         )
     };
+    check_alignment(align, first)?;
+    if let Some(n) = first.filter(|n| *n > paired.len()) {
+        diag.note(&format!(
+            "--align-first {n}, and only {} poses paired: all of them are aligned",
+            paired.len()
+        ))?;
+    }
     let first_pair = || -> Result<(Pose, Pose), Error> {
         let mut pair = None;
         paired.walk(Some(1), |p| {
@@ -198,9 +201,20 @@ pub fn alignment(align: Align, paired: &Paired, first: Option<usize>) -> Result<
         })?;
         Ok(m)
     };
-    if first == Some(0) {
-        return Err(Error::usage("--align-first takes at least 1 pair"));
-    }
+    // The angle by which a rotation tilts z: posyaw assumes none.
+    let tilt = |r: &crate::rotation::Rotation| r.apply([0.0, 0.0, 1.0])[2].clamp(-1.0, 1.0).acos();
+    let tilted = |angle: f64, diag: &mut Diagnostics| {
+        if angle > 5f64.to_radians() {
+            diag.note(&format!(
+                "--align posyaw turns EST about z only, and the rotation that best maps it onto GT \
+                 tilts z by {:.1}°: posyaw is for trajectories whose z is up in both (as \
+                 visual-inertial odometry's gravity makes it); se3 may be meant",
+                angle.to_degrees()
+            ))
+        } else {
+            Ok(())
+        }
+    };
     match align {
         Align::None => Ok(Similarity::identity()),
         Align::Origin => {
@@ -208,9 +222,24 @@ pub fn alignment(align: Align, paired: &Paired, first: Option<usize>) -> Result<
             let s = gt.compose(&est.inverse());
             Ok(Similarity::moving(s.rotation, 1.0, [0.0; 3], s.translation))
         }
-        Align::Se3 | Align::Sim3 => moments()?.similarity(align == Align::Sim3).map_err(failed),
+        Align::Se3 | Align::Sim3 => {
+            let m = moments()?;
+            let s = m.similarity(align == Align::Sim3).map_err(failed)?;
+            let spread = m.spread();
+            if spread < 1e-3 {
+                diag.note(&format!(
+                    "the {} positions aligned lie nearly on a line (their spread across it is {} of \
+                     that along it): the rotation about it is fixed by little; align with more \
+                     pairs, or check the trajectories",
+                    m.len(),
+                    crate::format::short(spread)
+                ))?;
+            }
+            Ok(s)
+        }
         Align::Posyaw if first == Some(1) => {
             let (gt, est) = first_pair()?;
+            tilted(tilt(&gt.rotation.compose(&est.rotation.inverse())), diag)?;
             let yaw = yaw_between(&est.rotation, &gt.rotation);
             Ok(Similarity::moving(
                 yaw,
@@ -219,7 +248,13 @@ pub fn alignment(align: Align, paired: &Paired, first: Option<usize>) -> Result<
                 gt.translation,
             ))
         }
-        Align::Posyaw => moments()?.yaw().map_err(failed),
+        Align::Posyaw => {
+            let m = moments()?;
+            if let Ok(rigid) = m.similarity(false) {
+                tilted(tilt(&rigid.rotation), diag)?;
+            }
+            m.yaw().map_err(failed)
+        }
     }
 }
 
@@ -275,8 +310,9 @@ pub fn compared(
     hold: bool,
     diag: &mut Diagnostics,
 ) -> Result<Compared, Error> {
+    check_alignment(compare.alignment(), compare.align_first)?;
     let paired = paired(files, compare, hold, diag)?;
-    let similarity = alignment(compare.alignment(), &paired, compare.align_first)?;
+    let similarity = alignment(compare.alignment(), &paired, compare.align_first, diag)?;
     Ok(Compared {
         plan,
         paired,
@@ -388,7 +424,7 @@ pub fn report(
     args: &EvalArgs,
     c: &Compared,
     errors: &mut [f64],
-    (metric, plot): (&str, Option<Plot>),
+    (metric, plot): (String, Option<Plot>),
     diag: &mut Diagnostics,
 ) -> Result<(), Error> {
     let plan = &c.plan;
@@ -406,6 +442,7 @@ pub fn report(
             a => format!(", aligned {}", format!("{a:?}").to_lowercase()),
         };
         let labels = Labels {
+            aligned: c.moved,
             title: format!(
                 "{metric} ({relation}{align}): {} against {}, {} pairs",
                 c.paired.est_name, c.paired.gt_name, stats.pairs

@@ -9,7 +9,7 @@ use crate::codec::Codec;
 use crate::diag::{Diagnostics, Error, Location};
 use crate::form::{Form, FormOptions, Output};
 use crate::format::shortest;
-use crate::io::stamp::{plus_seconds, StampUnit};
+use crate::io::stamp::{decimals, plus_seconds, StampUnit};
 use crate::io::{Fields, Record};
 use crate::plan::ReadSpec;
 use crate::rotation::Pose;
@@ -118,10 +118,9 @@ impl Times {
             },
             Times::Rate { first, rate, k } => {
                 let offset = *k as f64 / *rate;
-                match (*k, plus_seconds(first, unit, offset)) {
-                    (0, _) => time.text.extend_from_slice(first),
-                    (_, Some(moved)) => time.text.extend_from_slice(moved.as_bytes()),
-                    (_, None) => {
+                match plus_seconds(first, unit, offset, decimals(1.0 / *rate)) {
+                    Some(moved) => time.text.extend_from_slice(moved.as_bytes()),
+                    None => {
                         let s = seconds(first, unit).unwrap_or(f64::NAN) + offset;
                         time.text.extend_from_slice(shortest(s).as_bytes());
                     }

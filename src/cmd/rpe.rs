@@ -96,5 +96,17 @@ pub fn run(args: &RpeArgs, diag: &mut Diagnostics) -> Result<(), Error> {
             ),
         ));
     }
-    report(eval, &c, &mut errors, ("RPE", plot), diag)
+    let metric = format!(
+        "RPE, steps of {} {}{}",
+        crate::format::shortest(args.delta),
+        match args.delta_unit {
+            DeltaUnit::Frames if args.delta == 1.0 => "pose",
+            DeltaUnit::Frames => "poses",
+            DeltaUnit::M => "m",
+            DeltaUnit::Rad => "rad",
+            DeltaUnit::Deg => "°",
+        },
+        if args.all_pairs { ", all pairs" } else { "" }
+    );
+    report(eval, &c, &mut errors, (metric, plot), diag)
 }

@@ -65,10 +65,11 @@ pub fn seconds_between(a: &[u8], b: &[u8], unit: StampUnit) -> Option<f64> {
 }
 
 /// The timestamp `stamp` (as written, in `unit`) plus `seconds`, as a plain decimal in `unit`, exact
-/// (nanoseconds rounded half to even to a whole number): the times of a trajectory resampled from its
-/// first pose's, or moved by an offset. None where `stamp` is no decimal, or the digits are too far
+/// to the nanosecond (rounded half to even; seconds with the stamp's decimals, and at least
+/// `at_least` of them up to 9: [`decimals`] of the step of a grid of times, or of the offset): the
+/// times of a trajectory resampled from its first pose's, or moved by an offset. None where `stamp` is no decimal, or the digits are too far
 /// apart.
-pub fn plus_seconds(stamp: &[u8], unit: StampUnit, seconds: f64) -> Option<String> {
+pub fn plus_seconds(stamp: &[u8], unit: StampUnit, seconds: f64, at_least: u32) -> Option<String> {
     let a = Decimal::parse(stamp)?;
     let b = Decimal::parse(crate::format::shortest(seconds).as_bytes())?;
     let b_exponent = b.exponent - unit.exponent();
@@ -84,13 +85,41 @@ pub fn plus_seconds(stamp: &[u8], unit: StampUnit, seconds: f64) -> Option<Strin
         mantissa: sum.unsigned_abs(),
         exponent,
     };
+    // To the nanosecond, rounded half to even: seconds with as many decimals as the stamp has, and
+    // at least `at_least` (at most 9 of them), every time with as many (a grid of times lines up).
     let mut out = Vec::new();
     let decimals = match unit {
-        StampUnit::Seconds => u32::MAX,
+        StampUnit::Seconds => u32::try_from(-a.exponent).unwrap_or(0).max(at_least.min(9)),
         StampUnit::Nanoseconds => 0,
     };
     d.write(&mut out, 0, decimals);
+    if decimals > 0 {
+        let point = out.iter().position(|&c| c == b'.');
+        let written = point.map_or(0, |p| out.len() - p - 1);
+        if point.is_none() {
+            out.push(b'.');
+        }
+        out.resize(out.len() + decimals as usize - written, b'0');
+    }
     String::from_utf8(out).ok()
+}
+
+/// How many decimals `seconds` needs, to the nanosecond (9 for a step such as 1/30 s, 2 for 0.25).
+pub fn decimals(seconds: f64) -> u32 {
+    let text = crate::format::shortest(seconds);
+    let Some(d) = Decimal::parse(text.as_bytes()) else {
+        return 9;
+    };
+    if d.mantissa == 0 {
+        return 0;
+    }
+    let mut m = d.mantissa;
+    let mut e = d.exponent;
+    while m % 10 == 0 {
+        m /= 10;
+        e += 1;
+    }
+    u32::try_from(-e).unwrap_or(0).min(9)
 }
 
 /// 10^n for n ≤ 38.

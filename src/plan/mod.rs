@@ -7,7 +7,7 @@
 mod read;
 mod write;
 
-pub use read::{Input, ReadSpec};
+pub use read::{Input, ReadSpec, NO_FORM};
 pub use write::WriteSpec;
 
 use crate::cli::{OnError, OutputArgs, ReportArgs, RotationArgs, SignPolicy, StreamArgs};

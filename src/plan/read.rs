@@ -18,7 +18,7 @@ use std::io::{self, IsTerminal, Read};
 use std::path::PathBuf;
 
 /// Why text needs `--from`, and what a trajectory file with no header needs instead.
-const NO_FORM: &str = "--from FORM is needed: values as text do not say their form (CSV columns, JSON \
+pub const NO_FORM: &str = "--from FORM is needed: values as text do not say their form (CSV columns, JSON \
                        keys and trajectory headers do); a trajectory file with no header (as KITTI's \
                        and evo's TUM files) is read with -i tum, -i kitti or -i euroc";
 
@@ -41,6 +41,7 @@ fn no_form_of(values: &[String]) -> String {
 }
 
 /// How the input is opened: `-i`, `--format`, `--file` and the CSV and JSON options.
+#[derive(Clone, Debug)]
 pub struct ReadSpec {
     file: Option<PathBuf>,
     format: Option<Format>,
@@ -93,14 +94,16 @@ impl ReadSpec {
         Ok(spec)
     }
 
-    /// How one of two files of poses is opened (`rot ape GT EST`): `file` (`-` for standard input), in
-    /// `format` or the one it says, TUM and EuRoC timestamps in `stamp_unit` where given.
+    /// How a file of poses is opened (`rot ape GT EST`, `rot resample`): `file` (`-` for standard
+    /// input), in `format` or the one it says (a file of plain lines of 8 or 12 numbers TUM's or
+    /// KITTI's), TUM and EuRoC timestamps in `stamp_unit` where given.
     pub fn of_file(
         file: PathBuf,
         format: Option<Format>,
         stamp_unit: Option<StampUnit>,
         scalar_last: bool,
     ) -> Result<ReadSpec, Error> {
+        let format = format.or_else(|| poses_by_count(&file));
         let spec = ReadSpec {
             file: Some(file),
             format,
@@ -170,6 +173,15 @@ impl ReadSpec {
             ));
         }
         Ok(())
+    }
+
+    /// The same, a file of plain lines of 8 or 12 numbers read as TUM or KITTI where no format is
+    /// named (`rot check --trajectory`).
+    pub fn as_trajectory(mut self) -> ReadSpec {
+        if let (None, Some(file)) = (self.format, &self.file) {
+            self.format = poses_by_count(file);
+        }
+        self
     }
 
     /// Whether the input can be read again from its start: a regular file (not standard input, nor
@@ -472,4 +484,28 @@ fn waiting(format: Option<Format>, form: Option<Form>, vectors: bool) -> String 
         }
     };
     format!("reading {what} from the terminal; end with Ctrl-D")
+}
+
+/// The trajectory format of a file of plain lines that says none (evo's TUM and KITTI files have no
+/// header): 8 numbers a line are TUM's, 12 KITTI's. None for anything else, which is then read as it
+/// says.
+fn poses_by_count(path: &std::path::Path) -> Option<Format> {
+    use std::io::BufRead;
+    if path.as_os_str() == "-" {
+        return None;
+    }
+    let file = std::io::BufReader::new(std::fs::File::open(path).ok()?);
+    let line = file
+        .lines()
+        .map_while(Result::ok)
+        .find(|l| !l.trim().is_empty() && !l.starts_with('#'))?;
+    let words: Vec<&str> = line.split_whitespace().collect();
+    if !words.iter().all(|w| w.parse::<f64>().is_ok()) {
+        return None;
+    }
+    match words.len() {
+        8 => Some(Format::Tum),
+        12 => Some(Format::Kitti),
+        _ => None,
+    }
 }

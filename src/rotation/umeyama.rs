@@ -3,7 +3,7 @@
 //! Σ ‖yᵢ − (c R xᵢ + t)‖², as evo's `umeyama_alignment`, with its sums compensated.
 
 use super::{Angle, Pose, Rotation, Sum};
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::{Matrix3, Matrix4};
 
 /// A similarity transform: p ↦ c R p + t.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -119,6 +119,46 @@ pub fn umeyama(x: &[[f64; 3]], y: &[[f64; 3]], with_scale: bool) -> Result<Simil
 }
 
 impl Moments {
+    /// The rotation R maximising tr(Rᵀ Σ), Σ the covariance of y and x, as the unit quaternion of
+    /// the largest eigenvalue of Horn's (1987) symmetric 4×4 matrix of Σ, with that eigenvalue (tr(D
+    /// S) of Umeyama's eq. 42) and the next. Umeyama's R = U S Vᵀ is that rotation; found through an
+    /// eigenvector of a matrix linear in Σ, it keeps the precision an SVD through ΣᵀΣ loses (the
+    /// rotation of points spread 1e-4 across a line, to 1e-8 rather than 1e-1).
+    fn horn(cov: &Matrix3<f64>) -> ([f64; 4], f64, f64) {
+        // s(a, b) = Σ x_a y_b.
+        let s = |a: usize, b: usize| cov[(b, a)];
+        let (xx, xy, xz) = (s(0, 0), s(0, 1), s(0, 2));
+        let (yx, yy, yz) = (s(1, 0), s(1, 1), s(1, 2));
+        let (zx, zy, zz) = (s(2, 0), s(2, 1), s(2, 2));
+        let n = Matrix4::new(
+            xx + yy + zz,
+            yz - zy,
+            zx - xz,
+            xy - yx,
+            yz - zy,
+            xx - yy - zz,
+            xy + yx,
+            zx + xz,
+            zx - xz,
+            xy + yx,
+            -xx + yy - zz,
+            yz + zy,
+            xy - yx,
+            zx + xz,
+            yz + zy,
+            -xx - yy + zz,
+        );
+        let eigen = n.symmetric_eigen();
+        let mut order = [0, 1, 2, 3];
+        order.sort_by(|&i, &j| eigen.eigenvalues[j].total_cmp(&eigen.eigenvalues[i]));
+        let q = eigen.eigenvectors.column(order[0]);
+        (
+            [q[0], q[1], q[2], q[3]],
+            eigen.eigenvalues[order[0]],
+            eigen.eigenvalues[order[1]],
+        )
+    }
+
     /// The similarity (with `with_scale`, else the rigid motion) that best maps the points x onto
     /// the y: y ≈ c R x + t (Umeyama).
     pub fn similarity(&self, with_scale: bool) -> Result<Similarity, AlignError> {
@@ -127,36 +167,25 @@ impl Moments {
             return Err(AlignError::TooFew(n));
         }
         let (mean_x, mean_y, sigma_x, cov) = self.central();
-        let svd = cov.svd(true, true);
-        let (u, v_t, d) = (
-            svd.u.expect("computed"),
-            svd.v_t.expect("computed"),
-            svd.singular_values,
-        );
-        // Spread across a line of less than 1e-10 of the spread along it is rounding, not a
-        // direction (the variances' ratio 1e-20).
-        if d.iter().filter(|&&s| s > 1e-20 * d.max()).count() < 2 {
+        let (q, largest, second) = Moments::horn(&cov);
+        if across(largest, second) < 1e-6 {
             return Err(AlignError::Degenerate(n));
         }
-        // S, eq. 43: a right-handed result (Kabsch).
-        let mut s = Vector3::new(1.0, 1.0, 1.0);
-        if u.determinant() * v_t.determinant() < 0.0 {
-            s[2] = -1.0;
-        }
-        // Rotation, eq. 40; scale and translation, eq. 42 and 41.
-        let r = u * Matrix3::from_diagonal(&s) * v_t;
-        let scale = if with_scale {
-            d.component_mul(&s).sum() / sigma_x
-        } else {
-            1.0
-        };
-        let rotation = Rotation::from_matrix(
-            std::array::from_fn(|i| std::array::from_fn(|j| r[(i, j)])),
-            f64::INFINITY,
-        )
-        .map_err(|_| AlignError::Degenerate(n))?
-        .rotation;
+        // Scale and translation, eq. 42 and 41.
+        let scale = if with_scale { largest / sigma_x } else { 1.0 };
+        let rotation = Rotation::from_quat(q, f64::INFINITY)
+            .map_err(|_| AlignError::Degenerate(n))?
+            .rotation;
         Ok(Similarity::moving(rotation, scale, mean_x, mean_y))
+    }
+
+    /// How far the points spread across the line they lie nearest, relative to their spread along
+    /// it (the square root of Umeyama's (d₂ + s d₃)/d₁): below about 1e-6 the rotation about the line
+    /// is rounding, and refused; below 1e-3, it is fixed by little (millimetres in metres).
+    pub fn spread(&self) -> f64 {
+        let (_, _, _, cov) = self.central();
+        let (_, first, second) = Moments::horn(&cov);
+        across(first, second)
     }
 
     /// The turn about z and the translation that best map the points x onto the y (the "posyaw"
@@ -176,6 +205,17 @@ impl Moments {
         }
         let rotation = yaw_rotation(a.atan2(b));
         Ok(Similarity::moving(rotation, 1.0, mean_x, mean_y))
+    }
+}
+
+/// The spread across the line from Horn's two largest eigenvalues, d₁ + d₂ + s d₃ and d₁ − d₂ − s d₃.
+fn across(first: f64, second: f64) -> f64 {
+    let gap = (first - second).max(0.0) / 2.0;
+    let d1 = first - gap;
+    if d1 > 0.0 {
+        (gap / d1).sqrt()
+    } else {
+        0.0
     }
 }
 

@@ -29,6 +29,9 @@ pub struct Trajectory {
     pub form: Option<Form>,
     /// How many poses it has.
     pub count: usize,
+    /// How far its rotation matrices (of pose34 or 4×4 poses, as KITTI's) are from rotations, at
+    /// most, in radians: 0 for other forms.
+    pub matrix_error: f64,
     /// Its poses, in the order read (none where it was too long to hold: [`Reading::hold`]).
     pub poses: Vec<Pose>,
     /// Its timestamps in seconds, as evo reads them (a double of the decimal, nanoseconds over 1e9),
@@ -144,15 +147,15 @@ pub struct Reading {
     /// Keep its poses and timestamps as written where it has no more poses than this (else only
     /// their count and times in seconds: what pairing needs).
     pub hold: usize,
-    /// It is the second of two inputs, as its messages say.
-    pub second: bool,
+    /// It is one of two inputs, whose messages name it.
+    pub named: bool,
 }
 
 impl Reading {
     /// All of it, its warnings reported.
     pub const WHOLE: Reading = Reading {
         hold: usize::MAX,
-        second: false,
+        named: false,
     };
 }
 
@@ -166,7 +169,7 @@ pub fn read(
     how: Reading,
     mut diag: Option<&mut Diagnostics>,
 ) -> Result<Trajectory, Error> {
-    let (format, poses) = Poses::open(spec, from, options, how.second)?;
+    let (format, poses) = Poses::open(spec, from, options, how.named)?;
     let mut t = Trajectory {
         name: spec.what(),
         format: Some(format),
@@ -176,6 +179,7 @@ pub fn read(
         return Ok(t); // an empty input
     };
     t.form = Some(poses.form);
+    let matrices = matches!(poses.form, Form::Pose | Form::Pose34);
     let mut stamps: Vec<f64> = Vec::new();
     let mut missing: Option<Location> = None;
     while let Some(at) = poses.next(diag.as_deref_mut())? {
@@ -200,6 +204,9 @@ pub fn read(
             None => {
                 missing.get_or_insert(at);
             }
+        }
+        if matrices {
+            t.matrix_error = t.matrix_error.max(poses.error);
         }
         if t.count < how.hold {
             t.poses.push(*poses.pose());
@@ -226,22 +233,34 @@ pub struct Poses {
     input: Input,
     form: Form,
     options: FormOptions,
-    second: bool,
+    /// The name its messages give it, where they give one.
+    name: Option<String>,
     values: Vec<Value>,
     pose: Pose,
+    /// The input's own error of the pose read last, in radians of rotation.
+    error: f64,
     ended: bool,
 }
 
 impl Poses {
-    /// Opens the trajectory `spec` names (the `second` of two inputs, as its messages say): its
-    /// format, and its poses (none where it is empty).
+    /// Opens the trajectory `spec` names (one of two inputs, whose messages name it, where
+    /// `named`): its format, and its poses (none where it is empty).
     pub fn open(
         spec: &ReadSpec,
         from: Option<Form>,
         options: &FormOptions,
-        second: bool,
+        named: bool,
     ) -> Result<(Format, Option<Poses>), Error> {
-        let input = spec.open(Source::Stream, Holds::given(from))?;
+        let input = match spec.open(Source::Stream, Holds::given(from)) {
+            Err(Error::Usage(m)) if named && m == crate::plan::NO_FORM => {
+                return Err(Error::usage(format!(
+                    "{}: neither its lines nor its name say its format: give it with -i (tum, \
+                     kitti, euroc, csv, json; -i euroc,tum for each its own)",
+                    spec.what()
+                )))
+            }
+            opened => opened?,
+        };
         let format = input.format;
         let Some(form) = input.form else {
             return Ok((format, None));
@@ -258,9 +277,10 @@ impl Poses {
             input,
             form,
             options: *options,
-            second,
+            name: named.then(|| spec.what()),
             values: Vec::with_capacity(16),
             pose: Pose::identity(),
+            error: 0.0,
             ended: false,
         };
         Ok((format, Some(poses)))
@@ -268,10 +288,10 @@ impl Poses {
 
     /// Goes to the next record: its location, or none at the end.
     fn advance(&mut self) -> Result<Option<Location>, Error> {
-        let second = self.second;
-        let place = |at: Location| match at {
-            Location::Line(n) if second => Location::Second(n),
-            at => at,
+        let name = self.name.as_deref();
+        let place = |at: Location| match (at, name) {
+            (Location::Line(n), Some(name)) => Location::of(n, name),
+            (at, _) => at,
         };
         let at = self
             .input
@@ -310,6 +330,7 @@ impl Poses {
             diag.warn_if(at, read.warning.take())?;
         }
         self.pose = read.pose;
+        self.error = read.error;
         Ok(Some(at))
     }
 

@@ -10,7 +10,7 @@ use super::{pose_at_time, read, Poses, Reading, Trajectory};
 use crate::diag::{Diagnostics, Error, Location};
 use crate::form::{Form, FormOptions};
 use crate::format::shortest;
-use crate::io::stamp::{plus_seconds, StampUnit};
+use crate::io::stamp::{decimals, plus_seconds, StampUnit};
 use crate::io::Format;
 use crate::plan::ReadSpec;
 use crate::rotation::Pose;
@@ -99,17 +99,29 @@ impl Paired {
     ) -> Result<Paired, Error> {
         // Held whole where they must be, else up to HOLD poses each.
         let rereadable = !hold && !pairing.interpolate && specs.iter().all(ReadSpec::rereadable);
-        let reading = |second| Reading {
+        let reading = Reading {
             hold: if rereadable { HOLD } else { usize::MAX },
-            second,
+            named: true,
         };
-        let gt = read(&specs[0], None, options, reading(false), Some(diag))?;
-        let est = read(&specs[1], None, options, reading(true), Some(diag))?;
+        let gt = read(&specs[0], None, options, reading, Some(diag))?;
+        let est = read(&specs[1], None, options, reading, Some(diag))?;
         for t in [&gt, &est] {
             if t.is_empty() {
                 return Err(Error::input(
                     Location::Arguments,
                     format!("{} has no poses to compare", t.name),
+                ));
+            }
+        }
+        for t in [&gt, &est] {
+            if t.matrix_error > 1e-9 {
+                diag.inform(&format!(
+                    "{}: its rotation matrices are rotations only to about {} rad (as their digits \
+                     are written); rot compares the rotations nearest them, evo the matrices as \
+                     written, so errors that involve the rotations (RPE's, and --relation angle, \
+                     full and rot) can differ from evo's well beyond rounding",
+                    t.name,
+                    crate::format::short(t.matrix_error)
                 ));
             }
         }
@@ -132,14 +144,14 @@ impl Paired {
         }
         // Timestamps out of order pair poses out of order: read again whole (the warnings were
         // given the first time).
-        let again = |spec, second| {
+        let again = |spec| {
             let how = Reading {
                 hold: usize::MAX,
-                second,
+                named: true,
             };
             read(spec, None, options, how, None)
         };
-        let (gt, est) = (again(&specs[0], false)?, again(&specs[1], true)?);
+        let (gt, est) = (again(&specs[0])?, again(&specs[1])?);
         Paired::held(gt, est, pairs, pairing)
     }
 
@@ -196,7 +208,7 @@ impl Paired {
             for &i in ids {
                 let (text, _) = t.stamp_text(i).expect("every pose has its timestamp");
                 match (gt_interpolated && pairing.offset != 0.0)
-                    .then(|| plus_seconds(text, unit, pairing.offset))
+                    .then(|| plus_seconds(text, unit, pairing.offset, decimals(pairing.offset)))
                     .flatten()
                 {
                     Some(moved) => times.text.extend_from_slice(moved.as_bytes()),
@@ -274,15 +286,15 @@ impl Paired {
                 pairs,
                 options,
             } => {
-                let again = |spec, second| -> Result<Cursor, Error> {
-                    let (_, poses) = Poses::open(spec, None, options, second)?;
+                let again = |spec| -> Result<Cursor, Error> {
+                    let (_, poses) = Poses::open(spec, None, options, true)?;
                     Ok(Cursor {
                         poses: poses.ok_or_else(|| changed(spec))?,
                         next: 0,
                     })
                 };
-                let mut gt = again(&specs[0], false)?;
-                let mut est = again(&specs[1], true)?;
+                let mut gt = again(&specs[0])?;
+                let mut est = again(&specs[1])?;
                 for k in 0..n {
                     gt.to(pairs.first[k], &specs[0])?;
                     est.to(pairs.second[k], &specs[1])?;

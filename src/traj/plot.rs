@@ -22,7 +22,7 @@ struct Run {
     count: usize,
     least: (f64, f64),
     largest: (f64, f64),
-    at: (f64, f64),
+    at: [f64; 3],
 }
 
 /// What `--plot` draws, gathered pair by pair.
@@ -33,12 +33,12 @@ pub struct Plot {
     run_length: usize,
     poses: usize,
     errors: usize,
-    gt: Vec<(f64, f64)>,
-    est: Vec<(f64, f64)>,
+    gt: Vec<[f64; 3]>,
+    est: Vec<[f64; 3]>,
     /// (time, error) of each run's least and largest, in time order.
     curve: Vec<(f64, f64)>,
-    /// (x, y, error) of each run's largest.
-    dots: Vec<(f64, f64, f64)>,
+    /// Where each run's largest was, and it.
+    dots: Vec<([f64; 3], f64)>,
     run: Option<Run>,
     /// The time of the first error (seconds), where the pairs have times.
     start: Option<f64>,
@@ -51,6 +51,8 @@ pub struct Labels {
     pub title: String,
     /// The errors' unit ("m", "rad", "°", or none).
     pub unit: &'static str,
+    /// Whether EST was aligned to GT.
+    pub aligned: bool,
 }
 
 impl Plot {
@@ -75,8 +77,8 @@ impl Plot {
     /// Takes a pair of poses (EST's aligned), for the trajectories.
     pub fn pose(&mut self, gt: &Pose, est: &Pose) {
         if self.poses % self.stride == 0 {
-            self.gt.push((gt.translation[0], gt.translation[1]));
-            self.est.push((est.translation[0], est.translation[1]));
+            self.gt.push(gt.translation);
+            self.est.push(est.translation);
         }
         self.poses += 1;
     }
@@ -91,7 +93,7 @@ impl Plot {
             }
         };
         self.errors += 1;
-        let here = (at.translation[0], at.translation[1]);
+        let here = at.translation;
         let run = self.run.get_or_insert(Run {
             count: 0,
             least: (t, error),
@@ -124,7 +126,7 @@ impl Plot {
         if b != a {
             self.curve.push(b);
         }
-        self.dots.push((run.at.0, run.at.1, run.largest.1));
+        self.dots.push((run.at, run.largest.1));
     }
 
     /// Draws the picture into `path`, an SVG file.
@@ -156,40 +158,52 @@ impl Plot {
         };
         let (low, high) = (stats.min, stats.max.max(stats.min + f64::MIN_POSITIVE));
 
-        // The trajectories from above, x and y at one scale.
-        let (xs, ys) = square(self.gt.iter().chain(&self.est).copied(), map.dim_in_pixel());
+        // The trajectories in the plane of GT's two axes of most motion (x-y from above for most;
+        // x-z for a camera's KITTI poses, y down), at one scale.
+        let (a, b) = plane(&self.gt);
+        let on = |p: &[f64; 3]| (p[a], p[b]);
+        let (xs, ys) = square(self.gt.iter().chain(&self.est).map(on), map.dim_in_pixel());
+        let names = ["x", "y", "z"];
+        let caption = match (a, b) {
+            (0, 1) => "from above (x-y)".to_string(),
+            _ => format!("{}-{}, the plane of most motion", names[a], names[b]),
+        };
         let mut chart = ChartBuilder::on(&map)
-            .caption("from above (x-y)", ("sans-serif", 16))
+            .caption(caption, ("sans-serif", 16))
             .margin(12)
             .x_label_area_size(40)
             .y_label_area_size(60)
             .build_cartesian_2d(xs.0..xs.1, ys.0..ys.1)?;
         chart
             .configure_mesh()
-            .x_desc("x [m]")
-            .y_desc("y [m]")
+            .x_desc(format!("{} [m]", names[a]))
+            .y_desc(format!("{} [m]", names[b]))
             .label_style(("sans-serif", 12))
             .axis_desc_style(("sans-serif", 14))
             .light_line_style(WHITE)
             .draw()?;
         chart
             .draw_series(LineSeries::new(
-                self.gt.iter().copied(),
+                self.gt.iter().map(on),
                 BLACK.stroke_width(2),
             ))?
             .label("GT")
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK.stroke_width(2)));
         chart
             .draw_series(LineSeries::new(
-                self.est.iter().copied(),
+                self.est.iter().map(on),
                 RGBColor(150, 150, 150).stroke_width(1),
             ))?
-            .label("EST, aligned: its error in colour")
+            .label(if labels.aligned {
+                "EST, aligned; dots: its error"
+            } else {
+                "EST; dots: its error"
+            })
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], RGBColor(150, 150, 150)));
         chart.draw_series(
-            self.dots.iter().map(|&(x, y, e)| {
-                Circle::new((x, y), 3, colour((e - low) / (high - low)).filled())
-            }),
+            self.dots
+                .iter()
+                .map(|(p, e)| Circle::new(on(p), 3, colour((e - low) / (high - low)).filled())),
         )?;
         chart
             .configure_series_labels()
@@ -217,7 +231,7 @@ impl Plot {
         scale.draw_series((0..steps).map(|i| {
             let (a, b) = (i as f64 / steps as f64, (i + 1) as f64 / steps as f64);
             let (y0, y1) = (low + a * (high - low), low + b * (high - low));
-            Rectangle::new([(0.0, y0), (1.0, y1)], colour((a + b) / 2.0).filled())
+            Rectangle::new([(0.0, y0), (0.75, y1)], colour((a + b) / 2.0).filled())
         }))?;
 
         // The error over time, with its statistics.
@@ -231,7 +245,8 @@ impl Plot {
             .margin(12)
             .x_label_area_size(40)
             .y_label_area_size(70)
-            .build_cartesian_2d(0.0..t_end, 0.0..high * 1.05)?;
+            // (Room above the errors for the legend.)
+            .build_cartesian_2d(0.0..t_end, 0.0..high * 1.3)?;
         let x_desc = if self.timed {
             "time since the first pair [s]"
         } else {
@@ -277,7 +292,31 @@ impl Plot {
     }
 }
 
-/// The ranges of x and y that hold `points` at one scale in an area of `pixels`, with a margin.
+/// The two axes along which `points` spread most, in order.
+fn plane(points: &[[f64; 3]]) -> (usize, usize) {
+    let range = |k: usize| {
+        let (lo, hi) = points
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
+                (lo.min(p[k]), hi.max(p[k]))
+            });
+        if hi >= lo {
+            hi - lo
+        } else {
+            0.0
+        }
+    };
+    let r = [range(0), range(1), range(2)];
+    let least = (0..3).fold(2, |m, k| if r[k] < r[m] { k } else { m });
+    match least {
+        0 => (1, 2),
+        1 => (0, 2),
+        _ => (0, 1),
+    }
+}
+
+/// The ranges of x and y that hold `points` at one scale in an area of `pixels`, with a margin (and
+/// room above for the legend).
 fn square(
     points: impl Iterator<Item = (f64, f64)>,
     pixels: (u32, u32),
@@ -298,7 +337,11 @@ fn square(
     let (cx, cy) = ((x0 + x1) / 2.0, (y0 + y1) / 2.0);
     let half_y = ((y1 - y0) / 2.0).max((x1 - x0) / 2.0 / aspect).max(1e-9) * 1.08;
     let half_x = half_y * aspect;
-    ((cx - half_x, cx + half_x), (cy - half_y, cy + half_y))
+    let room = 0.35 * half_y;
+    (
+        (cx - half_x, cx + half_x),
+        (cy - half_y, cy + half_y + room),
+    )
 }
 
 /// A colour for `f` in [0, 1], from dark blue through green to yellow (as viridis).
