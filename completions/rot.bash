@@ -119,7 +119,7 @@ _rot() {
             return 0
             ;;
         rot__subcmd__align)
-            opts="-i -a -s -t -o -q -h --input --stamp-unit --max-dt --offset --by-index --interpolate --align --align-first --to --apply --output --out --precision --strict --quiet --help"
+            opts="-i -a -s -t -d -o -q -h --input --stamp-unit --max-dt --offset --by-index --interpolate --align --align-first --to --apply --degrees --output --out --precision --strict --quiet --help"
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
                 return 0

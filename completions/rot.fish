@@ -190,7 +190,7 @@ complete -c rot -n "__fish_rot_using_subcommand convert" -l out -d 'Write to thi
 complete -c rot -n "__fish_rot_using_subcommand convert" -l columns -d 'CSV columns of the values read, in the form\'s order [default: the form\'s own: qw,qx,qy,qz; r11,...,r33; ax,ay,az,angle; rx,ry,rz; yaw,pitch,roll (ZYX), roll,pitch,yaw (xyz) or euler_SEQ_1,euler_SEQ_2,euler_SEQ_3; tx,ty,tz,...]' -r
 complete -c rot -n "__fish_rot_using_subcommand convert" -l key -d 'JSON key of the member read [default: the form\'s own: quat, quat_xyzw, matrix, axis_angle, rotvec, ypr, rpy, euler_SEQ, tq, ...]' -r
 complete -c rot -n "__fish_rot_using_subcommand convert" -l delimiter -d 'CSV delimiter: one character, or tab [default: the header\'s (a comma, a tab or a semicolon), tab for .tsv files, else ,]' -r
-complete -c rot -n "__fish_rot_using_subcommand convert" -l stamp-unit -d 'The unit of a TUM or EuRoC input\'s timestamps, where the file does not hold its format\'s (seconds for TUM, nanoseconds for EuRoC): a TUM file of nanoseconds, as some tools write' -r -f -a "s\t'Seconds, a decimal (TUM)'
+complete -c rot -n "__fish_rot_using_subcommand convert" -l stamp-unit -d 'The unit of a TUM or EuRoC input\'s timestamps, where the file does not hold its format\'s (seconds for TUM, nanoseconds for EuRoC): a TUM file of nanoseconds, as some tools write; for two trajectory files, one for both or one each (--stamp-unit s,ns)' -r -f -a "s\t'Seconds, a decimal (TUM)'
 ns\t'Nanoseconds, an integer (EuRoC)'"
 complete -c rot -n "__fish_rot_using_subcommand convert" -l on-error -d 'What to do with a bad record' -r -f -a "fail\t'Stop with status 1, after writing every earlier record'
 skip\t'Drop the record (with a message), and go on'
@@ -356,7 +356,7 @@ complete -c rot -n "__fish_rot_using_subcommand compose" -l out -d 'Write to thi
 complete -c rot -n "__fish_rot_using_subcommand compose" -l columns -d 'CSV columns of the values read, in the form\'s order [default: the form\'s own: qw,qx,qy,qz; r11,...,r33; ax,ay,az,angle; rx,ry,rz; yaw,pitch,roll (ZYX), roll,pitch,yaw (xyz) or euler_SEQ_1,euler_SEQ_2,euler_SEQ_3; tx,ty,tz,...]' -r
 complete -c rot -n "__fish_rot_using_subcommand compose" -l key -d 'JSON key of the member read [default: the form\'s own: quat, quat_xyzw, matrix, axis_angle, rotvec, ypr, rpy, euler_SEQ, tq, ...]' -r
 complete -c rot -n "__fish_rot_using_subcommand compose" -l delimiter -d 'CSV delimiter: one character, or tab [default: the header\'s (a comma, a tab or a semicolon), tab for .tsv files, else ,]' -r
-complete -c rot -n "__fish_rot_using_subcommand compose" -l stamp-unit -d 'The unit of a TUM or EuRoC input\'s timestamps, where the file does not hold its format\'s (seconds for TUM, nanoseconds for EuRoC): a TUM file of nanoseconds, as some tools write' -r -f -a "s\t'Seconds, a decimal (TUM)'
+complete -c rot -n "__fish_rot_using_subcommand compose" -l stamp-unit -d 'The unit of a TUM or EuRoC input\'s timestamps, where the file does not hold its format\'s (seconds for TUM, nanoseconds for EuRoC): a TUM file of nanoseconds, as some tools write; for two trajectory files, one for both or one each (--stamp-unit s,ns)' -r -f -a "s\t'Seconds, a decimal (TUM)'
 ns\t'Nanoseconds, an integer (EuRoC)'"
 complete -c rot -n "__fish_rot_using_subcommand compose" -l on-error -d 'What to do with a bad record' -r -f -a "fail\t'Stop with status 1, after writing every earlier record'
 skip\t'Drop the record (with a message), and go on'
@@ -522,7 +522,7 @@ complete -c rot -n "__fish_rot_using_subcommand invert" -l out -d 'Write to this
 complete -c rot -n "__fish_rot_using_subcommand invert" -l columns -d 'CSV columns of the values read, in the form\'s order [default: the form\'s own: qw,qx,qy,qz; r11,...,r33; ax,ay,az,angle; rx,ry,rz; yaw,pitch,roll (ZYX), roll,pitch,yaw (xyz) or euler_SEQ_1,euler_SEQ_2,euler_SEQ_3; tx,ty,tz,...]' -r
 complete -c rot -n "__fish_rot_using_subcommand invert" -l key -d 'JSON key of the member read [default: the form\'s own: quat, quat_xyzw, matrix, axis_angle, rotvec, ypr, rpy, euler_SEQ, tq, ...]' -r
 complete -c rot -n "__fish_rot_using_subcommand invert" -l delimiter -d 'CSV delimiter: one character, or tab [default: the header\'s (a comma, a tab or a semicolon), tab for .tsv files, else ,]' -r
-complete -c rot -n "__fish_rot_using_subcommand invert" -l stamp-unit -d 'The unit of a TUM or EuRoC input\'s timestamps, where the file does not hold its format\'s (seconds for TUM, nanoseconds for EuRoC): a TUM file of nanoseconds, as some tools write' -r -f -a "s\t'Seconds, a decimal (TUM)'
+complete -c rot -n "__fish_rot_using_subcommand invert" -l stamp-unit -d 'The unit of a TUM or EuRoC input\'s timestamps, where the file does not hold its format\'s (seconds for TUM, nanoseconds for EuRoC): a TUM file of nanoseconds, as some tools write; for two trajectory files, one for both or one each (--stamp-unit s,ns)' -r -f -a "s\t'Seconds, a decimal (TUM)'
 ns\t'Nanoseconds, an integer (EuRoC)'"
 complete -c rot -n "__fish_rot_using_subcommand invert" -l on-error -d 'What to do with a bad record' -r -f -a "fail\t'Stop with status 1, after writing every earlier record'
 skip\t'Drop the record (with a message), and go on'
@@ -589,7 +589,7 @@ complete -c rot -n "__fish_rot_using_subcommand apply" -l out -d 'Write to this 
 complete -c rot -n "__fish_rot_using_subcommand apply" -l columns -d 'CSV columns of the values read, in the form\'s order [default: the form\'s own: qw,qx,qy,qz; r11,...,r33; ax,ay,az,angle; rx,ry,rz; yaw,pitch,roll (ZYX), roll,pitch,yaw (xyz) or euler_SEQ_1,euler_SEQ_2,euler_SEQ_3; tx,ty,tz,...]' -r
 complete -c rot -n "__fish_rot_using_subcommand apply" -l key -d 'JSON key of the member read [default: the form\'s own: quat, quat_xyzw, matrix, axis_angle, rotvec, ypr, rpy, euler_SEQ, tq, ...]' -r
 complete -c rot -n "__fish_rot_using_subcommand apply" -l delimiter -d 'CSV delimiter: one character, or tab [default: the header\'s (a comma, a tab or a semicolon), tab for .tsv files, else ,]' -r
-complete -c rot -n "__fish_rot_using_subcommand apply" -l stamp-unit -d 'The unit of a TUM or EuRoC input\'s timestamps, where the file does not hold its format\'s (seconds for TUM, nanoseconds for EuRoC): a TUM file of nanoseconds, as some tools write' -r -f -a "s\t'Seconds, a decimal (TUM)'
+complete -c rot -n "__fish_rot_using_subcommand apply" -l stamp-unit -d 'The unit of a TUM or EuRoC input\'s timestamps, where the file does not hold its format\'s (seconds for TUM, nanoseconds for EuRoC): a TUM file of nanoseconds, as some tools write; for two trajectory files, one for both or one each (--stamp-unit s,ns)' -r -f -a "s\t'Seconds, a decimal (TUM)'
 ns\t'Nanoseconds, an integer (EuRoC)'"
 complete -c rot -n "__fish_rot_using_subcommand apply" -l on-error -d 'What to do with a bad record' -r -f -a "fail\t'Stop with status 1, after writing every earlier record'
 skip\t'Drop the record (with a message), and go on'
@@ -702,7 +702,7 @@ complete -c rot -n "__fish_rot_using_subcommand check" -l out -d 'Write to this 
 complete -c rot -n "__fish_rot_using_subcommand check" -l columns -d 'CSV columns of the values read, in the form\'s order [default: the form\'s own: qw,qx,qy,qz; r11,...,r33; ax,ay,az,angle; rx,ry,rz; yaw,pitch,roll (ZYX), roll,pitch,yaw (xyz) or euler_SEQ_1,euler_SEQ_2,euler_SEQ_3; tx,ty,tz,...]' -r
 complete -c rot -n "__fish_rot_using_subcommand check" -l key -d 'JSON key of the member read [default: the form\'s own: quat, quat_xyzw, matrix, axis_angle, rotvec, ypr, rpy, euler_SEQ, tq, ...]' -r
 complete -c rot -n "__fish_rot_using_subcommand check" -l delimiter -d 'CSV delimiter: one character, or tab [default: the header\'s (a comma, a tab or a semicolon), tab for .tsv files, else ,]' -r
-complete -c rot -n "__fish_rot_using_subcommand check" -l stamp-unit -d 'The unit of a TUM or EuRoC input\'s timestamps, where the file does not hold its format\'s (seconds for TUM, nanoseconds for EuRoC): a TUM file of nanoseconds, as some tools write' -r -f -a "s\t'Seconds, a decimal (TUM)'
+complete -c rot -n "__fish_rot_using_subcommand check" -l stamp-unit -d 'The unit of a TUM or EuRoC input\'s timestamps, where the file does not hold its format\'s (seconds for TUM, nanoseconds for EuRoC): a TUM file of nanoseconds, as some tools write; for two trajectory files, one for both or one each (--stamp-unit s,ns)' -r -f -a "s\t'Seconds, a decimal (TUM)'
 ns\t'Nanoseconds, an integer (EuRoC)'"
 complete -c rot -n "__fish_rot_using_subcommand check" -l on-error -d 'What to do with a bad record' -r -f -a "fail\t'Stop with status 1, after writing every earlier record'
 skip\t'Drop the record (with a message), and go on'
@@ -819,7 +819,7 @@ complete -c rot -n "__fish_rot_using_subcommand diff" -l out -d 'Write to this f
 complete -c rot -n "__fish_rot_using_subcommand diff" -l columns -d 'CSV columns of the values read, in the form\'s order [default: the form\'s own: qw,qx,qy,qz; r11,...,r33; ax,ay,az,angle; rx,ry,rz; yaw,pitch,roll (ZYX), roll,pitch,yaw (xyz) or euler_SEQ_1,euler_SEQ_2,euler_SEQ_3; tx,ty,tz,...]' -r
 complete -c rot -n "__fish_rot_using_subcommand diff" -l key -d 'JSON key of the member read [default: the form\'s own: quat, quat_xyzw, matrix, axis_angle, rotvec, ypr, rpy, euler_SEQ, tq, ...]' -r
 complete -c rot -n "__fish_rot_using_subcommand diff" -l delimiter -d 'CSV delimiter: one character, or tab [default: the header\'s (a comma, a tab or a semicolon), tab for .tsv files, else ,]' -r
-complete -c rot -n "__fish_rot_using_subcommand diff" -l stamp-unit -d 'The unit of a TUM or EuRoC input\'s timestamps, where the file does not hold its format\'s (seconds for TUM, nanoseconds for EuRoC): a TUM file of nanoseconds, as some tools write' -r -f -a "s\t'Seconds, a decimal (TUM)'
+complete -c rot -n "__fish_rot_using_subcommand diff" -l stamp-unit -d 'The unit of a TUM or EuRoC input\'s timestamps, where the file does not hold its format\'s (seconds for TUM, nanoseconds for EuRoC): a TUM file of nanoseconds, as some tools write; for two trajectory files, one for both or one each (--stamp-unit s,ns)' -r -f -a "s\t'Seconds, a decimal (TUM)'
 ns\t'Nanoseconds, an integer (EuRoC)'"
 complete -c rot -n "__fish_rot_using_subcommand diff" -l on-error -d 'What to do with a bad record' -r -f -a "fail\t'Stop with status 1, after writing every earlier record'
 skip\t'Drop the record (with a message), and go on'
@@ -858,7 +858,7 @@ complete -c rot -n "__fish_rot_using_subcommand hat" -l out -d 'Write to this fi
 complete -c rot -n "__fish_rot_using_subcommand hat" -l columns -d 'CSV columns of the values read, in the form\'s order [default: the form\'s own: qw,qx,qy,qz; r11,...,r33; ax,ay,az,angle; rx,ry,rz; yaw,pitch,roll (ZYX), roll,pitch,yaw (xyz) or euler_SEQ_1,euler_SEQ_2,euler_SEQ_3; tx,ty,tz,...]' -r
 complete -c rot -n "__fish_rot_using_subcommand hat" -l key -d 'JSON key of the member read [default: the form\'s own: quat, quat_xyzw, matrix, axis_angle, rotvec, ypr, rpy, euler_SEQ, tq, ...]' -r
 complete -c rot -n "__fish_rot_using_subcommand hat" -l delimiter -d 'CSV delimiter: one character, or tab [default: the header\'s (a comma, a tab or a semicolon), tab for .tsv files, else ,]' -r
-complete -c rot -n "__fish_rot_using_subcommand hat" -l stamp-unit -d 'The unit of a TUM or EuRoC input\'s timestamps, where the file does not hold its format\'s (seconds for TUM, nanoseconds for EuRoC): a TUM file of nanoseconds, as some tools write' -r -f -a "s\t'Seconds, a decimal (TUM)'
+complete -c rot -n "__fish_rot_using_subcommand hat" -l stamp-unit -d 'The unit of a TUM or EuRoC input\'s timestamps, where the file does not hold its format\'s (seconds for TUM, nanoseconds for EuRoC): a TUM file of nanoseconds, as some tools write; for two trajectory files, one for both or one each (--stamp-unit s,ns)' -r -f -a "s\t'Seconds, a decimal (TUM)'
 ns\t'Nanoseconds, an integer (EuRoC)'"
 complete -c rot -n "__fish_rot_using_subcommand hat" -l on-error -d 'What to do with a bad record' -r -f -a "fail\t'Stop with status 1, after writing every earlier record'
 skip\t'Drop the record (with a message), and go on'
@@ -942,7 +942,7 @@ complete -c rot -n "__fish_rot_using_subcommand identify" -l out -d 'Write to th
 complete -c rot -n "__fish_rot_using_subcommand identify" -l columns -d 'CSV columns of the values read, in the form\'s order [default: the form\'s own: qw,qx,qy,qz; r11,...,r33; ax,ay,az,angle; rx,ry,rz; yaw,pitch,roll (ZYX), roll,pitch,yaw (xyz) or euler_SEQ_1,euler_SEQ_2,euler_SEQ_3; tx,ty,tz,...]' -r
 complete -c rot -n "__fish_rot_using_subcommand identify" -l key -d 'JSON key of the member read [default: the form\'s own: quat, quat_xyzw, matrix, axis_angle, rotvec, ypr, rpy, euler_SEQ, tq, ...]' -r
 complete -c rot -n "__fish_rot_using_subcommand identify" -l delimiter -d 'CSV delimiter: one character, or tab [default: the header\'s (a comma, a tab or a semicolon), tab for .tsv files, else ,]' -r
-complete -c rot -n "__fish_rot_using_subcommand identify" -l stamp-unit -d 'The unit of a TUM or EuRoC input\'s timestamps, where the file does not hold its format\'s (seconds for TUM, nanoseconds for EuRoC): a TUM file of nanoseconds, as some tools write' -r -f -a "s\t'Seconds, a decimal (TUM)'
+complete -c rot -n "__fish_rot_using_subcommand identify" -l stamp-unit -d 'The unit of a TUM or EuRoC input\'s timestamps, where the file does not hold its format\'s (seconds for TUM, nanoseconds for EuRoC): a TUM file of nanoseconds, as some tools write; for two trajectory files, one for both or one each (--stamp-unit s,ns)' -r -f -a "s\t'Seconds, a decimal (TUM)'
 ns\t'Nanoseconds, an integer (EuRoC)'"
 complete -c rot -n "__fish_rot_using_subcommand identify" -l on-error -d 'What to do with a bad record' -r -f -a "fail\t'Stop with status 1, after writing every earlier record'
 skip\t'Drop the record (with a message), and go on'
@@ -963,7 +963,7 @@ json\t'JSON: objects one after another (JSON Lines, or pretty-printed), or one t
 tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
 kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
 euroc\t'EuRoC (ASL) CSV: timestamp in ns, p x y z, q w x y z'"
-complete -c rot -n "__fish_rot_using_subcommand ape" -l stamp-unit -d 'The unit of TUM or EuRoC timestamps, where a file does not hold its format\'s' -r -f -a "s\t'Seconds, a decimal (TUM)'
+complete -c rot -n "__fish_rot_using_subcommand ape" -l stamp-unit -d 'The unit of TUM or EuRoC timestamps, where a file does not hold its format\'s: one for both, or one each (--stamp-unit s,ns)' -r -f -a "s\t'Seconds, a decimal (TUM)'
 ns\t'Nanoseconds, an integer (EuRoC)'"
 complete -c rot -n "__fish_rot_using_subcommand ape" -l max-dt -d 'Pair each pose with the one of the other trajectory nearest in time, within this many seconds (as evo) [default: 0.01]' -r
 complete -c rot -n "__fish_rot_using_subcommand ape" -l offset -d 'Seconds added to EST\'s timestamps before they are paired [default: 0]' -r
@@ -1004,7 +1004,7 @@ json\t'JSON: objects one after another (JSON Lines, or pretty-printed), or one t
 tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
 kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
 euroc\t'EuRoC (ASL) CSV: timestamp in ns, p x y z, q w x y z'"
-complete -c rot -n "__fish_rot_using_subcommand rpe" -l stamp-unit -d 'The unit of TUM or EuRoC timestamps, where a file does not hold its format\'s' -r -f -a "s\t'Seconds, a decimal (TUM)'
+complete -c rot -n "__fish_rot_using_subcommand rpe" -l stamp-unit -d 'The unit of TUM or EuRoC timestamps, where a file does not hold its format\'s: one for both, or one each (--stamp-unit s,ns)' -r -f -a "s\t'Seconds, a decimal (TUM)'
 ns\t'Nanoseconds, an integer (EuRoC)'"
 complete -c rot -n "__fish_rot_using_subcommand rpe" -l max-dt -d 'Pair each pose with the one of the other trajectory nearest in time, within this many seconds (as evo) [default: 0.01]' -r
 complete -c rot -n "__fish_rot_using_subcommand rpe" -l offset -d 'Seconds added to EST\'s timestamps before they are paired [default: 0]' -r
@@ -1047,7 +1047,7 @@ json\t'JSON: objects one after another (JSON Lines, or pretty-printed), or one t
 tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
 kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
 euroc\t'EuRoC (ASL) CSV: timestamp in ns, p x y z, q w x y z'"
-complete -c rot -n "__fish_rot_using_subcommand align" -l stamp-unit -d 'The unit of TUM or EuRoC timestamps, where a file does not hold its format\'s' -r -f -a "s\t'Seconds, a decimal (TUM)'
+complete -c rot -n "__fish_rot_using_subcommand align" -l stamp-unit -d 'The unit of TUM or EuRoC timestamps, where a file does not hold its format\'s: one for both, or one each (--stamp-unit s,ns)' -r -f -a "s\t'Seconds, a decimal (TUM)'
 ns\t'Nanoseconds, an integer (EuRoC)'"
 complete -c rot -n "__fish_rot_using_subcommand align" -l max-dt -d 'Pair each pose with the one of the other trajectory nearest in time, within this many seconds (as evo) [default: 0.01]' -r
 complete -c rot -n "__fish_rot_using_subcommand align" -l offset -d 'Seconds added to EST\'s timestamps before they are paired [default: 0]' -r
@@ -1115,6 +1115,7 @@ complete -c rot -n "__fish_rot_using_subcommand align" -l interpolate -d 'Pair e
 complete -c rot -n "__fish_rot_using_subcommand align" -s a -d 'The same as --align se3 (evo\'s -a); with -s, --align sim3'
 complete -c rot -n "__fish_rot_using_subcommand align" -s s -d 'With -a: correct the scale too, --align sim3 (evo\'s -s)'
 complete -c rot -n "__fish_rot_using_subcommand align" -l apply -d 'Write EST aligned, S·EST, in its own format and form, rather than S'
+complete -c rot -n "__fish_rot_using_subcommand align" -s d -l degrees -d 'Angles in degrees: of the transform\'s Euler angles (--to t-euler), and with --apply of EST\'s'
 complete -c rot -n "__fish_rot_using_subcommand align" -l strict -d 'Turn every warning into an error (exit 1)'
 complete -c rot -n "__fish_rot_using_subcommand align" -s q -l quiet -d 'Do not print warnings'
 complete -c rot -n "__fish_rot_using_subcommand align" -s h -l help -d 'Print help (see more with \'--help\')'
@@ -1126,7 +1127,7 @@ json\t'JSON: objects one after another (JSON Lines, or pretty-printed), or one t
 tum\t'TUM trajectories: timestamp tx ty tz qx qy qz qw, white-space separated, # comments'
 kitti\t'KITTI odometry poses: the 3×4 pose, 12 values a line'
 euroc\t'EuRoC (ASL) CSV: timestamp in ns, p x y z, q w x y z'"
-complete -c rot -n "__fish_rot_using_subcommand resample" -l stamp-unit -d 'The unit of TUM or EuRoC timestamps, where a file does not hold its format\'s' -r -f -a "s\t'Seconds, a decimal (TUM)'
+complete -c rot -n "__fish_rot_using_subcommand resample" -l stamp-unit -d 'The unit of TUM or EuRoC timestamps, where the file does not hold its format\'s' -r -f -a "s\t'Seconds, a decimal (TUM)'
 ns\t'Nanoseconds, an integer (EuRoC)'"
 complete -c rot -n "__fish_rot_using_subcommand resample" -s o -l output -d 'Output format [default: text (key=value) for statistics and transforms; poses in their trajectory\'s own format]' -r -f -a "text\t'One rotation per line, values split by white space and/or commas'
 csv\t'CSV with a header naming the columns'

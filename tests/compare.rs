@@ -1212,13 +1212,10 @@ fn diff_two_trajectories_pose_by_pose() {
     // formats for one stream.
     for (args, says) in [
         (
-            &["diff", "gt.tum", "-"][..],
+            &["diff", "gt.tum", "quat:1,0,0,0"][..],
             "trajectory files are compared two at a time",
         ),
-        (
-            &["diff", "gt.tum", "quat:1,0,0,0"],
-            "literals and - (a stream) do not mix",
-        ),
+        (&["diff", "gt.tum", "rz:1"], "literals do not mix with them"),
         (
             &["diff", "gt.tum", "nofile.txt"],
             "('nofile.txt' is no file)",
@@ -1452,4 +1449,221 @@ fn every_stream_format_as_gt_and_as_est() {
     }
     let kitti = stdout(&rot_in(&dir, &["ape", "gt.kitti", "est.kitti", "-q"]).success());
     assert!(kitti.starts_with("pairs=300 "), "{kitti}");
+}
+
+/// What a user trial on evo's own data found, fixed.
+#[test]
+fn second_trial_findings_stay_fixed() {
+    let dir = fixtures();
+    let tmp = tempdir();
+    // A TUM file of seconds against one of nanoseconds: a unit for each.
+    let est = std::fs::read_to_string(dir.join("est.txt")).unwrap();
+    let ns: String = est
+        .lines()
+        .map(|l| {
+            let (t, rest) = l.split_once(' ').unwrap();
+            let (s, frac) = t.split_once('.').unwrap();
+            format!("{s}{frac}000 {rest}\n")
+        })
+        .collect();
+    let est_ns = tmp.join("est_ns.txt");
+    std::fs::write(&est_ns, ns).unwrap();
+    let seconds = stdout(&rot_in(&dir, &["ape", "gt.tum", "est.txt", "-a", "-q"]).success());
+    let both = stdout(
+        &rot_in(
+            &dir,
+            &[
+                "ape",
+                "gt.tum",
+                est_ns.to_str().unwrap(),
+                "-a",
+                "-q",
+                "--stamp-unit",
+                "s,ns",
+            ],
+        )
+        .success(),
+    );
+    assert_eq!(seconds, both);
+    let e = stderr(
+        &rot_in(
+            &dir,
+            &["ape", "gt.tum", "est.txt", "--stamp-unit", "s,s,ns"],
+        )
+        .code(2),
+    );
+    assert!(
+        e.contains("--stamp-unit takes one unit for both trajectories, or two"),
+        "{e}"
+    );
+    // One of two trajectory files on standard input, for diff and compose too.
+    let mut cmd = assert_cmd::Command::new(env!("CARGO_BIN_EXE_rot"));
+    cmd.current_dir(&dir)
+        .args(["diff", "gt.tum", "-", "-i", "tum"])
+        .write_stdin(est.as_str());
+    let piped_diff = stdout(&cmd.assert().success());
+    assert_eq!(
+        piped_diff,
+        stdout(&rot_in(&dir, &["diff", "gt.tum", "est.txt"]).success())
+    );
+    // GT interpolated at EST's times: the times in GT's unit (EuRoC's nanoseconds), moved by the offset.
+    let out = stdout(
+        &rot_in(
+            &dir,
+            &[
+                "diff",
+                "gt_euroc.csv",
+                "est_euroc.txt",
+                "-i",
+                "euroc,tum",
+                "--interpolate",
+                "--offset",
+                "0.001",
+            ],
+        )
+        .success(),
+    );
+    let mut lines = out.lines();
+    assert!(lines.next().unwrap().starts_with("timestamp_ns,angle,"));
+    // est_euroc.txt's first time, 1403636579.761517, plus 0.001 s.
+    assert!(
+        lines.next().unwrap().starts_with("1403636579762517000,"),
+        "{out:.200}"
+    );
+    // Files to write in a directory that is not there: refused before anything is read.
+    for args in [
+        &["ape", "gt.tum", "est.txt", "--out", "/no/such/dir/s.txt"][..],
+        &[
+            "ape",
+            "gt.tum",
+            "est.txt",
+            "--per-pose",
+            "/no/such/dir/e.csv",
+        ],
+        &["align", "gt.tum", "est.txt", "--out", "/no/such/dir/s.txt"],
+        &["diff", "gt.tum", "est.txt", "--out", "/no/such/dir/d.csv"],
+    ] {
+        let e = stderr(&rot_in(&dir, args).code(2));
+        assert!(
+            e.contains("there is no directory /no/such/dir"),
+            "{args:?}: {e}"
+        );
+    }
+    let e = stderr(&rot_in(&dir, &["resample", "gt.tum", "--rate", "-5"]).code(2));
+    assert!(
+        e.contains("a rate is a number of poses a second, above 0"),
+        "{e}"
+    );
+    // Headerless TUM files (evo's) are told by their 8 numbers a line, for check and resample too.
+    let out = stdout(&rot_in(&dir, &["check", "--trajectory", "--file", "est.txt"]).success());
+    assert!(out.starts_with("poses=520 "), "{out}");
+    let out = stdout(&rot_in(&dir, &["resample", "est.txt", "--rate", "1", "-q"]).success());
+    assert_eq!(out.lines().count(), 1 + 20, "{out}");
+    let garbage = tmp.join("words.txt");
+    std::fs::write(&garbage, "some words here\n").unwrap();
+    let e = stderr(&run(&["ape", garbage.to_str().unwrap(), "est.txt"]).code(2));
+    assert!(
+        e.contains("neither its lines nor its name say its format: give it with -i"),
+        "{e}"
+    );
+    // The transform's Euler angles in degrees.
+    let rad = numbers(&stdout(
+        &rot_in(
+            &dir,
+            &["align", "gt.tum", "est.txt", "-a", "--to", "t-euler", "-q"],
+        )
+        .success(),
+    ));
+    let deg = numbers(&stdout(
+        &rot_in(
+            &dir,
+            &[
+                "align", "gt.tum", "est.txt", "-a", "--to", "t-euler", "-d", "-q",
+            ],
+        )
+        .success(),
+    ));
+    assert_eq!(rad[..3], deg[..3]);
+    assert!(
+        (rad[3].to_degrees() - deg[3]).abs() < 1e-12,
+        "{rad:?} {deg:?}"
+    );
+    // KITTI's matrices of 7 digits are rotations only to them: said, as evo reads them otherwise.
+    let kitti = std::fs::read_to_string(dir.join("gt.kitti")).unwrap();
+    let seven: String = kitti
+        .lines()
+        .map(|l| {
+            let v: Vec<String> = l
+                .split_whitespace()
+                .map(|x| format!("{:.6e}", x.parse::<f64>().unwrap()))
+                .collect();
+            v.join(" ") + "\n"
+        })
+        .collect();
+    let k7 = tmp.join("gt7.kitti");
+    std::fs::write(&k7, seven).unwrap();
+    let a = rot_in(
+        &dir,
+        &["rpe", k7.to_str().unwrap(), "est.kitti", "-i", "kitti"],
+    )
+    .success();
+    assert!(
+        stderr(&a).contains("its rotation matrices are rotations only to about"),
+        "{}",
+        stderr(&a)
+    );
+    assert!(
+        !stderr(&rot_in(&dir, &["rpe", "gt.kitti", "est.kitti"]).success())
+            .contains("rotation matrices")
+    );
+    // Positions nearly on a line (KITTI's first ten): aligned, with a warning; posyaw of an estimate
+    // whose z is not up: a warning.
+    let line: Vec<([f64; 3], [f64; 4])> = (0..20)
+        .map(|i| {
+            let wiggle = if i % 2 == 0 { 1e-4 } else { -1e-4 };
+            ([i as f64, wiggle, 0.5 * wiggle], [1.0, 0.0, 0.0, 0.0])
+        })
+        .collect();
+    let straight = tmp.join("straight.txt");
+    write_tum(&straight, &line);
+    let s = straight.to_str().unwrap();
+    let a = run(&["ape", s, s, "-a", "-q"]).success();
+    assert!(stdout(&a).starts_with("pairs=20 rmse=0"), "{}", stdout(&a));
+    let a = run(&["ape", s, s, "-a"]).success();
+    assert!(
+        stderr(&a).contains("lie nearly on a line"),
+        "{}",
+        stderr(&a)
+    );
+    let a = rot_in(&dir, &["ape", "gt.tum", "est.txt", "--align", "posyaw"]).success();
+    assert!(stderr(&a).contains("tilts z by"), "{}", stderr(&a));
+    for (args, says) in [
+        (
+            &["ape", "gt.tum", "est.txt", "--align-first", "5"][..],
+            "and --align is none",
+        ),
+        (
+            &["ape", "gt.tum", "est.txt", "-a", "--align-first", "1"],
+            "needs at least 2 pairs",
+        ),
+    ] {
+        let e = stderr(&rot_in(&dir, args).code(2));
+        assert!(e.contains(says), "{args:?}: {e}");
+    }
+    let e = stderr(
+        &rot_in(
+            &dir,
+            &["ape", "gt.tum", "est.txt", "-a", "--align-first", "9999"],
+        )
+        .success(),
+    );
+    assert!(
+        e.contains("--align-first 9999, and only 520 poses paired"),
+        "{e}"
+    );
+    // A bad record of either file is named by its file.
+    let bad = tmp.join("bad.txt");
+    std::fs::write(&bad, "1317384500.0 0 0 x 0 0 0 1\n").unwrap();
+    let e = stderr(&rot_in(&dir, &["ape", "gt.tum", bad.to_str().unwrap(), "-i", "tum"]).code(1));
+    assert!(e.contains("line 1 of ") && e.contains("bad.txt: "), "{e}");
 }

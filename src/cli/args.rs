@@ -242,9 +242,10 @@ pub struct StreamArgs {
     pub delimiter: Option<u8>,
 
     /// The unit of a TUM or EuRoC input's timestamps, where the file does not hold its format's
-    /// (seconds for TUM, nanoseconds for EuRoC): a TUM file of nanoseconds, as some tools write
-    #[arg(long, value_name = "UNIT", value_enum)]
-    pub stamp_unit: Option<StampUnit>,
+    /// (seconds for TUM, nanoseconds for EuRoC): a TUM file of nanoseconds, as some tools write;
+    /// for two trajectory files, one for both or one each (--stamp-unit s,ns)
+    #[arg(long, value_name = "UNIT", value_enum, value_delimiter = ',')]
+    pub stamp_unit: Vec<StampUnit>,
 
     /// Keep the input's columns (members) of the values read, and add the output's after them
     #[arg(long)]

@@ -22,9 +22,10 @@ pub struct CompareArgs {
     )]
     pub input: Vec<Format>,
 
-    /// The unit of TUM or EuRoC timestamps, where a file does not hold its format's
-    #[arg(long, value_name = "UNIT", value_enum)]
-    pub stamp_unit: Option<StampUnit>,
+    /// The unit of TUM or EuRoC timestamps, where a file does not hold its format's: one for both,
+    /// or one each (--stamp-unit s,ns)
+    #[arg(long, value_name = "UNIT", value_enum, value_delimiter = ',')]
+    pub stamp_unit: Vec<StampUnit>,
 
     #[command(flatten)]
     pub pair: PairArgs,
@@ -233,6 +234,14 @@ pub enum Relation {
     Rot,
 }
 
+/// A rate: a number above 0.
+fn parse_rate(s: &str) -> Result<f64, String> {
+    match parse_number(s)? {
+        x if x > 0.0 && x.is_finite() => Ok(x),
+        _ => Err("a rate is a number of poses a second, above 0".to_string()),
+    }
+}
+
 /// A step of RPE: a number that is not negative.
 fn parse_step(s: &str) -> Result<f64, String> {
     match parse_number(s)? {
@@ -270,6 +279,10 @@ pub struct AlignArgs {
     #[arg(long)]
     pub apply: bool,
 
+    /// Angles in degrees: of the transform's Euler angles (--to t-euler), and with --apply of EST's
+    #[arg(long, short = 'd')]
+    pub degrees: bool,
+
     #[command(flatten)]
     pub write: WriteArgs,
 }
@@ -292,14 +305,14 @@ pub struct ResampleArgs {
     pub at: Option<std::path::PathBuf>,
 
     /// Evenly spaced times, this many a second, from the first pose's time to the last's
-    #[arg(long, value_name = "HZ", value_parser = parse_tolerance)]
+    #[arg(long, value_name = "HZ", value_parser = parse_rate)]
     pub rate: Option<f64>,
 
     /// The format of FILE [default: what it says]
     #[arg(long = "input", short = 'i', value_name = "FORMAT", value_enum)]
     pub input: Option<Format>,
 
-    /// The unit of TUM or EuRoC timestamps, where a file does not hold its format's
+    /// The unit of TUM or EuRoC timestamps, where the file does not hold its format's
     #[arg(long, value_name = "UNIT", value_enum)]
     pub stamp_unit: Option<StampUnit>,
 

@@ -19,7 +19,8 @@ pub fn run(args: &AlignArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     if compare_args.alignment() == Align::None {
         compare_args.align = Align::Se3;
     }
-    let plan = output_plan(&args.write, None)?;
+    super::compare::check_out("--out", args.write.out.as_deref())?;
+    let plan = output_plan(&args.write, None, args.degrees)?;
     let c = compared(&args.files(), &compare_args, plan, false, false, diag)?;
     let s = c.similarity;
     let sim3 = compare_args.alignment() == Align::Sim3;
@@ -41,7 +42,7 @@ pub fn run(args: &AlignArgs, diag: &mut Diagnostics) -> Result<(), Error> {
             return Ok(());
         };
         // In EST's own format, whatever the name of --out says, unless -o says otherwise.
-        let plan = output_plan(&args.write, Some(input.format))?;
+        let plan = output_plan(&args.write, Some(input.format), args.degrees)?;
         let codec = Codec::new(from, vec![Output::Form(from)], plan.options, plan.sign);
         return map_poses(&plan, &mut input, codec, diag, 0.0, |p| s.apply(&p));
     }

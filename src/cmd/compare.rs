@@ -33,25 +33,32 @@ pub fn specs(
     files: &[std::path::PathBuf],
     compare: &crate::cli::CompareArgs,
 ) -> Result<[ReadSpec; 2], Error> {
-    let (gt_format, est_format) = match compare.input[..] {
-        [] => (None, None),
-        [f] => (Some(f), Some(f)),
-        [a, b] => (Some(a), Some(b)),
-        _ => {
-            return Err(Error::usage(
-                "-i takes one format for both trajectories, or two (-i euroc,tum)",
-            ))
+    fn each<T: Copy>(
+        given: &[T],
+        flag: &str,
+        noun: &str,
+        example: &str,
+    ) -> Result<[Option<T>; 2], Error> {
+        match given[..] {
+            [] => Ok([None, None]),
+            [x] => Ok([Some(x), Some(x)]),
+            [a, b] => Ok([Some(a), Some(b)]),
+            _ => Err(Error::usage(format!(
+                "{flag} takes one {noun} for both trajectories, or two ({flag} {example})"
+            ))),
         }
-    };
+    }
+    let [gt_format, est_format] = each(&compare.input, "-i", "format", "euroc,tum")?;
+    let units = each(&compare.stamp_unit, "--stamp-unit", "unit", "s,ns")?;
     if files.iter().all(|f| f.as_os_str() == "-") {
         return Err(Error::usage(
             "GT and EST cannot both be standard input: give one of them as a file",
         ));
     }
-    let spec = |path: &std::path::PathBuf, format: Option<Format>| -> Result<_, Error> {
-        ReadSpec::of_file(path.clone(), format, compare.stamp_unit, false)
+    let spec = |k: usize, format: Option<Format>| -> Result<_, Error> {
+        ReadSpec::of_file(files[k].clone(), format, units[k], false)
     };
-    Ok([spec(&files[0], gt_format)?, spec(&files[1], est_format)?])
+    Ok([spec(0, gt_format)?, spec(1, est_format)?])
 }
 
 /// Two trajectory files given as operands, as `rot diff GT EST` and `rot compose A B` take them.
@@ -69,7 +76,7 @@ fn names_file(operand: &str) -> bool {
     !operand.contains(':') && operand != "-" && Path::new(operand).is_file()
 }
 
-/// The two trajectory files `operands` name, read with `-i` (one format, or one each) and
+/// The two trajectory files `operands` name (one may be `-`), read with `-i` (one format, or one each) and
 /// `--stamp-unit` of `stream` and paired as `pair` says; none where they are literals (which
 /// `pair` must then leave alone). `what` is what the command does with them ("composed").
 pub fn two_files(
@@ -86,15 +93,16 @@ pub fn two_files(
         }
         return Ok(None);
     }
-    if operands.len() != 2 || !operands.iter().all(|o| names_file(o)) {
+    check_out("--out", stream.out.as_deref())?;
+    if operands.len() != 2 || !operands.iter().all(|o| names_file(o) || o == "-") {
         let missing = operands
             .iter()
             .find(|o| !names_file(o) && !o.contains(':') && *o != "-")
             .map(|o| format!(" ('{o}' is no file)"))
             .unwrap_or_default();
         return Err(Error::usage(format!(
-            "trajectory files are {what} two at a time, as two files{missing}; literals and - \
-             (a stream) do not mix with them"
+            "trajectory files are {what} two at a time, as two files (one of them may be -, \
+             standard input){missing}; literals do not mix with them"
         )));
     }
     let one_stream = [
@@ -116,13 +124,13 @@ pub fn two_files(
         files: [operands[0].clone().into(), operands[1].clone().into()],
         compare: crate::cli::CompareArgs {
             input: stream.input.clone(),
-            stamp_unit: stream.stamp_unit,
+            stamp_unit: stream.stamp_unit.clone(),
             pair: pair.clone(),
             ..crate::cli::CompareArgs::default()
         },
         output: StreamArgs {
             input: Vec::new(),
-            stamp_unit: None,
+            stamp_unit: Vec::new(),
             ..stream.clone()
         },
     }))
@@ -286,14 +294,21 @@ impl Compared {
 
 /// The plan of a command's output: `-o` (else `default`, else the command's own), `--out` and the
 /// report options.
-pub fn output_plan(write: &crate::cli::WriteArgs, default: Option<Format>) -> Result<Plan, Error> {
+pub fn output_plan(
+    write: &crate::cli::WriteArgs,
+    default: Option<Format>,
+    degrees: bool,
+) -> Result<Plan, Error> {
     let stream = StreamArgs {
         output: write.output.or(default),
         out: write.out.clone(),
         ..StreamArgs::default()
     };
     Plan::new(
-        &RotationArgs::default(),
+        &RotationArgs {
+            degrees,
+            ..RotationArgs::default()
+        },
         &OutputArgs::default(),
         &write.report,
         &stream,
@@ -328,7 +343,9 @@ pub fn compared(
 
 /// Reads, pairs and aligns the trajectories of `args`, for `ape` and `rpe`.
 pub fn evaluated(args: &EvalArgs, hold: bool, diag: &mut Diagnostics) -> Result<Compared, Error> {
-    let plan = output_plan(&args.write, None)?;
+    check_out("--out", args.write.out.as_deref())?;
+    check_out("--per-pose", args.per_pose.as_deref())?;
+    let plan = output_plan(&args.write, None, false)?;
     compared(&args.files(), &args.compare, plan, args.degrees, hold, diag)
 }
 
@@ -407,15 +424,23 @@ pub fn wants_plot(args: &EvalArgs) -> Result<bool, Error> {
             path.display()
         )));
     }
-    let dir = path.parent().filter(|d| !d.as_os_str().is_empty());
-    if let Some(dir) = dir.filter(|d| !d.is_dir()) {
-        return Err(Error::usage(format!(
-            "--plot {}: there is no directory {}",
-            path.display(),
-            dir.display()
-        )));
-    }
+    check_out("--plot", Some(path))?;
     Ok(true)
+}
+
+/// Refuses a file to write (of `flag`) in a directory that is not there, before anything is read.
+pub fn check_out(flag: &str, path: Option<&Path>) -> Result<(), Error> {
+    let dir = path
+        .and_then(Path::parent)
+        .filter(|d| !d.as_os_str().is_empty());
+    match dir.filter(|d| !d.is_dir()) {
+        Some(dir) => Err(Error::usage(format!(
+            "{flag} {}: there is no directory {}",
+            path.map_or(String::new(), |p| p.display().to_string()),
+            dir.display()
+        ))),
+        None => Ok(()),
+    }
 }
 
 /// Writes the statistics of `errors` (which it sorts) and the picture of `--plot` (of the metric

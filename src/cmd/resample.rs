@@ -245,16 +245,12 @@ fn check_rate_of(spec: &ReadSpec, rate: f64) -> Result<(), Error> {
 pub fn run(args: &ResampleArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     let spec = ReadSpec::of_file(args.file.clone(), args.input, args.stamp_unit, false)?;
     let name = spec.what();
-    if args.rate.is_some_and(|r| r <= 0.0) {
-        return Err(Error::usage(
-            "--rate is a number of poses a second, above 0",
-        ));
-    }
     // Too high a rate is refused before anything is written: a file is read through for its span
     // first (standard input is checked as it is read).
     if let Some(rate) = args.rate.filter(|_| spec.rereadable()) {
         check_rate_of(&spec, rate)?;
     }
+    super::compare::check_out("--out", args.write.out.as_deref())?;
     let (format, poses) = Poses::open(&spec, None, &FormOptions::default(), false)?;
     let too_few = |n: usize| {
         Error::input(
@@ -303,7 +299,7 @@ pub fn run(args: &ResampleArgs, diag: &mut Diagnostics) -> Result<(), Error> {
         .at
         .as_ref()
         .map_or(String::new(), |p| p.display().to_string());
-    let plan = output_plan(&args.write, None)?;
+    let plan = output_plan(&args.write, None, false)?;
     // Another trajectory format (-o euroc) writes its own form of the poses.
     let out_form = plan
         .write

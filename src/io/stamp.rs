@@ -70,6 +70,17 @@ pub fn seconds_between(a: &[u8], b: &[u8], unit: StampUnit) -> Option<f64> {
 /// times of a trajectory resampled from its first pose's, or moved by an offset. None where `stamp` is no decimal, or the digits are too far
 /// apart.
 pub fn plus_seconds(stamp: &[u8], unit: StampUnit, seconds: f64, at_least: u32) -> Option<String> {
+    plus_seconds_in(stamp, unit, seconds, at_least, unit)
+}
+
+/// As [`plus_seconds`], written in the unit `to` (EST's times of pairs where GT's are another's).
+pub fn plus_seconds_in(
+    stamp: &[u8],
+    unit: StampUnit,
+    seconds: f64,
+    at_least: u32,
+    to: StampUnit,
+) -> Option<String> {
     let a = Decimal::parse(stamp)?;
     let b = Decimal::parse(crate::format::shortest(seconds).as_bytes())?;
     let b_exponent = b.exponent - unit.exponent();
@@ -88,11 +99,14 @@ pub fn plus_seconds(stamp: &[u8], unit: StampUnit, seconds: f64, at_least: u32) 
     // To the nanosecond, rounded half to even: seconds with as many decimals as the stamp has, and
     // at least `at_least` (at most 9 of them), every time with as many (a grid of times lines up).
     let mut out = Vec::new();
-    let decimals = match unit {
-        StampUnit::Seconds => u32::try_from(-a.exponent).unwrap_or(0).max(at_least.min(9)),
+    let shift = unit.exponent() - to.exponent();
+    let decimals = match to {
+        StampUnit::Seconds => u32::try_from(-(a.exponent + shift))
+            .unwrap_or(0)
+            .max(at_least.min(9)),
         StampUnit::Nanoseconds => 0,
     };
-    d.write(&mut out, 0, decimals);
+    d.write(&mut out, shift, decimals);
     if decimals > 0 {
         let point = out.iter().position(|&c| c == b'.');
         let written = point.map_or(0, |p| out.len() - p - 1);

@@ -76,6 +76,15 @@ impl ReadSpec {
                      files (rot diff GT EST, rot compose A B)",
             )),
         };
+        let stamp_unit =
+            match stream.stamp_unit[..] {
+                [] => None,
+                [unit] => Some(unit),
+                _ => return Err(Error::usage(
+                    "--stamp-unit takes one unit for one stream; two (--stamp-unit s,ns) are for \
+                     two trajectory files (rot diff GT EST, rot compose A B)",
+                )),
+            };
         let spec = ReadSpec {
             file: stream.file.clone(),
             format: input.or(stream.format),
@@ -83,7 +92,7 @@ impl ReadSpec {
             key: stream.key.clone(),
             header: !stream.no_header,
             delimiter: stream.delimiter,
-            stamp_unit: stream.stamp_unit,
+            stamp_unit,
             scalar_last,
         };
         match spec.format {

@@ -10,7 +10,7 @@ use super::{pose_at_time, read, Poses, Reading, Trajectory};
 use crate::diag::{Diagnostics, Error, Location};
 use crate::form::{Form, FormOptions};
 use crate::format::shortest;
-use crate::io::stamp::{decimals, plus_seconds, StampUnit};
+use crate::io::stamp::{decimals, plus_seconds_in, StampUnit};
 use crate::io::Format;
 use crate::plan::ReadSpec;
 use crate::rotation::Pose;
@@ -199,16 +199,19 @@ impl Paired {
         } else {
             (&gt, &pairs.first)
         };
-        let unit = t.stamp_unit();
-        let times = unit.map(|unit| {
+        // EST's times, moved by the offset, are written in GT's unit.
+        let (from, unit) = (t.stamp_unit(), gt.stamp_unit().or(t.stamp_unit()));
+        let times = from.zip(unit).map(|(from, unit)| {
             let mut times = Times {
                 text: Vec::new(),
                 ends: Vec::new(),
             };
+            let moved = gt_interpolated && (pairing.offset != 0.0 || from != unit);
             for &i in ids {
                 let (text, _) = t.stamp_text(i).expect("every pose has its timestamp");
-                match (gt_interpolated && pairing.offset != 0.0)
-                    .then(|| plus_seconds(text, unit, pairing.offset, decimals(pairing.offset)))
+                let at_least = decimals(pairing.offset);
+                match moved
+                    .then(|| plus_seconds_in(text, from, pairing.offset, at_least, unit))
                     .flatten()
                 {
                     Some(moved) => times.text.extend_from_slice(moved.as_bytes()),
