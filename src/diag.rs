@@ -22,19 +22,18 @@ pub enum Location {
 }
 
 impl Location {
-    /// A line of the file `name`: the name kept for the rest of the run (once for each name).
-    pub fn of(line: u64, name: &str) -> Location {
+    /// The name of a file for [`Location::Of`], kept for the rest of the run (once for each name).
+    pub fn intern(name: &str) -> &'static str {
         static NAMES: std::sync::Mutex<Vec<&'static str>> = std::sync::Mutex::new(Vec::new());
         let mut names = NAMES.lock().unwrap_or_else(|e| e.into_inner());
-        let name = match names.iter().find(|n| **n == name) {
-            Some(n) => *n,
+        match names.iter().find(|n| **n == name) {
+            Some(n) => n,
             None => {
                 let n: &'static str = Box::leak(name.to_string().into_boxed_str());
                 names.push(n);
                 n
             }
-        };
-        Location::Of(line, name)
+        }
     }
 }
 

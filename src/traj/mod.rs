@@ -234,7 +234,7 @@ pub struct Poses {
     form: Form,
     options: FormOptions,
     /// The name its messages give it, where they give one.
-    name: Option<String>,
+    name: Option<&'static str>,
     values: Vec<Value>,
     pose: Pose,
     /// The input's own error of the pose read last, in radians of rotation.
@@ -277,7 +277,7 @@ impl Poses {
             input,
             form,
             options: *options,
-            name: named.then(|| spec.what()),
+            name: named.then(|| Location::intern(&spec.what())),
             values: Vec::with_capacity(16),
             pose: Pose::identity(),
             error: 0.0,
@@ -288,9 +288,9 @@ impl Poses {
 
     /// Goes to the next record: its location, or none at the end.
     fn advance(&mut self) -> Result<Option<Location>, Error> {
-        let name = self.name.as_deref();
+        let name = self.name;
         let place = |at: Location| match (at, name) {
-            (Location::Line(n), Some(name)) => Location::of(n, name),
+            (Location::Line(n), Some(name)) => Location::Of(n, name),
             (at, _) => at,
         };
         let at = self
