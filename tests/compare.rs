@@ -1060,11 +1060,49 @@ fn long_files_read_again_give_what_held_ones_give() {
         &["rpe", "--delta", "2", "--delta-unit", "m", "-r", "angle"],
         &["rpe", "--delta", "5", "--delta-unit", "deg"],
         &["align", "-as"],
+        &["ape", "--interpolate", "-a"],
+        &["ape", "--interpolate", "--offset", "0.003", "-r", "full"],
+        &["rpe", "--interpolate", "--delta", "3", "-r", "angle"],
+        &["diff", "--interpolate", "--offset", "-0.002"],
+        &["diff", "--max-dt", "0.003"],
     ] {
         let (a, b) = (read_again(args), held(args));
         assert_eq!(a, b, "{args:?}");
         assert!(a.len() > 100, "{args:?}: {a}");
     }
+    // EST the longer, interpolated at GT's times.
+    let files = stdout(
+        &rot_in(
+            &dir,
+            &[
+                "ape",
+                "est.tum",
+                "gt.tum",
+                "-i",
+                "tum",
+                "--interpolate",
+                "-a",
+                "--offset",
+                "0.001",
+            ],
+        )
+        .success(),
+    );
+    let mut cmd = assert_cmd::Command::new(env!("CARGO_BIN_EXE_rot"));
+    cmd.current_dir(&dir)
+        .args([
+            "ape",
+            "est.tum",
+            "-",
+            "-i",
+            "tum",
+            "--interpolate",
+            "-a",
+            "--offset",
+            "0.001",
+        ])
+        .write_stdin(gt.as_str());
+    assert_eq!(files, stdout(&cmd.assert().success()));
     // The errors pose by pose too, at their times.
     let per_pose = |name: &str| dir.join(name).to_str().unwrap().to_string();
     let (a, b) = (per_pose("a.csv"), per_pose("b.csv"));
@@ -1644,7 +1682,7 @@ fn second_trial_findings_stay_fixed() {
         ),
         (
             &["ape", "gt.tum", "est.txt", "-a", "--align-first", "1"],
-            "needs at least 2 pairs",
+            "needs 3 pairs or more, not on one line",
         ),
     ] {
         let e = stderr(&rot_in(&dir, args).code(2));
@@ -1661,6 +1699,52 @@ fn second_trial_findings_stay_fixed() {
         e.contains("--align-first 9999, and only 520 poses paired"),
         "{e}"
     );
+    // A pipe given by name is read from its start (its format is not guessed from lines it would
+    // lose).
+    let bin = std::path::Path::new(env!("CARGO_BIN_EXE_rot"));
+    let out = std::process::Command::new("bash")
+        .current_dir(&dir)
+        .arg("-c")
+        .arg(format!(
+            "'{}' ape <(cat gt.tum) est.txt -a -q",
+            bin.display()
+        ))
+        .output()
+        .unwrap();
+    assert_eq!(String::from_utf8_lossy(&out.stdout), seconds);
+    // Positions too far out: refused, not a crash; errors too large to draw: refused, not a hang.
+    let far = tmp.join("far.txt");
+    std::fs::write(
+        &far,
+        "0 0 0 0 0 0 0 1\n1 1e160 0 0 0 0 0 1\n2 1 1 0 0 0 0 1\n",
+    )
+    .unwrap();
+    let f = far.to_str().unwrap();
+    for align in ["posyaw", "se3"] {
+        let e = stderr(&run(&["ape", f, f, "--align", align]).code(1));
+        assert!(e.contains("too far out to align"), "{e}");
+    }
+    let (p, q) = (tmp.join("p.txt"), tmp.join("q.txt"));
+    std::fs::write(&p, "0 1e308 0 0 0 0 0 1\n1 1e308 0 0 0 0 0 1\n").unwrap();
+    std::fs::write(&q, "0 -1e308 0 0 0 0 0 1\n1 -1e308 0 0 0 0 0 1\n").unwrap();
+    let svg = tmp.join("huge.svg");
+    let mut cmd = assert_cmd::Command::new(env!("CARGO_BIN_EXE_rot"));
+    cmd.args([
+        "ape",
+        p.to_str().unwrap(),
+        q.to_str().unwrap(),
+        "-q",
+        "--plot",
+        svg.to_str().unwrap(),
+    ])
+    .timeout(std::time::Duration::from_secs(60));
+    let e = stderr(&cmd.assert().code(1));
+    assert!(e.contains("too large to draw"), "{e}");
+    // Times that are no numbers are refused.
+    let nan = tmp.join("nan.txt");
+    std::fs::write(&nan, "1317384500.5\nnan\n").unwrap();
+    let e = stderr(&rot_in(&dir, &["resample", "gt.tum", "--at", nan.to_str().unwrap()]).code(1));
+    assert!(e.contains("'nan' is not a timestamp"), "{e}");
     // A bad record of either file is named by its file.
     let bad = tmp.join("bad.txt");
     std::fs::write(&bad, "1317384500.0 0 0 x 0 0 0 1\n").unwrap();

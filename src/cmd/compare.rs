@@ -165,7 +165,8 @@ fn check_alignment(align: Align, first: Option<usize>) -> Result<(), Error> {
             "--align-first is the number of pairs an alignment uses, and --align is none",
         )),
         (Align::Se3 | Align::Sim3, Some(1)) => Err(Error::usage(format!(
-            "--align-first 1: --align {} needs at least 2 pairs (origin and posyaw align by one)",
+            "--align-first 1: --align {} needs 3 pairs or more, not on one line (origin and \
+             posyaw align by one)",
             if align == Align::Se3 { "se3" } else { "sim3" }
         ))),
         _ => Ok(()),

@@ -54,7 +54,8 @@ fn operands(texts: &[String], plan: &Plan, diag: &mut Diagnostics) -> Result<Ope
 }
 
 /// `rot compose A B` of two trajectory files: the product Aᵢ·Bⱼ of each pair of poses (paired by
-/// time as `rot ape` pairs them, or by index), written in A's format with A's timestamps.
+/// time as `rot ape` pairs them, or by index), written in A's format with A's timestamps (with
+/// `--interpolate` where A was interpolated, B's plus the offset, in A's unit).
 fn trajectories(args: &ComposeArgs, two: TwoFiles, diag: &mut Diagnostics) -> Result<(), Error> {
     let plan = Plan::new(&args.rotations, &args.output, &args.report, &two.output)?;
     let paired = super::compare::paired(&two.files, &two.compare, false, diag)?;

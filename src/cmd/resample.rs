@@ -9,7 +9,7 @@ use crate::codec::Codec;
 use crate::diag::{Diagnostics, Error, Location};
 use crate::form::{Form, FormOptions, Output};
 use crate::format::shortest;
-use crate::io::stamp::{decimals, plus_seconds, StampUnit};
+use crate::io::stamp::{decimals, push_plus_seconds, StampUnit};
 use crate::io::{Fields, Record};
 use crate::plan::ReadSpec;
 use crate::rotation::Pose;
@@ -30,8 +30,13 @@ enum Times {
         line: String,
         number: u64,
     },
-    /// Evenly spaced, from the first pose's timestamp as written.
-    Rate { first: Vec<u8>, rate: f64, k: u64 },
+    /// Evenly spaced, from the first pose's timestamp as written, each with `decimals` decimals.
+    Rate {
+        first: Vec<u8>,
+        rate: f64,
+        k: u64,
+        decimals: u32,
+    },
 }
 
 /// One time: as written, and in seconds.
@@ -104,7 +109,7 @@ impl Times {
                     .split(|c: char| c.is_whitespace() || c == ',')
                     .next()
                     .unwrap_or("");
-                if first.parse::<f64>().is_err() {
+                if !first.parse::<f64>().is_ok_and(f64::is_finite) {
                     return Err(Error::input(
                         Location::Line(*number),
                         format!(
@@ -116,10 +121,15 @@ impl Times {
                 time.text.extend_from_slice(first.as_bytes());
                 break;
             },
-            Times::Rate { first, rate, k } => {
+            Times::Rate {
+                first,
+                rate,
+                k,
+                decimals,
+            } => {
                 let offset = *k as f64 / *rate;
-                match plus_seconds(first, unit, offset, decimals(1.0 / *rate)) {
-                    Some(moved) => time.text.extend_from_slice(moved.as_bytes()),
+                match push_plus_seconds(&mut time.text, first, unit, offset, *decimals, unit) {
+                    Some(()) => {}
                     None => {
                         let s = seconds(first, unit).unwrap_or(f64::NAN) + offset;
                         time.text.extend_from_slice(shortest(s).as_bytes());
@@ -143,6 +153,9 @@ struct Around {
     /// How many poses were read.
     read: usize,
     ended: bool,
+    /// The first pose's timestamp as written, and its unit.
+    first: Vec<u8>,
+    unit: StampUnit,
 }
 
 impl Around {
@@ -152,16 +165,28 @@ impl Around {
             self.ended = true;
             return Ok(false);
         };
-        let t = self
-            .poses
-            .stamp()
-            .and_then(|(text, unit)| seconds(text, unit))
-            .ok_or_else(|| {
-                Error::input(
-                    at,
-                    format!("{}: this pose has no timestamp to resample by", self.name),
-                )
-            })?;
+        let t = match self.poses.stamp() {
+            None if self.read == 0 => {
+                return Err(Error::usage(format!(
+                    "{} has no timestamps to resample between",
+                    self.name
+                )))
+            }
+            Some((text, unit)) => {
+                if self.read == 0 {
+                    self.first.extend_from_slice(text);
+                    self.unit = unit;
+                }
+                seconds(text, unit).filter(|t| t.is_finite())
+            }
+            None => None,
+        }
+        .ok_or_else(|| {
+            Error::input(
+                at,
+                format!("{}: this pose has no timestamp to resample by", self.name),
+            )
+        })?;
         if self.read > 0 && t <= self.b.0 {
             return Err(Error::input(
                 at,
@@ -269,16 +294,13 @@ pub fn run(args: &ResampleArgs, diag: &mut Diagnostics) -> Result<(), Error> {
         b: (0.0, Pose::identity()),
         read: 0,
         ended: false,
+        first: Vec::new(),
+        unit: StampUnit::Seconds,
     };
     if !around.step(diag)? {
         return Err(too_few(0));
     }
-    let Some((first_text, unit)) = around.poses.stamp() else {
-        return Err(Error::usage(format!(
-            "{name} has no timestamps to resample between"
-        )));
-    };
-    let (first_text, first_time) = (first_text.to_vec(), around.b.0);
+    let (first_text, unit, first_time) = (around.first.clone(), around.unit, around.b.0);
     if !around.step(diag)? {
         return Err(too_few(1));
     }
@@ -290,6 +312,7 @@ pub fn run(args: &ResampleArgs, diag: &mut Diagnostics) -> Result<(), Error> {
                 first: first_text,
                 rate,
                 k: 0,
+                decimals: decimals(1.0 / rate),
             },
             unit,
         ),

@@ -64,16 +64,12 @@ pub fn seconds_between(a: &[u8], b: &[u8], unit: StampUnit) -> Option<f64> {
         .ok()
 }
 
-/// The timestamp `stamp` (as written, in `unit`) plus `seconds`, as a plain decimal in `unit`, exact
+/// The timestamp `stamp` (as written, in `unit`) plus `seconds`, as a plain decimal, exact
 /// to the nanosecond (rounded half to even; seconds with the stamp's decimals, and at least
 /// `at_least` of them up to 9: [`decimals`] of the step of a grid of times, or of the offset): the
-/// times of a trajectory resampled from its first pose's, or moved by an offset. None where `stamp` is no decimal, or the digits are too far
-/// apart.
-pub fn plus_seconds(stamp: &[u8], unit: StampUnit, seconds: f64, at_least: u32) -> Option<String> {
-    plus_seconds_in(stamp, unit, seconds, at_least, unit)
-}
-
-/// As [`plus_seconds`], written in the unit `to` (EST's times of pairs where GT's are another's).
+/// times of a trajectory resampled from its first pose's, or moved by an offset. None where `stamp`
+/// is no decimal, or the digits are too far apart. Written in the unit `to` (EST's times of pairs
+/// where GT's are another's).
 pub fn plus_seconds_in(
     stamp: &[u8],
     unit: StampUnit,
@@ -81,8 +77,27 @@ pub fn plus_seconds_in(
     at_least: u32,
     to: StampUnit,
 ) -> Option<String> {
+    let mut out = Vec::new();
+    push_plus_seconds(&mut out, stamp, unit, seconds, at_least, to)?;
+    String::from_utf8(out).ok()
+}
+
+/// As [`plus_seconds_in`], appended to `out` (for loops that write one a record): none, and
+/// nothing appended, where it cannot be.
+pub fn push_plus_seconds(
+    out: &mut Vec<u8>,
+    stamp: &[u8],
+    unit: StampUnit,
+    seconds: f64,
+    at_least: u32,
+    to: StampUnit,
+) -> Option<()> {
     let a = Decimal::parse(stamp)?;
-    let b = Decimal::parse(crate::format::shortest(seconds).as_bytes())?;
+    if !seconds.is_finite() {
+        return None;
+    }
+    let mut shortest = zmij::Buffer::new();
+    let b = Decimal::parse(shortest.format_finite(seconds).as_bytes())?;
     let b_exponent = b.exponent - unit.exponent();
     let exponent = a.exponent.min(b_exponent);
     let signed = |negative: bool, m: u128, from: i32| -> Option<i128> {
@@ -98,24 +113,24 @@ pub fn plus_seconds_in(
     };
     // To the nanosecond, rounded half to even: seconds with as many decimals as the stamp has, and
     // at least `at_least` (at most 9 of them), every time with as many (a grid of times lines up).
-    let mut out = Vec::new();
     let shift = unit.exponent() - to.exponent();
+    let begin = out.len();
     let decimals = match to {
         StampUnit::Seconds => u32::try_from(-(a.exponent + shift))
             .unwrap_or(0)
             .max(at_least.min(9)),
         StampUnit::Nanoseconds => 0,
     };
-    d.write(&mut out, shift, decimals);
+    d.write(out, shift, decimals);
     if decimals > 0 {
-        let point = out.iter().position(|&c| c == b'.');
-        let written = point.map_or(0, |p| out.len() - p - 1);
+        let point = out[begin..].iter().position(|&c| c == b'.');
+        let written = point.map_or(0, |p| out.len() - begin - p - 1);
         if point.is_none() {
             out.push(b'.');
         }
         out.resize(out.len() + decimals as usize - written, b'0');
     }
-    String::from_utf8(out).ok()
+    Some(())
 }
 
 /// How many decimals `seconds` needs, to the nanosecond (9 for a step such as 1/30 s, 2 for 0.25).

@@ -500,7 +500,8 @@ fn waiting(format: Option<Format>, form: Option<Form>, vectors: bool) -> String 
 /// says.
 fn poses_by_count(path: &std::path::Path) -> Option<Format> {
     use std::io::BufRead;
-    if path.as_os_str() == "-" {
+    // (Only a regular file: what is read of a pipe is gone for the reader after.)
+    if !std::fs::metadata(path).is_ok_and(|m| m.is_file()) {
         return None;
     }
     let file = std::io::BufReader::new(std::fs::File::open(path).ok()?);

@@ -22,6 +22,9 @@ pub enum AlignError {
     /// Fewer than two points, or different numbers of them.
     #[error("an alignment needs as many points of each set, and at least two ({0} here)")]
     TooFew(usize),
+    /// Positions so far out that their squares overflow.
+    #[error("the positions are too far out to align: their squares overflow")]
+    TooLarge,
     /// The points lie on one line, or are one point: the rotation about that line is unknown.
     #[error("the points lie on a line or at one point ({0} of them), which leaves the rotation about it unknown")]
     Degenerate(usize),
@@ -43,6 +46,9 @@ pub struct Moments {
     /// Σ ‖x − x₀‖².
     xx: Sum,
 }
+
+/// The means of x and y, the variance of x and the covariance of y and x.
+type Central = ([f64; 3], [f64; 3], f64, Matrix3<f64>);
 
 impl Moments {
     /// Takes in the pair (x, y).
@@ -75,7 +81,7 @@ impl Moments {
 
     /// The means of x and y (eq. 34 and 35), the variance of x (eq. 36) and the covariance of y and
     /// x (eq. 38).
-    fn central(&self) -> ([f64; 3], [f64; 3], f64, Matrix3<f64>) {
+    fn central(&self) -> Result<Central, AlignError> {
         let count = self.n as f64;
         let sx = self.x.map(|s| s.value());
         let sy = self.y.map(|s| s.value());
@@ -84,7 +90,14 @@ impl Moments {
         let sigma_x =
             (self.xx.value() - (sx[0] * sx[0] + sx[1] * sx[1] + sx[2] * sx[2]) / count) / count;
         let cov = Matrix3::from_fn(|r, c| (self.yx[r][c].value() - sy[r] * sx[c] / count) / count);
-        (mean_x, mean_y, sigma_x, cov)
+        let finite = mean_x.iter().chain(&mean_y).all(|v| v.is_finite())
+            && sigma_x.is_finite()
+            && cov.iter().all(|v| v.is_finite());
+        if finite {
+            Ok((mean_x, mean_y, sigma_x, cov))
+        } else {
+            Err(AlignError::TooLarge)
+        }
     }
 }
 
@@ -166,7 +179,7 @@ impl Moments {
         if n < 2 {
             return Err(AlignError::TooFew(n));
         }
-        let (mean_x, mean_y, sigma_x, cov) = self.central();
+        let (mean_x, mean_y, sigma_x, cov) = self.central()?;
         let (q, largest, second) = Moments::horn(&cov);
         if across(largest, second) < 1e-6 {
             return Err(AlignError::Degenerate(n));
@@ -183,7 +196,9 @@ impl Moments {
     /// it (the square root of Umeyama's (d₂ + s d₃)/d₁): below about 1e-6 the rotation about the line
     /// is rounding, and refused; below 1e-3, it is fixed by little (millimetres in metres).
     pub fn spread(&self) -> f64 {
-        let (_, _, _, cov) = self.central();
+        let Ok((_, _, _, cov)) = self.central() else {
+            return 0.0;
+        };
         let (_, first, second) = Moments::horn(&cov);
         across(first, second)
     }
@@ -196,7 +211,7 @@ impl Moments {
         if n < 2 {
             return Err(AlignError::TooFew(n));
         }
-        let (mean_x, mean_y, _, cov) = self.central();
+        let (mean_x, mean_y, _, cov) = self.central()?;
         // cov is Σ (y − ȳ)(x − x̄)ᵀ / n, the transpose of the matrix C maximised: trace(R_z C) is
         // cos θ (C₀₀ + C₁₁) + sin θ (C₀₁ − C₁₀).
         let (a, b) = (cov[(1, 0)] - cov[(0, 1)], cov[(0, 0)] + cov[(1, 1)]);

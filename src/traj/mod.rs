@@ -107,18 +107,27 @@ pub fn error(relation: Relation, gt: &Pose, est: &Pose, unit: AngleUnit) -> f64 
 /// evo's `interpolate`: the first at or after it and the one before, the fraction of the time
 /// between them clamped to [0, 1] (so a time outside gives the end pose).
 pub fn pose_at_time(poses: &[Pose], stamps: &[f64], time: f64) -> Pose {
-    let n = stamps.len();
-    if n == 1 {
+    if stamps.len() == 1 {
         return poses[0];
     }
-    let next = stamps.partition_point(|&s| s < time).clamp(1, n - 1);
+    let (next, fraction) = bracket(stamps, time);
+    poses[next - 1].interpolate(&poses[next], fraction)
+}
+
+/// Where `time` falls among two or more increasing `stamps`, as [`pose_at_time`] takes it: the
+/// index of the first at or after it (at least 1, at most the last), and the fraction of the time
+/// from the one before, clamped to [0, 1].
+pub fn bracket(stamps: &[f64], time: f64) -> (usize, f64) {
+    let next = stamps
+        .partition_point(|&s| s < time)
+        .clamp(1, stamps.len() - 1);
     let (t0, t1) = (stamps[next - 1], stamps[next]);
     let fraction = if t1 > t0 {
         (time - t0) / (t1 - t0)
     } else {
         0.0
     };
-    poses[next - 1].interpolate(&poses[next], fraction.clamp(0.0, 1.0))
+    (next, fraction.clamp(0.0, 1.0))
 }
 
 /// A timestamp as evo reads it: the decimal as a double, in seconds (nanoseconds divided by 1e9).
@@ -130,17 +139,6 @@ pub fn seconds(text: &[u8], unit: StampUnit) -> Option<f64> {
     })
 }
 
-/// Reads the whole trajectory `spec` opens: poses in the form its format or names say (or `from`),
-/// with `options`; a bad record ends the run.
-pub fn load(
-    spec: &ReadSpec,
-    from: Option<Form>,
-    options: &FormOptions,
-    diag: &mut Diagnostics,
-) -> Result<Trajectory, Error> {
-    read(spec, from, options, Reading::WHOLE, Some(diag))
-}
-
 /// How a trajectory is read by [`read`].
 #[derive(Clone, Copy, Debug)]
 pub struct Reading {
@@ -149,14 +147,6 @@ pub struct Reading {
     pub hold: usize,
     /// It is one of two inputs, whose messages name it.
     pub named: bool,
-}
-
-impl Reading {
-    /// All of it, its warnings reported.
-    pub const WHOLE: Reading = Reading {
-        hold: usize::MAX,
-        named: false,
-    };
 }
 
 /// Reads the trajectory `spec` opens as `how` says, every record checked: poses in the form its

@@ -1,16 +1,17 @@
 //! Two trajectories paired pose by pose, and walked pair by pair in order as often as a command needs
 //! (once to align, once to measure). Trajectories of up to [`HOLD`] poses are read once and held;
 //! longer files are read again for each walk, so that only their timestamps and the pairs' indices
-//! are held. They are held whatever their length where they cannot be read again (standard input,
-//! a pipe), where `--interpolate` needs each pose's neighbours, where timestamps out of order pair
-//! poses out of order, or where the command asks (all pairs of RPE by path or angle).
+//! are held (with `--interpolate`, the two poses around each time are read as the walk goes). They
+//! are held whatever their length where they cannot be read again (standard input, a pipe), where
+//! timestamps out of order pair poses out of order, or where the command asks (all pairs of RPE by
+//! path or angle).
 
 use super::associate::{by_index, by_time, Pairs};
-use super::{pose_at_time, read, Poses, Reading, Trajectory};
+use super::{bracket, pose_at_time, read, Poses, Reading, Trajectory};
 use crate::diag::{Diagnostics, Error, Location};
 use crate::form::{Form, FormOptions};
 use crate::format::shortest;
-use crate::io::stamp::{decimals, plus_seconds_in, StampUnit};
+use crate::io::stamp::{decimals, plus_seconds_in, push_plus_seconds, StampUnit};
 use crate::io::Format;
 use crate::plan::ReadSpec;
 use crate::rotation::Pose;
@@ -71,7 +72,20 @@ enum How {
         specs: Box<[ReadSpec; 2]>,
         pairs: Pairs,
         options: FormOptions,
+        /// With `--interpolate`: which is the longer, interpolated; its indices in `pairs` are those
+        /// of the first pose at or after each time, and these the fractions from the one before.
+        interpolated: Option<Interpolated>,
     },
+}
+
+/// The longer trajectory's poses interpolated at the shorter's times, read again.
+struct Interpolated {
+    /// GT is the longer (its poses interpolated at EST's times), else EST.
+    gt: bool,
+    fractions: Vec<f64>,
+    /// GT's times are EST's plus this offset, written in GT's unit.
+    offset: f64,
+    unit: Option<StampUnit>,
 }
 
 /// The times of the pairs as written, one after another, with the end of each.
@@ -98,7 +112,7 @@ impl Paired {
         diag: &mut Diagnostics,
     ) -> Result<Paired, Error> {
         // Held whole where they must be, else up to HOLD poses each.
-        let rereadable = !hold && !pairing.interpolate && specs.iter().all(ReadSpec::rereadable);
+        let rereadable = !hold && specs.iter().all(ReadSpec::rereadable);
         let reading = Reading {
             hold: if rereadable { HOLD } else { usize::MAX },
             named: true,
@@ -130,6 +144,10 @@ impl Paired {
             return Paired::held(gt, est, pairs, pairing);
         }
         let increasing = |ids: &[usize]| ids.windows(2).all(|w| w[0] <= w[1]);
+        let (pairs, interpolated) = match pairing.interpolate {
+            true => interpolated(&gt, &est, pairs, pairing.offset)?,
+            false => (pairs, None),
+        };
         if increasing(&pairs.first) && increasing(&pairs.second) {
             return Ok(Paired {
                 len: pairs.len(),
@@ -138,10 +156,16 @@ impl Paired {
                     specs: Box::new(specs),
                     pairs,
                     options: *options,
+                    interpolated,
                 },
                 ..Paired::named(&gt, &est)
             });
         }
+        let pairs = match pairing.interpolate {
+            // The pairs found by time again (those the held path interpolates from).
+            true => pair(&gt, &est, pairing, &mut Diagnostics::silent())?,
+            false => pairs,
+        };
         // Timestamps out of order pair poses out of order: read again whole (the warnings were
         // given the first time).
         let again = |spec| {
@@ -288,23 +312,70 @@ impl Paired {
                 specs,
                 pairs,
                 options,
+                interpolated,
             } => {
                 let again = |spec| -> Result<Cursor, Error> {
                     let (_, poses) = Poses::open(spec, None, options, true)?;
                     Ok(Cursor {
                         poses: poses.ok_or_else(|| changed(spec))?,
                         next: 0,
+                        before: Pose::identity(),
                     })
                 };
                 let mut gt = again(&specs[0])?;
                 let mut est = again(&specs[1])?;
+                let Some(i) = interpolated else {
+                    for k in 0..n {
+                        gt.to(pairs.first[k], &specs[0])?;
+                        est.to(pairs.second[k], &specs[1])?;
+                        let pair = Pair {
+                            gt: gt.poses.pose(),
+                            est: est.poses.pose(),
+                            time: gt.poses.stamp(),
+                        };
+                        each(pair)?;
+                    }
+                    return Ok(());
+                };
+                let mut moved = Vec::new();
+                let at_least = decimals(i.offset);
                 for k in 0..n {
-                    gt.to(pairs.first[k], &specs[0])?;
-                    est.to(pairs.second[k], &specs[1])?;
-                    let pair = Pair {
-                        gt: gt.poses.pose(),
-                        est: est.poses.pose(),
-                        time: gt.poses.stamp(),
+                    let f = i.fractions[k];
+                    let pose = if i.gt {
+                        gt.around(pairs.first[k], &specs[0])?;
+                        est.to(pairs.second[k], &specs[1])?;
+                        gt.before.interpolate(gt.poses.pose(), f)
+                    } else {
+                        gt.to(pairs.first[k], &specs[0])?;
+                        est.around(pairs.second[k], &specs[1])?;
+                        est.before.interpolate(est.poses.pose(), f)
+                    };
+                    // GT's time: its own, or where it was interpolated EST's plus the offset.
+                    let time = match (i.gt, est.poses.stamp(), i.unit) {
+                        (false, _, _) => gt.poses.stamp(),
+                        (true, Some((text, from)), Some(to)) if i.offset != 0.0 || from != to => {
+                            moved.clear();
+                            if push_plus_seconds(&mut moved, text, from, i.offset, at_least, to)
+                                .is_none()
+                            {
+                                moved.extend_from_slice(text);
+                            }
+                            Some((&moved[..], to))
+                        }
+                        (true, stamp, _) => stamp,
+                    };
+                    let pair = if i.gt {
+                        Pair {
+                            gt: &pose,
+                            est: est.poses.pose(),
+                            time,
+                        }
+                    } else {
+                        Pair {
+                            gt: gt.poses.pose(),
+                            est: &pose,
+                            time,
+                        }
                     };
                     each(pair)?;
                 }
@@ -314,13 +385,33 @@ impl Paired {
     }
 }
 
-/// A trajectory read again, and the index of the pose it reads next.
+/// A trajectory read again, and the index of the pose it reads next (and the pose before the one
+/// read last, where [`Cursor::around`] read it).
 struct Cursor {
     poses: Poses,
     next: usize,
+    before: Pose,
 }
 
 impl Cursor {
+    /// Reads on to pose `i` and keeps pose `i − 1` in `before` (`i` at least 1).
+    fn around(&mut self, i: usize, spec: &ReadSpec) -> Result<(), Error> {
+        while self.next < i + 1 {
+            if self.next + 1 < i {
+                if !self.poses.skip()? {
+                    return Err(changed(spec));
+                }
+            } else {
+                self.before = *self.poses.pose();
+                if self.poses.next(None)?.is_none() {
+                    return Err(changed(spec));
+                }
+            }
+            self.next += 1;
+        }
+        Ok(())
+    }
+
     /// Reads on to pose `i` (the one read last where it is that).
     fn to(&mut self, i: usize, spec: &ReadSpec) -> Result<(), Error> {
         if i + 1 == self.next {
@@ -420,6 +511,74 @@ fn pair(
     Ok(pairs)
 }
 
+/// The pairs of `--interpolate` read again: for the longer trajectory (GT where they are as long),
+/// the index of the first pose at or after each time of the shorter (less the offset for EST, plus
+/// it for GT) and the fraction from the one before, as [`interpolate_longer`] takes them.
+fn interpolated(
+    gt: &Trajectory,
+    est: &Trajectory,
+    mut pairs: Pairs,
+    offset: f64,
+) -> Result<(Pairs, Option<Interpolated>), Error> {
+    let (Some(gt_stamps), Some(est_stamps)) = (&gt.stamps, &est.stamps) else {
+        return Err(Error::usage(
+            "--interpolate pairs by time, which needs timestamps in both files",
+        ));
+    };
+    let gt_longer = est.len() <= gt.len();
+    let (long, long_stamps, short_stamps, short_ids, long_ids, shift) = if gt_longer {
+        (
+            gt,
+            gt_stamps,
+            est_stamps,
+            &pairs.second,
+            &mut pairs.first,
+            offset,
+        )
+    } else {
+        (
+            est,
+            est_stamps,
+            gt_stamps,
+            &pairs.first,
+            &mut pairs.second,
+            -offset,
+        )
+    };
+    in_order(long, long_stamps)?;
+    let mut fractions = Vec::with_capacity(short_ids.len());
+    for (k, &i) in short_ids.iter().enumerate() {
+        let (next, fraction) = if long_stamps.len() == 1 {
+            (0, 1.0) // the one pose (read as the pose "after" the time)
+        } else {
+            bracket(long_stamps, short_stamps[i] + shift)
+        };
+        long_ids[k] = next;
+        fractions.push(fraction);
+    }
+    let interpolated = Interpolated {
+        gt: gt_longer,
+        fractions,
+        offset,
+        unit: gt.stamp_unit(),
+    };
+    Ok((pairs, Some(interpolated)))
+}
+
+/// Refuses `--interpolate` where the longer trajectory's timestamps are out of order.
+fn in_order(long: &Trajectory, stamps: &[f64]) -> Result<(), Error> {
+    if stamps.windows(2).any(|w| w[1] < w[0]) {
+        return Err(Error::input(
+            Location::Arguments,
+            format!(
+                "--interpolate needs {}'s timestamps in order, which they are not",
+                long.name
+            ),
+        ));
+    }
+    Ok(())
+}
+
 /// evo's interpolation sync: the longer trajectory's poses (the first's where they are as long)
 /// replaced by those interpolated at the shorter's paired times (EST's less the offset, GT's plus it).
 fn interpolate_longer(
@@ -441,15 +600,7 @@ fn interpolate_longer(
     } else {
         (gt, gt_stamps, est_stamps, &pairs.second, gt_poses, offset)
     };
-    if long_stamps.windows(2).any(|w| w[1] < w[0]) {
-        return Err(Error::input(
-            Location::Arguments,
-            format!(
-                "--interpolate needs {}'s timestamps in order, which they are not",
-                long.name
-            ),
-        ));
-    }
+    in_order(long, long_stamps)?;
     for (k, &i) in short_ids.iter().enumerate() {
         long_poses[k] = pose_at_time(&long.poses, long_stamps, short_stamps[i] + shift);
     }

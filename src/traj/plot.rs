@@ -29,16 +29,15 @@ struct Run {
 pub struct Plot {
     /// One pose of the trajectories kept every `stride`.
     stride: usize,
-    /// Errors per run.
+    /// Errors per run: doubled, and the runs merged two by two, whenever there are twice as many
+    /// as drawn (the number of errors is not known before: RPE's steps by path or angle).
     run_length: usize,
     poses: usize,
     errors: usize,
     gt: Vec<[f64; 3]>,
     est: Vec<[f64; 3]>,
-    /// (time, error) of each run's least and largest, in time order.
-    curve: Vec<(f64, f64)>,
-    /// Where each run's largest was, and it.
-    dots: Vec<([f64; 3], f64)>,
+    /// The runs of errors closed, in time order.
+    runs: Vec<Run>,
     run: Option<Run>,
     /// The time of the first error (seconds), where the pairs have times.
     start: Option<f64>,
@@ -56,18 +55,16 @@ pub struct Labels {
 }
 
 impl Plot {
-    /// A picture of about `pairs` pairs.
+    /// A picture of `pairs` pairs.
     pub fn new(pairs: usize) -> Plot {
-        let per = |n: usize| pairs.div_ceil(n).max(1);
         Plot {
-            stride: per(POINTS),
-            run_length: per(POINTS / 2),
+            stride: pairs.div_ceil(POINTS).max(1),
+            run_length: 1,
             poses: 0,
             errors: 0,
             gt: Vec::with_capacity(POINTS + 1),
             est: Vec::with_capacity(POINTS + 1),
-            curve: Vec::with_capacity(POINTS + 2),
-            dots: Vec::with_capacity(POINTS / 2 + 1),
+            runs: Vec::with_capacity(POINTS + 1),
             run: None,
             start: None,
             timed: true,
@@ -117,16 +114,54 @@ impl Plot {
         let Some(run) = self.run.take() else {
             return;
         };
-        let (a, b) = if run.least.0 <= run.largest.0 {
-            (run.least, run.largest)
-        } else {
-            (run.largest, run.least)
-        };
-        self.curve.push(a);
-        if b != a {
-            self.curve.push(b);
+        self.runs.push(run);
+        if self.runs.len() == POINTS {
+            let merged: Vec<Run> = self
+                .runs
+                .chunks(2)
+                .map(|pair| {
+                    let (a, b) = (pair[0], *pair.last().expect("one"));
+                    Run {
+                        count: a.count + b.count,
+                        least: if b.least.1 < a.least.1 {
+                            b.least
+                        } else {
+                            a.least
+                        },
+                        largest: if b.largest.1 > a.largest.1 {
+                            b.largest
+                        } else {
+                            a.largest
+                        },
+                        at: if b.largest.1 > a.largest.1 {
+                            b.at
+                        } else {
+                            a.at
+                        },
+                    }
+                })
+                .collect();
+            self.runs.clear();
+            self.runs.extend(merged);
+            self.run_length *= 2;
         }
-        self.dots.push((run.at, run.largest.1));
+    }
+
+    /// The error curve: each run's least and largest, in time order.
+    fn curve(&self) -> Vec<(f64, f64)> {
+        let mut curve = Vec::with_capacity(2 * self.runs.len());
+        for run in &self.runs {
+            let (a, b) = if run.least.0 <= run.largest.0 {
+                (run.least, run.largest)
+            } else {
+                (run.largest, run.least)
+            };
+            curve.push(a);
+            if b != a {
+                curve.push(b);
+            }
+        }
+        curve
     }
 
     /// Draws the picture into `path`, an SVG file.
@@ -138,6 +173,24 @@ impl Plot {
                 path.display()
             )))
         };
+        // (plotters loops forever on a scale that is not finite.)
+        let points = || self.gt.iter().chain(&self.est);
+        let spans = (0..3).all(|k| {
+            let (x, y) = square(points().map(|p| (p[k], p[(k + 1) % 3])), (1, 1));
+            [x.0, x.1, y.0, y.1].iter().all(|v| v.is_finite())
+        });
+        let finite = spans && (stats.min.is_finite() && (stats.max * 1.3).is_finite());
+        if !finite {
+            return Err(Error::input(
+                crate::diag::Location::Arguments,
+                format!(
+                    "--plot {}: the positions or the errors are too large to draw (the largest \
+                     error is {})",
+                    path.display(),
+                    crate::format::shortest(stats.max)
+                ),
+            ));
+        }
         self.draw(path, labels, stats).map_err(|e| failed(&e))
     }
 
@@ -156,7 +209,12 @@ impl Plot {
             "" => what.to_string(),
             u => format!("{what} [{u}]"),
         };
-        let (low, high) = (stats.min, stats.max.max(stats.min + f64::MIN_POSITIVE));
+        let low = stats.min;
+        let high = if stats.max > low {
+            stats.max
+        } else {
+            low + (low.abs() * 1e-9).max(1e-300)
+        };
 
         // The trajectories in the plane of GT's two axes of most motion (x-y from above for most;
         // x-z for a camera's KITTI poses, y down), at one scale.
@@ -200,11 +258,10 @@ impl Plot {
                 "EST; dots: its error"
             })
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], RGBColor(150, 150, 150)));
-        chart.draw_series(
-            self.dots
-                .iter()
-                .map(|(p, e)| Circle::new(on(p), 3, colour((e - low) / (high - low)).filled())),
-        )?;
+        chart.draw_series(self.runs.iter().map(|r| {
+            let e = r.largest.1;
+            Circle::new(on(&r.at), 3, colour((e - low) / (high - low)).filled())
+        }))?;
         chart
             .configure_series_labels()
             .position(SeriesLabelPosition::UpperLeft)
@@ -235,11 +292,8 @@ impl Plot {
         }))?;
 
         // The error over time, with its statistics.
-        let t_end = self
-            .curve
-            .last()
-            .map_or(1.0, |p| p.0)
-            .max(f64::MIN_POSITIVE);
+        let curve = self.curve();
+        let t_end = curve.last().map_or(1.0, |p| p.0).max(f64::MIN_POSITIVE);
         let mut chart = ChartBuilder::on(&right)
             .caption("error over time", ("sans-serif", 16))
             .margin(12)
@@ -265,7 +319,7 @@ impl Plot {
             .draw()?;
         chart
             .draw_series(LineSeries::new(
-                self.curve.iter().copied(),
+                curve.iter().copied(),
                 RGBColor(31, 119, 180),
             ))?
             .label("error")
