@@ -95,6 +95,7 @@ def main():
                 ("ape -a", ["ape", gt, est, "-a", "-q"], None),
                 ("ape -a --plot", ["ape", gt, est, "-a", "-q", "--plot", svg], None),
                 ("ape -a, GT on stdin", ["ape", "-", est, "-i", "tum", "-a", "-q"], gt),
+                ("ape --interpolate -a", ["ape", gt, est, "--interpolate", "-a", "-q"], None),
                 ("rpe --delta 10", ["rpe", gt, est, "--delta", "10", "-q"], None),
                 ("rpe --delta 1 -u m", ["rpe", gt, est, "--delta", "1", "--delta-unit", "m", "-q"], None),
                 ("diff GT EST", ["diff", gt, est], None),
