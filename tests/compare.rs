@@ -1745,6 +1745,12 @@ fn second_trial_findings_stay_fixed() {
     std::fs::write(&nan, "1317384500.5\nnan\n").unwrap();
     let e = stderr(&rot_in(&dir, &["resample", "gt.tum", "--at", nan.to_str().unwrap()]).code(1));
     assert!(e.contains("'nan' is not a timestamp"), "{e}");
+    let nan = tmp.join("nan.csv");
+    std::fs::write(&nan, "timestamp,tx,ty,tz,qx,qy,qz,qw\nnan,0,0,0,0,0,0,1\n").unwrap();
+    let e = stderr(&rot_in(&dir, &["resample", "gt.tum", "--at", nan.to_str().unwrap()]).code(1));
+    assert!(e.contains("the time 'nan' is not a number"), "{e}");
+    let e = stderr(&rot_in(&dir, &["ape", "gt.tum", nan.to_str().unwrap()]).code(1));
+    assert!(e.contains("the timestamp 'nan' is not a number"), "{e}");
     // A bad record of either file is named by its file.
     let bad = tmp.join("bad.txt");
     std::fs::write(&bad, "1317384500.0 0 0 x 0 0 0 1\n").unwrap();

@@ -138,7 +138,17 @@ impl Times {
                 *k += 1;
             }
         }
-        time.seconds = seconds(&time.text, unit).unwrap_or(f64::NAN);
+        time.seconds = seconds(&time.text, unit)
+            .filter(|s| s.is_finite())
+            .ok_or_else(|| {
+                Error::input(
+                    Location::Arguments,
+                    format!(
+                        "{name}: the time '{}' is not a number to resample at",
+                        String::from_utf8_lossy(&time.text)
+                    ),
+                )
+            })?;
         Ok(true)
     }
 }

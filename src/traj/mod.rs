@@ -175,15 +175,17 @@ pub fn read(
     while let Some(at) = poses.next(diag.as_deref_mut())? {
         match poses.stamp() {
             Some((text, unit)) => {
-                let s = seconds(text, unit).ok_or_else(|| {
-                    Error::input(
-                        at,
-                        format!(
-                            "the timestamp '{}' is not a number",
-                            String::from_utf8_lossy(text)
-                        ),
-                    )
-                })?;
+                let s = seconds(text, unit)
+                    .filter(|s| s.is_finite())
+                    .ok_or_else(|| {
+                        Error::input(
+                            at,
+                            format!(
+                                "the timestamp '{}' is not a number",
+                                String::from_utf8_lossy(text)
+                            ),
+                        )
+                    })?;
                 stamps.push(s);
                 if t.count < how.hold {
                     t.stamp_text.extend_from_slice(text);
