@@ -55,6 +55,9 @@ _rot() {
             rot,rpe)
                 cmd="rot__subcmd__rpe"
                 ;;
+            rot,slerp)
+                cmd="rot__subcmd__slerp"
+                ;;
             rot__subcmd__help,align)
                 cmd="rot__subcmd__help__subcmd__align"
                 ;;
@@ -94,6 +97,9 @@ _rot() {
             rot__subcmd__help,rpe)
                 cmd="rot__subcmd__help__subcmd__rpe"
                 ;;
+            rot__subcmd__help,slerp)
+                cmd="rot__subcmd__help__subcmd__slerp"
+                ;;
             *)
                 ;;
         esac
@@ -101,7 +107,7 @@ _rot() {
 
     case "${cmd}" in
         rot)
-            opts="-h -V --generate --help --version convert compose invert apply check diff hat identify ape rpe align resample help"
+            opts="-h -V --generate --help --version convert compose invert apply check diff hat slerp identify ape rpe align resample help"
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 1 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
                 return 0
@@ -883,7 +889,7 @@ _rot() {
             return 0
             ;;
         rot__subcmd__help)
-            opts="convert compose invert apply check diff hat identify ape rpe align resample help"
+            opts="convert compose invert apply check diff hat slerp identify ape rpe align resample help"
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
                 return 0
@@ -1065,6 +1071,20 @@ _rot() {
             return 0
             ;;
         rot__subcmd__help__subcmd__rpe)
+            opts=""
+            if [[ ${cur} == -* || ${COMP_CWORD} -eq 3 ]] ; then
+                COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+                return 0
+            fi
+            case "${prev}" in
+                *)
+                    COMPREPLY=()
+                    ;;
+            esac
+            COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+            return 0
+            ;;
+        rot__subcmd__help__subcmd__slerp)
             opts=""
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 3 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
@@ -1421,6 +1441,116 @@ _rot() {
                     ;;
                 --delta-unit)
                     COMPREPLY=($(compgen -W "frames m rad deg" -- "${cur}"))
+                    return 0
+                    ;;
+                *)
+                    COMPREPLY=()
+                    ;;
+            esac
+            COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+            return 0
+            ;;
+        rot__subcmd__slerp)
+            opts="-t -d -q -i -o -h --steps --to --rotation-only --seq --scalar-last --degrees --angle-order --passive --tolerance --world --body --axes --gimbal-tolerance --quat-sign --precision --strict --quiet --input --output --format --file --out --columns --key --no-header --delimiter --stamp-unit --keep-input --on-error --help"
+            if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
+                COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+                return 0
+            fi
+            case "${prev}" in
+                --steps)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --to)
+                    COMPREPLY=($(compgen -W "matrix mat dcm quat quaternion q wxyz xyzw axis-angle aa rotvec rv euler ypr rpy pose transform pose34 kitti tq t-euler quat-left quat-right all XYX XYZ XZX XZY YXY YXZ YZX YZY ZXY ZXZ ZYX ZYZ xyx xyz xzx xzy yxy yxz yzx yzy zxy zxz zyx zyz" -- "${cur}"))
+                    return 0
+                    ;;
+                -t)
+                    COMPREPLY=($(compgen -W "matrix mat dcm quat quaternion q wxyz xyzw axis-angle aa rotvec rv euler ypr rpy pose transform pose34 kitti tq t-euler quat-left quat-right all XYX XYZ XZX XZY YXY YXZ YZX YZY ZXY ZXZ ZYX ZYZ xyx xyz xzx xzy yxy yxz yzx yzy zxy zxz zyx zyz" -- "${cur}"))
+                    return 0
+                    ;;
+                --seq)
+                    COMPREPLY=($(compgen -W "XYX XYZ XZX XZY YXY YXZ YZX YZY ZXY ZXZ ZYX ZYZ xyx xyz xzx xzy yxy yxz yzx yzy zxy zxz zyx zyz" -- "${cur}"))
+                    return 0
+                    ;;
+                --angle-order)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --tolerance)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --world)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --body)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --axes)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --gimbal-tolerance)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --quat-sign)
+                    COMPREPLY=($(compgen -W "positive continuous keep" -- "${cur}"))
+                    return 0
+                    ;;
+                --precision)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --input)
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
+                    return 0
+                    ;;
+                -i)
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
+                    return 0
+                    ;;
+                --output)
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
+                    return 0
+                    ;;
+                -o)
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
+                    return 0
+                    ;;
+                --format)
+                    COMPREPLY=($(compgen -W "text csv json tum kitti euroc" -- "${cur}"))
+                    return 0
+                    ;;
+                --file)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --out)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --columns)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --key)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --delimiter)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --stamp-unit)
+                    COMPREPLY=($(compgen -W "s ns" -- "${cur}"))
+                    return 0
+                    ;;
+                --on-error)
+                    COMPREPLY=($(compgen -W "fail skip pass" -- "${cur}"))
                     return 0
                     ;;
                 *)

@@ -100,6 +100,13 @@ const HAT_EXAMPLES: &str = "\
 Examples:
   rot hat 1 2 3";
 
+const SLERP_EXAMPLES: &str = "\
+Examples:
+  rot slerp rz:0 rz:90deg 0.5 --to ypr -d
+  rot slerp quat:1,0,0,0 rx:180deg --steps 5 --to axis-angle -d
+  rot slerp tq:0,0,0,1,0,0,0 tq:2,0,0,0,0,0,1 0.25 0.75 --to tq
+  rot slerp rz:10deg rz:350deg --steps 3 -o csv --to ypr -d";
+
 const APE_EXAMPLES: &str = "\
 Examples:
   rot ape groundtruth.txt estimate.txt -a
@@ -210,6 +217,14 @@ pub enum Command {
     #[command(after_help = HAT_EXAMPLES)]
     Hat(HatArgs),
 
+    /// The rotations (or poses) a fraction T of the way from A to B: slerp along the shorter arc
+    ///
+    /// A and B are rotation literals; each T, from 0 to 1, gives one record: A·exp(T·log(A⁻¹B)),
+    /// exactly A at 0 and B at 1 (as scipy's Slerp). For poses the translation goes linearly. --steps
+    /// N gives N evenly spaced, A and B included. CSV and JSON records hold T too (t).
+    #[command(after_help = format!("{LITERALS_HELP}\n\n{SLERP_EXAMPLES}"))]
+    Slerp(SlerpArgs),
+
     /// Which convention are these numbers in? The readings that give the rotation they are known to be
     ///
     /// Every reading rot knows for that many values is tried: the forms of that count; the 24 Euler
@@ -275,6 +290,7 @@ impl Command {
             Command::Check(a) => &a.report,
             Command::Diff(a) => &a.report,
             Command::Hat(a) => &a.report,
+            Command::Slerp(a) => &a.report,
             Command::Identify(a) => &a.report,
             Command::Ape(a) => &a.eval.write.report,
             Command::Rpe(a) => &a.eval.write.report,
@@ -429,6 +445,28 @@ pub struct DiffArgs {
     pub from: FromArg,
     #[command(flatten)]
     pub rotations: RotationArgs,
+    #[command(flatten)]
+    pub report: ReportArgs,
+    #[command(flatten)]
+    pub stream: StreamArgs,
+}
+
+/// `rot slerp`.
+#[derive(Args, Debug)]
+pub struct SlerpArgs {
+    /// The rotations A and B, as literals, then the fractions T of the way from A to B (0 to 1)
+    #[arg(value_name = "LITERAL", num_args = 2.., required = true, allow_negative_numbers = true)]
+    pub operands: Vec<String>,
+
+    /// N rotations evenly spaced from A to B, both included, rather than fractions T
+    #[arg(long, value_name = "N")]
+    pub steps: Option<usize>,
+    #[command(flatten)]
+    pub to: ToArgs,
+    #[command(flatten)]
+    pub rotations: RotationArgs,
+    #[command(flatten)]
+    pub output: OutputArgs,
     #[command(flatten)]
     pub report: ReportArgs,
     #[command(flatten)]

@@ -14,6 +14,7 @@ mod identify;
 mod invert;
 mod resample;
 mod rpe;
+mod slerp;
 
 use crate::cli::{Cli, Command};
 use crate::diag::{message, Diagnostics, Error};
@@ -49,6 +50,7 @@ fn run_command(command: &Command) -> u8 {
         Command::Check(args) => check::run(args, &mut diag),
         Command::Diff(args) => diff::run(args, &mut diag),
         Command::Hat(args) => hat::run(args, &mut diag),
+        Command::Slerp(args) => slerp::run(args, &mut diag),
         Command::Identify(args) => identify::run(args, &mut diag),
         Command::Ape(args) => ape::run(args, &mut diag),
         Command::Rpe(args) => rpe::run(args, &mut diag),

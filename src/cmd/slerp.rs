@@ -1,0 +1,116 @@
+//! `rot slerp A B T...`: the rotations a fraction T of the way from A to B along the shorter arc
+//! (A·exp(T·log(A⁻¹B)), as scipy's `Slerp`), and for poses the translation linearly; `--steps N` for N
+//! evenly spaced, A and B included.
+
+use crate::cli::SlerpArgs;
+use crate::codec::Codec;
+use crate::diag::{Diagnostics, Error, Location};
+use crate::form::Output;
+use crate::format::shortest;
+use crate::io::{Format, Item};
+use crate::literal::{parse_operand, Operand};
+use crate::plan::Plan;
+use crate::stream;
+use crate::value::parse_plain;
+
+const T: Item = Item::number(&["t"]);
+
+/// The fractions of the way from A to B that `args` asks for.
+fn fractions(args: &SlerpArgs) -> Result<Vec<f64>, Error> {
+    let given = &args.operands[2..];
+    match (args.steps, given.is_empty()) {
+        (Some(_), false) => Err(Error::usage(
+            "--steps gives the fractions itself: drop the T values, or --steps",
+        )),
+        (Some(n), true) if n < 2 => Err(Error::usage(
+            "--steps is at least 2 (A and B; more between them)",
+        )),
+        (Some(n), true) => Ok((0..n)
+            .map(|k| {
+                if k + 1 == n {
+                    1.0
+                } else {
+                    k as f64 / (n - 1) as f64
+                }
+            })
+            .collect()),
+        (None, true) => Err(Error::usage(
+            "give the fractions T of the way from A to B (rot slerp A B 0.5), or --steps N",
+        )),
+        (None, false) => given
+            .iter()
+            .map(|text| {
+                let t = parse_plain(text).map_err(|e| Error::usage(format!("T: {e}")))?;
+                if (0.0..=1.0).contains(&t) {
+                    Ok(t)
+                } else {
+                    Err(Error::usage(format!(
+                        "T is a fraction of the way from A to B, from 0 to 1, not {}",
+                        shortest(t)
+                    )))
+                }
+            })
+            .collect(),
+    }
+}
+
+/// Runs `rot slerp`.
+pub fn run(args: &SlerpArgs, diag: &mut Diagnostics) -> Result<(), Error> {
+    let plan = Plan::new(&args.rotations, &args.output, &args.report, &args.stream)?;
+    plan.no_input()?;
+    let ts = fractions(args)?;
+    let mut ends = Vec::with_capacity(2);
+    for text in &args.operands[..2] {
+        match parse_operand(text, plan.names(), &plan.options)? {
+            Operand::Stream => {
+                return Err(Error::usage(
+                    "rot slerp goes between two literals, A B: - is not one",
+                ))
+            }
+            Operand::Literal(literal) => {
+                diag.warn_if(Location::Arguments, literal.warning.clone())?;
+                ends.push(literal);
+            }
+        }
+    }
+    let (a, b) = (&ends[0], &ends[1]);
+    let quat = Some(Output::Form(plan.quat()));
+    let (to, all) = plan.outputs(&args.to.to, Format::Text, quat)?;
+    if all {
+        return Err(Error::usage("--to all is for rot convert"));
+    }
+    let mut codec = Codec::new(plan.quat(), to, plan.options, plan.sign);
+    codec.check_rotation_only(a.is_pose || b.is_pose, args.to.rotation_only)?;
+    // CSV and JSON records say their fraction; text is the values alone.
+    let labelled = matches!(plan.write.named_format(), Some(Format::Csv | Format::Json));
+    let mut items = Vec::new();
+    if labelled {
+        items.push(T);
+    }
+    items.extend(codec.items());
+    let width = items.iter().map(Item::len).sum();
+    let (mut writer, _) = plan.writer(None, items, false)?;
+    let mut run = plan.run(diag, None);
+    let error = a.error.max(b.error).max(f64::EPSILON);
+    let at = usize::from(labelled);
+    stream::generate(
+        &mut run,
+        &mut writer,
+        ts.len() as u64,
+        width,
+        |k, diag, out| {
+            let t = ts[k as usize];
+            if labelled {
+                out[0] = t;
+            }
+            let pose = a.pose.interpolate(&b.pose, t);
+            codec.write(
+                &plan.frames.pose(&pose),
+                error,
+                Location::Arguments,
+                diag,
+                &mut out[at..],
+            )
+        },
+    )
+}
