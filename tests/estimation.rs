@@ -127,6 +127,10 @@ fn slerp_steps_poses_formats_and_refusals() {
     let out = stdout(&run(&["slerp", "rz:0", "rz:1e-12", "0.5", "--to", "rotvec"]).success());
     let z = numbers(&out)[2];
     assert!((z - 5e-13).abs() <= 4.0 * EPS * 5e-13, "{out}");
+    // Half a turn apart, the arc taken is said.
+    let a = run(&["slerp", "rz:0", "rx:180deg", "0.5", "--to", "rotvec"]).success();
+    assert!(stderr(&a).contains("half a turn apart"), "{}", stderr(&a));
+    assert_eq!(numbers(&stdout(&a))[1..], [0.0, 0.0]);
     // Poses: the rotation by slerp, the translation linearly.
     let out = stdout(
         &run(&[

@@ -455,7 +455,7 @@ pub struct DiffArgs {
 #[derive(Args, Debug)]
 pub struct SlerpArgs {
     /// The rotations A and B, as literals, then the fractions T of the way from A to B (0 to 1)
-    #[arg(value_name = "LITERAL", num_args = 2.., required = true, allow_negative_numbers = true)]
+    #[arg(value_names = ["A", "B", "T"], num_args = 2.., required = true, allow_negative_numbers = true)]
     pub operands: Vec<String>,
 
     /// N rotations evenly spaced from A to B, both included, rather than fractions T

@@ -74,6 +74,14 @@ pub fn run(args: &SlerpArgs, diag: &mut Diagnostics) -> Result<(), Error> {
         }
     }
     let (a, b) = (&ends[0], &ends[1]);
+    let (apart, axis) = a.pose.rotation.angle_to(&b.pose.rotation);
+    if std::f64::consts::PI - apart <= 4.0 * f64::EPSILON {
+        diag.note(&format!(
+            "A and B are half a turn apart: the two arcs between them are as short, and the one \
+             about the axis {} of A⁻¹B is taken",
+            axis.map(shortest).join(",")
+        ))?;
+    }
     let quat = Some(Output::Form(plan.quat()));
     let (to, all) = plan.outputs(&args.to.to, Format::Text, quat)?;
     if all {
