@@ -15,8 +15,33 @@ use crate::value::parse_plain;
 
 const T: Item = Item::number(&["t"]);
 
+/// The fractions of the way from A to B that a command line asks for.
+enum Fractions {
+    /// As given.
+    Given(Vec<f64>),
+    /// k/(n − 1) for k from 0 to n − 1, exactly 1 at the end (made one at a time: n may be large).
+    Steps(usize),
+}
+
+impl Fractions {
+    fn len(&self) -> usize {
+        match self {
+            Fractions::Given(ts) => ts.len(),
+            Fractions::Steps(n) => *n,
+        }
+    }
+
+    fn get(&self, k: usize) -> f64 {
+        match self {
+            Fractions::Given(ts) => ts[k],
+            Fractions::Steps(n) if k + 1 == *n => 1.0,
+            Fractions::Steps(n) => k as f64 / (n - 1) as f64,
+        }
+    }
+}
+
 /// The fractions of the way from A to B that `args` asks for.
-fn fractions(args: &SlerpArgs) -> Result<Vec<f64>, Error> {
+fn fractions(args: &SlerpArgs) -> Result<Fractions, Error> {
     let given = &args.operands[2..];
     match (args.steps, given.is_empty()) {
         (Some(_), false) => Err(Error::usage(
@@ -25,15 +50,7 @@ fn fractions(args: &SlerpArgs) -> Result<Vec<f64>, Error> {
         (Some(n), true) if n < 2 => Err(Error::usage(
             "--steps is at least 2 (A and B; more between them)",
         )),
-        (Some(n), true) => Ok((0..n)
-            .map(|k| {
-                if k + 1 == n {
-                    1.0
-                } else {
-                    k as f64 / (n - 1) as f64
-                }
-            })
-            .collect()),
+        (Some(n), true) => Ok(Fractions::Steps(n)),
         (None, true) => Err(Error::usage(
             "give the fractions T of the way from A to B (rot slerp A B 0.5), or --steps N",
         )),
@@ -50,7 +67,8 @@ fn fractions(args: &SlerpArgs) -> Result<Vec<f64>, Error> {
                     )))
                 }
             })
-            .collect(),
+            .collect::<Result<_, _>>()
+            .map(Fractions::Given),
     }
 }
 
@@ -107,7 +125,7 @@ pub fn run(args: &SlerpArgs, diag: &mut Diagnostics) -> Result<(), Error> {
         ts.len() as u64,
         width,
         |k, diag, out| {
-            let t = ts[k as usize];
+            let t = ts.get(k as usize);
             if labelled {
                 out[0] = t;
             }
