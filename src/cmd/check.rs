@@ -8,12 +8,12 @@ use crate::cli::{CheckArgs, OutputArgs};
 use crate::diag::{Diagnostics, Error, ErrorKind, Location};
 use crate::form::{Checks, Defects, Form, FormOptions};
 use crate::format::{short, shortest};
-use crate::io::stamp::{seconds_between, StampUnit};
+use crate::io::stamp::StampUnit;
 use crate::io::{Item, Shape};
 use crate::plan::{Holds, Plan, Source};
 use crate::rotation::{from_radians, AngleUnit, EulerSequence, Pose, Rotation};
 use crate::stream;
-use crate::traj::Poses;
+use crate::traj::{between, Poses};
 
 const VALID: Item = Item {
     shape: Shape::Flag,
@@ -192,14 +192,7 @@ fn trajectory(args: &CheckArgs, plan: &Plan, diag: &mut Diagnostics) -> Result<(
     let (mut n, mut repeated, mut backwards, mut gaps) = (0usize, 0usize, 0usize, 0usize);
     let (mut gap_at, mut gap, mut path) = (0usize, 0.0f64, 0.0f64);
     let mut last = Pose::identity();
-    // Times between poses from the timestamps as written, exactly (a double of 1.3·10⁹ s keeps
-    // only microseconds); from their doubles where a timestamp is no plain decimal.
-    let between = |a: &[u8], b: &[u8], unit: StampUnit| {
-        seconds_between(a, b, unit).unwrap_or_else(|| {
-            let s = |t: &[u8]| crate::traj::seconds(t, unit).unwrap_or(f64::NAN);
-            s(b) - s(a)
-        })
-    };
+    // Times between poses from the timestamps as written, exactly (traj::between).
     while let Some(at) = poses.next(Some(diag))? {
         let Some((text, u)) = poses.stamp() else {
             return Err(if n == 0 {

@@ -13,7 +13,7 @@ use crate::io::stamp::{decimals, push_plus_seconds, StampUnit};
 use crate::io::{Fields, Record};
 use crate::plan::ReadSpec;
 use crate::rotation::Pose;
-use crate::traj::{seconds, Poses};
+use crate::traj::{between, seconds, Poses};
 use std::io::BufRead;
 use std::path::Path;
 
@@ -240,8 +240,7 @@ fn check_rate(
     unit: StampUnit,
     whole: bool,
 ) -> Result<(), Error> {
-    let s = |t: &[u8]| seconds(t, unit).unwrap_or(f64::NAN);
-    let span = crate::io::stamp::seconds_between(first, last, unit).unwrap_or(s(last) - s(first));
+    let span = between(first, last, unit);
     let count = (span * rate).floor() + 1.0;
     if count.is_nan() || count > MOST_TIMES as f64 {
         return Err(Error::usage(format!(

@@ -130,6 +130,16 @@ pub fn bracket(stamps: &[f64], time: f64) -> (usize, f64) {
     (next, fraction.clamp(0.0, 1.0))
 }
 
+/// The time from the timestamp `a` to `b` (as written, in `unit`) in seconds: from their decimals
+/// exactly (a double of 1.3·10⁹ s keeps only microseconds), else from their doubles where one is no
+/// plain decimal.
+pub fn between(a: &[u8], b: &[u8], unit: StampUnit) -> f64 {
+    crate::io::stamp::seconds_between(a, b, unit).unwrap_or_else(|| {
+        let s = |t: &[u8]| seconds(t, unit).unwrap_or(f64::NAN);
+        s(b) - s(a)
+    })
+}
+
 /// A timestamp as evo reads it: the decimal as a double, in seconds (nanoseconds divided by 1e9).
 pub fn seconds(text: &[u8], unit: StampUnit) -> Option<f64> {
     let x: f64 = std::str::from_utf8(text).ok()?.trim().parse().ok()?;
