@@ -194,6 +194,35 @@ impl Item {
     }
 }
 
+/// How many values a line of text or the command line holds for `item` and the items read after it,
+/// and the error where it holds `got`.
+pub(crate) fn count_values(item: &Item, also: &[Item], got: usize) -> Result<(), RecordError> {
+    let wanted = item.len() + also.iter().map(Item::len).sum::<usize>();
+    if got == wanted {
+        return Ok(());
+    }
+    let message = if also.is_empty() {
+        format!(
+            "{} takes {wanted} values ({}), got {got}",
+            item.label,
+            item.names.join(" ")
+        )
+    } else {
+        let labels: Vec<&str> = [item].into_iter().chain(also).map(|i| i.label).collect();
+        let columns: Vec<&str> = [item]
+            .into_iter()
+            .chain(also)
+            .flat_map(|i| i.columns.iter().copied())
+            .collect();
+        format!(
+            "{} take {wanted} values ({}), got {got}",
+            labels.join(" and "),
+            columns.join(" ")
+        )
+    };
+    Err(RecordError::new(ErrorKind::WrongCount, message))
+}
+
 /// The fields of the current record that are not the values read, for a writer to pass on.
 #[derive(Clone, Copy)]
 pub enum Fields<'a> {
@@ -307,6 +336,28 @@ impl Reader {
             Reader::Json(r) => r.values(values),
             Reader::Trajectory(r) => r.values(values),
         }
+    }
+
+    /// Reads `also` too, after the values of each record: more CSV columns, more JSON members, more
+    /// values a line of text (a weight, the second vector of a pair). Trajectory files have no
+    /// others.
+    pub fn also_read(&mut self, also: &[Item]) -> Result<(), Error> {
+        match self {
+            Reader::Values(r) => r.also_read(also),
+            Reader::Text(r) => r.also_read(also),
+            Reader::Csv(r) => r.also_read(also)?,
+            Reader::Json(r) => r.also_read(also),
+            Reader::Trajectory(_) => {
+                return Err(Error::usage(format!(
+                    "a trajectory file holds poses and timestamps, and no {}; write CSV or JSON",
+                    also.iter()
+                        .map(|i| i.label)
+                        .collect::<Vec<_>>()
+                        .join(" or ")
+                )))
+            }
+        }
+        Ok(())
     }
 
     /// The current record's other fields and timestamp.

@@ -15,6 +15,8 @@ use std::io::{self, Read};
 pub struct TextReader {
     lines: Lines,
     item: Item,
+    /// The items read after it.
+    also: Vec<Item>,
 }
 
 impl TextReader {
@@ -24,7 +26,13 @@ impl TextReader {
         TextReader {
             lines: Lines::new(input, what),
             item,
+            also: Vec::new(),
         }
+    }
+
+    /// Reads `also` too, the values after the item's on each line.
+    pub fn also_read(&mut self, also: &[Item]) {
+        self.also = also.to_vec();
     }
 
     /// Advances to the next record; `None` at the end of the input.
@@ -47,7 +55,7 @@ impl TextReader {
                 format!("not valid UTF-8 (at byte {})", e.valid_up_to() + 1),
             )
         })?;
-        let wanted = self.item.len();
+        let wanted = self.item.len() + self.also.iter().map(Item::len).sum::<usize>();
         let mut count = 0;
         for (i, token) in tokens(text).enumerate() {
             count += 1;
@@ -58,17 +66,7 @@ impl TextReader {
                 values.push(v);
             }
         }
-        if count != wanted {
-            return Err(RecordError::new(
-                ErrorKind::WrongCount,
-                format!(
-                    "{} takes {wanted} values ({}), got {count}",
-                    self.item.label,
-                    self.item.names.join(" ")
-                ),
-            ));
-        }
-        Ok(())
+        super::count_values(&self.item, &self.also, count)
     }
 }
 

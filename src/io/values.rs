@@ -1,13 +1,15 @@
 //! Values given on the command line: one record, read like a line of text.
 
 use super::{Item, RecordError};
-use crate::diag::{Error, ErrorKind, Location};
+use crate::diag::{Error, Location};
 use crate::value::{parse_value, tokens, Value};
 
 /// The one record of values given as arguments, separate or comma-separated.
 pub struct ValuesReader {
     values: Vec<Value>,
     item: Item,
+    /// The items read after it.
+    also: Vec<Item>,
     done: bool,
 }
 
@@ -19,8 +21,14 @@ impl ValuesReader {
         Ok(ValuesReader {
             values,
             item,
+            also: Vec::new(),
             done: false,
         })
+    }
+
+    /// Reads `also` too, the values after the item's.
+    pub fn also_read(&mut self, also: &[Item]) {
+        self.also = also.to_vec();
     }
 
     /// The record, once.
@@ -30,18 +38,7 @@ impl ValuesReader {
 
     /// The values, which must be as many as the item's.
     pub fn values(&self, values: &mut Vec<Value>) -> Result<(), RecordError> {
-        if self.values.len() != self.item.len() {
-            return Err(RecordError::new(
-                ErrorKind::WrongCount,
-                format!(
-                    "{} takes {} values ({}), got {}",
-                    self.item.label,
-                    self.item.len(),
-                    self.item.names.join(" "),
-                    self.values.len()
-                ),
-            ));
-        }
+        super::count_values(&self.item, &self.also, self.values.len())?;
         values.clear();
         values.extend_from_slice(&self.values);
         Ok(())

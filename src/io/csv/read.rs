@@ -4,7 +4,7 @@ use super::{RawRecord, Span};
 use crate::diag::{Error, ErrorKind, Location};
 use crate::io::buffer::Buffer;
 use crate::io::stamp::StampUnit;
-use crate::io::{BeforeRead, Fields, Record, RecordError, Source};
+use crate::io::{BeforeRead, Fields, Item, Record, RecordError, Source};
 use crate::value::{parse_field, Value};
 use std::io::Read;
 
@@ -103,22 +103,42 @@ impl CsvReader {
             return Ok(()); // an empty input: nothing to read
         }
         for name in wanted {
-            let Some(i) = self.names.iter().position(|n| n == name) else {
-                return Err(Error::input(
-                    self.header_at(),
-                    format!(
-                        "the header has no column '{name}' (its columns: {}); name the columns to read with --columns, or use --no-header",
-                        self.names.join(", ")
-                    ),
-                ));
-            };
-            if self.names[i + 1..].iter().any(|n| n == name) {
-                return Err(Error::input(
-                    self.header_at(),
-                    format!("the header has two columns '{name}', and which to read is not known; name the columns to read with --columns, or rename one"),
-                ));
-            }
+            let i = self.column(name)?;
             self.read.push(i);
+        }
+        Ok(())
+    }
+
+    /// The one column named `name`.
+    fn column(&self, name: &str) -> Result<usize, Error> {
+        let Some(i) = self.names.iter().position(|n| n == name) else {
+            return Err(Error::input(
+                self.header_at(),
+                format!(
+                    "the header has no column '{name}' (its columns: {}); name the columns to read with --columns, or use --no-header",
+                    self.names.join(", ")
+                ),
+            ));
+        };
+        if self.names[i + 1..].iter().any(|n| n == name) {
+            return Err(Error::input(
+                self.header_at(),
+                format!("the header has two columns '{name}', and which to read is not known; name the columns to read with --columns, or rename one"),
+            ));
+        }
+        Ok(i)
+    }
+
+    /// Reads the columns of `also` too, after the values: by their names, or (with no header) the
+    /// fields after the values'.
+    pub fn also_read(&mut self, also: &[Item]) -> Result<(), Error> {
+        for column in also.iter().flat_map(|item| item.columns) {
+            if self.header.is_some() {
+                let i = self.column(column)?;
+                self.read.push(i);
+            } else {
+                self.read.push(self.read.len());
+            }
         }
         Ok(())
     }

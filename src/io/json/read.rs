@@ -40,6 +40,9 @@ pub struct JsonReader {
     stack: Vec<u8>,
     /// The first record, read when the stream was opened, until `next_record` hands it out.
     pending: Option<Location>,
+    /// The members read after the values (a weight, the second vector of a pair), by their keys.
+    also: Vec<Item>,
+    scratch: Vec<Value>,
 }
 
 impl JsonReader {
@@ -59,6 +62,8 @@ impl JsonReader {
             problem: None,
             stack: Vec::new(),
             pending: None,
+            also: Vec::new(),
+            scratch: Vec::new(),
         };
         reader.pending = reader.advance(&mut ())?;
         Ok(reader)
@@ -71,6 +76,11 @@ impl JsonReader {
         if self.pending.is_some() && self.problem.is_none() {
             self.find_read();
         }
+    }
+
+    /// Reads the members of `also` too, by their keys, after the values.
+    pub fn also_read(&mut self, also: &[Item]) {
+        self.also = also.to_vec();
     }
 
     /// The first object, before it is handed out as a record (none in an empty input, or one whose
@@ -299,12 +309,17 @@ impl JsonReader {
 
     /// The values of the current object's member read.
     #[inline]
-    pub fn values(&self, values: &mut Vec<Value>) -> Result<(), RecordError> {
+    pub fn values(&mut self, values: &mut Vec<Value>) -> Result<(), RecordError> {
         values.clear();
         if let Some(problem) = &self.problem {
             return Err(RecordError::new(ErrorKind::MalformedJson, problem.clone()));
         }
-        let object = self.object();
+        // (Its fields, not self.object(): the scratch is borrowed beside it.)
+        let object = Object {
+            text: &self.input.buf,
+            members: &self.members,
+            read: self.read,
+        };
         let member = self.read.expect("no problem means a member read");
         read_item(object.value(member), &self.item, values).map_err(|e| {
             RecordError::new(
@@ -315,7 +330,23 @@ impl JsonReader {
                     self.item.json_shape()
                 ),
             )
-        })
+        })?;
+        for item in &self.also {
+            let Some(member) = object.named(item.key.as_bytes()) else {
+                return Err(RecordError::new(
+                    ErrorKind::BadValue,
+                    format!("the object has no \"{}\" key ({})", item.key, item.label),
+                ));
+            };
+            read_item(object.value(member), item, &mut self.scratch).map_err(|e| {
+                RecordError::new(
+                    ErrorKind::BadValue,
+                    format!("\"{}\": {e}; expected {}", item.key, item.json_shape()),
+                )
+            })?;
+            values.extend_from_slice(&self.scratch);
+        }
+        Ok(())
     }
 }
 
