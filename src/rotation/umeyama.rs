@@ -161,15 +161,9 @@ impl Moments {
             yz + zy,
             -xx - yy + zz,
         );
-        let eigen = n.symmetric_eigen();
-        let mut order = [0, 1, 2, 3];
-        order.sort_by(|&i, &j| eigen.eigenvalues[j].total_cmp(&eigen.eigenvalues[i]));
-        let q = eigen.eigenvectors.column(order[0]);
-        (
-            [q[0], q[1], q[2], q[3]],
-            eigen.eigenvalues[order[0]],
-            eigen.eigenvalues[order[1]],
-        )
+        // (Σ is finite: Moments::central says so.)
+        let p = super::mean::principal(&n, &Matrix4::zeros()).expect("a finite matrix");
+        (p.vector, p.first, p.second)
     }
 
     /// The similarity (with `with_scale`, else the rigid motion) that best maps the points x onto
