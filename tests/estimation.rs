@@ -1,10 +1,10 @@
 //! The estimation verbs (issue 15): `rot slerp` against scipy's `Slerp`
-//! (tests/fixtures/slerp/make.py keeps scipy's results), exact at its ends, and every option and
-//! refusal.
+//! (tests/fixtures/slerp/make.py keeps scipy's results), exact at its ends; `rot mean` against an
+//! exact (50-digit) mean and scipy's (tests/fixtures/mean/make.py); and every option and refusal.
 
 mod common;
 
-use common::cli::{numbers, run, stderr, stdout};
+use common::cli::{numbers, piped, run, stderr, stdout};
 use std::path::PathBuf;
 
 const EPS: f64 = f64::EPSILON;
@@ -20,7 +20,7 @@ fn angle(p: &[f64], q: &[f64]) -> f64 {
             .sum::<f64>()
             .sqrt()
     };
-    2.0 * norm(&|a, b| a - s * b).atan2(norm(&|a, b| a + s * b))
+    4.0 * norm(&|a, b| a - s * b).atan2(norm(&|a, b| a + s * b))
 }
 
 fn literal(q: &[f64]) -> String {
@@ -85,6 +85,269 @@ fn slerp_agrees_with_scipy() {
         cases += 1;
     }
     assert!(cases >= 44);
+}
+
+/// The lines of a fixture, as JSON.
+fn fixture(name: &str) -> Vec<serde_json::Value> {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(format!("tests/fixtures/{name}"));
+    let text = std::fs::read_to_string(path).unwrap();
+    text.lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect()
+}
+
+/// The numbers of a JSON array.
+fn floats(v: &serde_json::Value) -> Vec<f64> {
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect()
+}
+
+/// Each fixture set as CSV (qw,qx,qy,qz and a weight column w where it has weights), its mean
+/// within 4 ε of the exact one (2 ε at worst here) (computed with mpmath from exactly these floats) and of scipy's to
+/// scipy's own accuracy; the spread's angles within a few ε.
+#[test]
+fn mean_is_exact_on_random_sets_and_the_hard_cases() {
+    let cases = fixture("mean/expected.jsonl");
+    assert!(cases.len() >= 40);
+    for case in &cases {
+        let name = case["name"].as_str().unwrap();
+        let w = case["weights"].as_array().map(|_| floats(&case["weights"]));
+        let mut csv = String::from(if w.is_some() {
+            "qw,qx,qy,qz,w\n"
+        } else {
+            "qw,qx,qy,qz\n"
+        });
+        for (i, q) in case["q"].as_array().unwrap().iter().enumerate() {
+            let q: Vec<String> = floats(q).iter().map(|v| format!("{v:?}")).collect();
+            csv.push_str(&q.join(","));
+            if let Some(w) = &w {
+                csv.push_str(&format!(",{:?}", w[i]));
+            }
+            csv.push('\n');
+        }
+        let mut args = vec!["mean", "--to", "quat", "--spread", "-o", "json"];
+        if w.is_some() {
+            args.extend(["--weights", "w"]);
+        }
+        let out: serde_json::Value =
+            serde_json::from_str(&stdout(&piped(&args, &csv).success())).unwrap();
+        let got = floats(&out["quat"]);
+        let exact = floats(&case["exact"]);
+        let e = angle(&got, &exact);
+        assert!(e <= 4.0 * EPS, "{name}: {} ε from the exact mean", e / EPS);
+        // scipy's error is its own: at most 145 ε here (the smallest gap), 60 ε on 1000 copies.
+        let scipy = floats(&case["scipy"]);
+        assert!(
+            angle(&got, &scipy) <= angle(&scipy, &exact) + 2.0 * EPS,
+            "{name}"
+        );
+        for key in ["max_angle", "rms_angle"] {
+            let (g, x) = (out[key].as_f64().unwrap(), case[key].as_f64().unwrap());
+            assert!((g - x).abs() <= 4.0 * EPS, "{name}: {key} {g} vs {x}");
+        }
+    }
+}
+
+#[test]
+fn mean_weights_poses_signs_and_formats() {
+    let h = std::f64::consts::FRAC_1_SQRT_2;
+    // Literals: the turns about one axis average to the middle one.
+    let out = stdout(
+        &run(&[
+            "mean", "rz:10deg", "rz:20deg", "rz:60deg", "--to", "ypr", "-d",
+        ])
+        .success(),
+    );
+    let v = numbers(&out);
+    assert!(v == [29.67829745981751, 0.0, 0.0], "{out}");
+    // Signs do not matter: q and −q are one rotation.
+    let flipped = "qw,qx,qy,qz\n1,0,0,0\n-0.7071067811865476,0,0,-0.7071067811865476\n";
+    let plain = "qw,qx,qy,qz\n1,0,0,0\n0.7071067811865476,0,0,0.7071067811865476\n";
+    assert_eq!(
+        stdout(&piped(&["mean"], flipped).success()),
+        stdout(&piped(&["mean"], plain).success())
+    );
+    // Weights from a CSV column and from a JSON member; 0 leaves a record out.
+    let csv = "qw,qx,qy,qz,w\n1,0,0,0,1\n0.7071067811865476,0,0,0.7071067811865476,1\n0,1,0,0,0\n";
+    let json = "{\"quat\":[1,0,0,0],\"w\":1}\n{\"quat\":[0.7071067811865476,0,0,0.7071067811865476],\"w\":1}\n{\"quat\":[0,1,0,0],\"w\":0}\n";
+    for input in [csv, json] {
+        let out =
+            stdout(&piped(&["mean", "--weights", "w", "--to", "rotvec", "-d"], input).success());
+        let v = numbers(&out);
+        assert!(v[..2] == [0.0, 0.0] && (v[2] - 45.0).abs() < 1e-13, "{out}");
+    }
+    // Unequal weights pull the mean toward the heavier: 3:1 about one axis.
+    let out = stdout(
+        &piped(
+            &["mean", "--weights", "w", "--to", "rotvec"],
+            &format!("qw,qx,qy,qz,w\n1,0,0,0,3\n{h},0,0,{h},1\n"),
+        )
+        .success(),
+    );
+    // The chordal mean of 0 and 90° with weights 3 and 1: tan 2θ = sin 90°/(3 + cos 90°).
+    let want = (1.0f64 / 3.0).atan() / 2.0 * 2.0;
+    assert!((numbers(&out)[2] - want).abs() < 1e-15, "{out}");
+    // One record is its own mean, exactly; poses average their translations too.
+    let one = stdout(&run(&["mean", "quat:0.5,0.5,0.5,0.5", "--to", "quat"]).success());
+    assert_eq!(one, "0.5 0.5 0.5 0.5\n");
+    let tum = "0 1 2 3 0 0 0 1\n1 3 2 3 0 0 0.7071067811865476 0.7071067811865476\n";
+    let out = stdout(&piped(&["mean", "-i", "tum", "--to", "tq"], tum).success());
+    let v = numbers(&out);
+    assert_eq!(v[..3], [2.0, 2.0, 3.0]);
+    assert!(
+        (v[6] - (std::f64::consts::PI / 8.0).sin()).abs() < 1e-16,
+        "{out}"
+    );
+    // The default output is the form read; a pose's needs --rotation-only for a rotation form.
+    assert_eq!(
+        numbers(&stdout(&piped(&["mean", "-i", "tum"], tum).success())).len(),
+        7
+    );
+    let e = stderr(&piped(&["mean", "-i", "tum", "--to", "quat"], tum).code(2));
+    assert!(e.contains("--rotation-only"), "{e}");
+    let out = stdout(
+        &piped(
+            &["mean", "-i", "tum", "--to", "quat", "--rotation-only"],
+            tum,
+        )
+        .success(),
+    );
+    assert_eq!(numbers(&out).len(), 4);
+    // --spread: labelled in text, members in JSON, columns in CSV, in degrees with -d.
+    let text = stdout(&run(&["mean", "--spread", "-d", "rz:10deg", "rz:30deg"]).success());
+    assert!(
+        text.starts_with("quat=") && text.contains(" max_angle=10"),
+        "{text}"
+    );
+    let spread: Vec<f64> = text
+        .split(' ')
+        .skip(1)
+        .map(|kv| kv.split_once('=').unwrap().1.trim().parse().unwrap())
+        .collect();
+    assert!(
+        (spread[0] - 10.0).abs() < 1e-13 && (spread[1] - 10.0).abs() < 1e-13,
+        "{text}"
+    );
+    assert_eq!(spread[2], 2.0);
+    let csv = stdout(
+        &run(&[
+            "mean", "--spread", "-o", "csv", "--to", "rotvec", "rz:1", "rz:2", "rz:3",
+        ])
+        .success(),
+    );
+    let mut lines = csv.lines();
+    assert_eq!(lines.next(), Some("rx,ry,rz,max_angle,rms_angle,count"));
+    let v: Vec<f64> = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .map(|x| x.parse().unwrap())
+        .collect();
+    assert!(
+        (v[2] - 2.0).abs() < 1e-15 && (v[3] - 1.0).abs() < 1e-15,
+        "{csv}"
+    );
+    assert!(
+        (v[4] - (2.0f64 / 3.0).sqrt()).abs() < 1e-15 && v[5] == 3.0,
+        "{csv}"
+    );
+}
+
+#[test]
+fn mean_refuses_what_has_no_mean() {
+    // Nothing to average: an empty stream, weights all 0.
+    let e = stderr(&piped(&["mean", "--from", "quat"], "").code(1));
+    assert!(e.contains("no rotations to average"), "{e}");
+    let e = stderr(&piped(&["mean", "--weights", "w"], "qw,qx,qy,qz,w\n1,0,0,0,0\n").code(1));
+    assert!(e.contains("weights all 0"), "{e}");
+    // A negative weight, or one that is no number, is an error of its record.
+    let e = stderr(
+        &piped(
+            &["mean", "--weights", "w"],
+            "qw,qx,qy,qz,w\n1,0,0,0,1\n1,0,0,0,-2\n",
+        )
+        .code(1),
+    );
+    assert!(
+        e.contains("line 3: a weight is at least 0 and finite, not -2"),
+        "{e}"
+    );
+    let e = stderr(
+        &piped(
+            &["mean", "--weights", "w"],
+            "qw,qx,qy,qz,w\n1,0,0,0,heavy\n",
+        )
+        .code(1),
+    );
+    assert!(e.contains("line 2: column w:"), "{e}");
+    let e = stderr(&piped(&["mean", "--weights", "w"], "qw,qx,qy,qz,w\n1,0,0,0,2deg\n").code(1));
+    assert!(e.contains("no unit"), "{e}");
+    // --on-error skip leaves the bad record out and says so.
+    let a = piped(
+        &[
+            "mean",
+            "--weights",
+            "w",
+            "--on-error",
+            "skip",
+            "--to",
+            "quat",
+        ],
+        "qw,qx,qy,qz,w\n1,0,0,0,1\n0,1,0,0,-1\n",
+    )
+    .success();
+    assert_eq!(stdout(&a), "1 0 0 0\n");
+    // A weight column that is not there; a JSON object without the member.
+    let e = stderr(
+        &piped(
+            &["mean", "--weights", "weight"],
+            "qw,qx,qy,qz,w\n1,0,0,0,1\n",
+        )
+        .code(1),
+    );
+    assert!(e.contains("no column 'weight'"), "{e}");
+    let e = stderr(&piped(&["mean", "--weights", "w"], "{\"quat\":[1,0,0,0]}\n").code(1));
+    assert!(e.contains("no \"w\" key"), "{e}");
+    // Rotations half a turn apart have no single mean; barely separated ones are warned about.
+    let e = stderr(&run(&["mean", "rz:0", "rz:180deg"]).code(1));
+    assert!(e.contains("no single mean"), "{e}");
+    let a = run(&["mean", "rz:0", "rz:179.99999deg"]).success();
+    assert!(stderr(&a).contains("barely determined"), "{}", stderr(&a));
+    // What the command line cannot mean.
+    for (args, input, says) in [
+        (
+            &["mean", "--weights", "w", "rz:1"][..],
+            "",
+            "literals are weighed alike",
+        ),
+        (
+            &["mean", "--from", "quat", "rz:1"],
+            "",
+            "--from is for the stream",
+        ),
+        (&["mean", "rz:1", "-"], "", "- is not one"),
+        (
+            &["mean", "--weights", "w", "--from", "quat"],
+            "1 0 0 0\n",
+            "text has no names",
+        ),
+        (
+            &["mean", "--weights", "w", "-i", "tum"],
+            "0 0 0 0 0 0 0 1\n",
+            "no weight",
+        ),
+        (
+            &["mean", "rz:1", "--to", "all"],
+            "",
+            "--to all is for rot convert",
+        ),
+    ] {
+        let e = stderr(&piped(args, input).code(2));
+        assert!(e.contains(says), "{args:?}: {e}");
+    }
 }
 
 #[test]

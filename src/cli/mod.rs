@@ -107,6 +107,13 @@ Examples:
   rot slerp tq:0,0,0,1,0,0,0 tq:2,0,0,0,0,0,1 0.25 0.75 --to tq
   rot slerp rz:10deg rz:350deg --steps 3 -o csv --to ypr -d";
 
+const MEAN_EXAMPLES: &str = "\
+Examples:
+  rot mean rz:10deg rz:20deg rz:60deg --to ypr -d
+  printf 'qw,qx,qy,qz\\n1,0,0,0\\n-0.8,0,0,-0.6\\n' | rot mean --to ypr -d
+  printf 'qw,qx,qy,qz,w\\n1,0,0,0,3\\n0.8,0,0,0.6,1\\n' | rot mean --weights w --to ypr -d
+  rot mean --spread -d -o json rx:1deg rx:-1deg ry:2deg";
+
 const APE_EXAMPLES: &str = "\
 Examples:
   rot ape groundtruth.txt estimate.txt -a
@@ -225,6 +232,16 @@ pub enum Command {
     #[command(after_help = format!("{LITERALS_HELP}\n\n{SLERP_EXAMPLES}"))]
     Slerp(SlerpArgs),
 
+    /// The average of rotations (or poses): the chordal L2 mean, one record out
+    ///
+    /// The rotation R̄ minimising Σ wᵢ ‖R̄ − Rᵢ‖² (Frobenius), whose quaternion is the principal
+    /// eigenvector of Σ wᵢ qᵢ qᵢᵀ (Markley et al. 2007; scipy's Rotation.mean). q and −q count alike:
+    /// the signs of the quaternions do not matter. For poses, the translations' weighted mean goes with
+    /// it. The rotations are LITERALs, or, with none, the records of standard input or --file; one
+    /// rotation is its own mean. The output is in the form read unless --to says otherwise.
+    #[command(after_help = format!("{LITERALS_HELP}\n\n{MEAN_EXAMPLES}"))]
+    Mean(MeanArgs),
+
     /// Which convention are these numbers in? The readings that give the rotation they are known to be
     ///
     /// Every reading rot knows for that many values is tried: the forms of that count; the 24 Euler
@@ -291,6 +308,7 @@ impl Command {
             Command::Diff(a) => &a.report,
             Command::Hat(a) => &a.report,
             Command::Slerp(a) => &a.report,
+            Command::Mean(a) => &a.report,
             Command::Identify(a) => &a.report,
             Command::Ape(a) => &a.eval.write.report,
             Command::Rpe(a) => &a.eval.write.report,
@@ -461,6 +479,35 @@ pub struct SlerpArgs {
     /// N rotations evenly spaced from A to B, both included, rather than fractions T
     #[arg(long, value_name = "N")]
     pub steps: Option<usize>,
+    #[command(flatten)]
+    pub to: ToArgs,
+    #[command(flatten)]
+    pub rotations: RotationArgs,
+    #[command(flatten)]
+    pub output: OutputArgs,
+    #[command(flatten)]
+    pub report: ReportArgs,
+    #[command(flatten)]
+    pub stream: StreamArgs,
+}
+
+/// `rot mean`.
+#[derive(Args, Debug)]
+pub struct MeanArgs {
+    /// The rotations to average, as literals; none: the records of the stream
+    #[arg(value_name = "LITERAL")]
+    pub literals: Vec<String>,
+
+    /// Weigh each record by this CSV column or JSON member (a number ≥ 0; 0 leaves the record out)
+    #[arg(long, value_name = "NAME")]
+    pub weights: Option<String>,
+
+    /// Also write how far the rotations are from the mean: the largest angle and the rms angle
+    /// (weighted), and how many were averaged
+    #[arg(long)]
+    pub spread: bool,
+    #[command(flatten)]
+    pub from: FromArg,
     #[command(flatten)]
     pub to: ToArgs,
     #[command(flatten)]

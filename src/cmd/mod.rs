@@ -12,6 +12,7 @@ pub mod generate;
 mod hat;
 mod identify;
 mod invert;
+mod mean;
 mod resample;
 mod rpe;
 mod slerp;
@@ -51,6 +52,7 @@ fn run_command(command: &Command) -> u8 {
         Command::Diff(args) => diff::run(args, &mut diag),
         Command::Hat(args) => hat::run(args, &mut diag),
         Command::Slerp(args) => slerp::run(args, &mut diag),
+        Command::Mean(args) => mean::run(args, &mut diag),
         Command::Identify(args) => identify::run(args, &mut diag),
         Command::Ape(args) => ape::run(args, &mut diag),
         Command::Rpe(args) => rpe::run(args, &mut diag),
