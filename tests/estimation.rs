@@ -458,3 +458,113 @@ fn slerp_steps_poses_formats_and_refusals() {
         assert!(e.contains(says), "{args:?}: {e}");
     }
 }
+
+/// The Kolmogorov–Smirnov distance between the samples and the distribution function `cdf`.
+fn ks(mut samples: Vec<f64>, cdf: impl Fn(f64) -> f64) -> f64 {
+    samples.sort_by(f64::total_cmp);
+    let n = samples.len() as f64;
+    samples
+        .iter()
+        .enumerate()
+        .map(|(i, &x)| {
+            let f = cdf(x);
+            (f - i as f64 / n).abs().max(((i + 1) as f64 / n - f).abs())
+        })
+        .fold(0.0, f64::max)
+}
+
+/// The angles and axes of `rot random` drawn with `extra` options.
+fn draws(extra: &[&str]) -> (Vec<f64>, Vec<[f64; 3]>) {
+    let mut args = vec!["random", "-n", "20000", "--to", "axis-angle"];
+    args.extend(extra);
+    let out = stdout(&run(&args).success());
+    out.lines()
+        .map(|l| {
+            let v = numbers(l);
+            (v[3], [v[0], v[1], v[2]])
+        })
+        .unzip()
+}
+
+/// The angle of a uniform rotation has the distribution (θ − sin θ)/π; its axis is uniform on the
+/// sphere (z uniform in [−1, 1], the azimuth in (−π, π]). With fixed seeds the test cannot be flaky:
+/// the bound is the 1% critical value 1.63/√n, which a wrong distribution (the angle uniform, say:
+/// D ≈ 0.2) passes nowhere near.
+#[test]
+fn random_rotations_are_uniform_and_reproducible() {
+    let pi = std::f64::consts::PI;
+    let bound = 1.63 / 20000f64.sqrt();
+    for seed in ["1", "2026"] {
+        let (angles, axes) = draws(&["--seed", seed]);
+        let d = ks(angles.clone(), |t| (t - t.sin()) / pi);
+        assert!(d < bound, "seed {seed}: angle D = {d}");
+        assert!(ks(angles, |t| t / pi) > 0.1);
+        let d = ks(axes.iter().map(|a| a[2]).collect(), |z| (z + 1.0) / 2.0);
+        assert!(d < bound, "seed {seed}: axis z D = {d}");
+        let d = ks(axes.iter().map(|a| a[1].atan2(a[0])).collect(), |p| {
+            (p + pi) / (2.0 * pi)
+        });
+        assert!(d < bound, "seed {seed}: azimuth D = {d}");
+    }
+    // Within A of the identity, uniformly: (θ − sin θ)/(A − sin A), by both ways of drawing (a small
+    // bound and a large one).
+    for (max, a) in [("10deg", 10f64.to_radians()), ("2.5", 2.5), ("1e-6", 1e-6)] {
+        let (angles, _) = draws(&["--seed", "3", "--max-angle", max]);
+        assert!(angles.iter().all(|&t| t <= a * (1.0 + 1e-15)), "{max}");
+        // (θ − sin θ) for small θ by its series, θ³/6 (1 − θ²/20).
+        let f = |t: f64| {
+            if t < 1e-3 {
+                t.powi(3) / 6.0 * (1.0 - t * t / 20.0)
+            } else {
+                t - t.sin()
+            }
+        };
+        let d = ks(angles, |t| f(t) / f(a));
+        assert!(d < bound, "--max-angle {max}: D = {d}");
+    }
+    // The same seed gives the same bytes, these on every platform; another seed others.
+    let once = stdout(&run(&["random", "-n", "5", "--seed", "1"]).success());
+    assert_eq!(
+        once,
+        stdout(&run(&["random", "-n", "5", "--seed", "1"]).success())
+    );
+    assert!(once.starts_with(
+        "0.19502867267030388 0.8392325821404361 -0.16512809839964274 0.4799845841579432\n"
+    ));
+    assert_ne!(
+        once,
+        stdout(&run(&["random", "-n", "5", "--seed", "2"]).success())
+    );
+    // Unseeded runs differ; every quaternion is unit with w ≥ 0.
+    assert_ne!(
+        stdout(&run(&["random", "-n", "3"]).success()),
+        stdout(&run(&["random", "-n", "3"]).success())
+    );
+    for l in stdout(&run(&["random", "-n", "1000", "--seed", "9"]).success()).lines() {
+        let q = numbers(l);
+        let n: f64 = q.iter().map(|x| x * x).sum();
+        assert!(q[0] >= 0.0 && (n - 1.0).abs() < 4.0 * EPS, "{l}");
+    }
+    assert_eq!(stdout(&run(&["random", "-n", "0"]).success()), "");
+    // Forms and formats as any command writes them.
+    let csv = stdout(
+        &run(&[
+            "random", "-n", "2", "--seed", "1", "--to", "ypr", "-d", "-o", "csv",
+        ])
+        .success(),
+    );
+    assert!(
+        csv.starts_with("yaw,pitch,roll\n") && csv.lines().count() == 3,
+        "{csv}"
+    );
+    for (args, says) in [
+        (&["random", "--max-angle", "0"][..], "an angle above 0"),
+        (&["random", "--max-angle", "-1deg"], "an angle above 0"),
+        (&["random", "--max-angle", "wide"], "--max-angle: "),
+        (&["random", "--to", "all"], "--to all is for rot convert"),
+        (&["random", "--file", "x.csv"], "--file"),
+    ] {
+        let e = stderr(&run(args).code(2));
+        assert!(e.contains(says), "{args:?}: {e}");
+    }
+}

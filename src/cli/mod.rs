@@ -114,6 +114,12 @@ Examples:
   printf 'qw,qx,qy,qz,w\\n1,0,0,0,3\\n0.8,0,0,0.6,1\\n' | rot mean --weights w --to ypr -d
   rot mean --spread -d -o json rx:1deg rx:-1deg ry:2deg";
 
+const RANDOM_EXAMPLES: &str = "\
+Examples:
+  rot random --seed 1
+  rot random -n 1000 --seed 42 --to matrix -o csv > rotations.csv
+  rot random -n 3 --seed 7 --max-angle 1deg --to rotvec -d";
+
 const APE_EXAMPLES: &str = "\
 Examples:
   rot ape groundtruth.txt estimate.txt -a
@@ -242,6 +248,15 @@ pub enum Command {
     #[command(after_help = format!("{LITERALS_HELP}\n\n{MEAN_EXAMPLES}"))]
     Mean(MeanArgs),
 
+    /// Rotations drawn uniformly at random (uniform on SO(3)), the same for the same --seed
+    ///
+    /// Uniform in the Haar measure (Shoemake 1992): a unit quaternion uniform on the sphere S³, drawn
+    /// by Marsaglia's method from a ChaCha8 generator seeded by --seed, with nothing but + − × ÷ √ —
+    /// the same rotations on every platform. Without --seed, a seed from the clock. --max-angle A
+    /// draws uniformly among the rotations within A of the identity (perturbations for tests).
+    #[command(after_help = RANDOM_EXAMPLES)]
+    Random(RandomArgs),
+
     /// Which convention are these numbers in? The readings that give the rotation they are known to be
     ///
     /// Every reading rot knows for that many values is tried: the forms of that count; the 24 Euler
@@ -309,6 +324,7 @@ impl Command {
             Command::Hat(a) => &a.report,
             Command::Slerp(a) => &a.report,
             Command::Mean(a) => &a.report,
+            Command::Random(a) => &a.report,
             Command::Identify(a) => &a.report,
             Command::Ape(a) => &a.eval.write.report,
             Command::Rpe(a) => &a.eval.write.report,
@@ -508,6 +524,33 @@ pub struct MeanArgs {
     pub spread: bool,
     #[command(flatten)]
     pub from: FromArg,
+    #[command(flatten)]
+    pub to: ToArgs,
+    #[command(flatten)]
+    pub rotations: RotationArgs,
+    #[command(flatten)]
+    pub output: OutputArgs,
+    #[command(flatten)]
+    pub report: ReportArgs,
+    #[command(flatten)]
+    pub stream: StreamArgs,
+}
+
+/// `rot random`.
+#[derive(Args, Debug)]
+pub struct RandomArgs {
+    /// How many rotations
+    #[arg(long, short = 'n', value_name = "N", default_value_t = 1)]
+    pub count: u64,
+
+    /// The seed: the same seed gives the same rotations, on every platform
+    #[arg(long, value_name = "S")]
+    pub seed: Option<u64>,
+
+    /// Only rotations within this angle of the identity, uniformly among them (radians unless
+    /// --degrees or a suffix)
+    #[arg(long, value_name = "ANGLE", allow_negative_numbers = true)]
+    pub max_angle: Option<String>,
     #[command(flatten)]
     pub to: ToArgs,
     #[command(flatten)]

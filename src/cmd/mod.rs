@@ -13,6 +13,7 @@ mod hat;
 mod identify;
 mod invert;
 mod mean;
+mod random;
 mod resample;
 mod rpe;
 mod slerp;
@@ -53,6 +54,7 @@ fn run_command(command: &Command) -> u8 {
         Command::Hat(args) => hat::run(args, &mut diag),
         Command::Slerp(args) => slerp::run(args, &mut diag),
         Command::Mean(args) => mean::run(args, &mut diag),
+        Command::Random(args) => random::run(args, &mut diag),
         Command::Identify(args) => identify::run(args, &mut diag),
         Command::Ape(args) => ape::run(args, &mut diag),
         Command::Rpe(args) => rpe::run(args, &mut diag),

@@ -19,6 +19,7 @@ mod mean;
 mod ops;
 mod pose;
 mod quat;
+mod random;
 mod rotvec;
 mod umeyama;
 
@@ -30,6 +31,7 @@ pub use mean::{Average, Mean, MeanError};
 pub use ops::hat;
 pub use pose::Pose;
 pub use quat::{quat_norm, QuatSign};
+pub use random::Draw;
 pub use umeyama::{umeyama, yaw_between, AlignError, Moments, Similarity};
 
 use crate::format::{short, shortest};

@@ -1,0 +1,61 @@
+//! `rot random`: rotations drawn uniformly at random, reproducible with `--seed`, within
+//! `--max-angle` of the identity where it is given.
+
+use crate::cli::RandomArgs;
+use crate::codec::Codec;
+use crate::diag::{Diagnostics, Error, Location};
+use crate::form::{angle_of, Output};
+use crate::io::Format;
+use crate::plan::Plan;
+use crate::rotation::{Draw, Pose};
+use crate::stream;
+use crate::value::parse_value;
+
+/// Runs `rot random`.
+pub fn run(args: &RandomArgs, diag: &mut Diagnostics) -> Result<(), Error> {
+    let plan = Plan::new(&args.rotations, &args.output, &args.report, &args.stream)?;
+    plan.no_input()?;
+    let max = match &args.max_angle {
+        None => None,
+        Some(text) => {
+            let v = parse_value(text).map_err(|e| Error::usage(format!("--max-angle: {e}")))?;
+            let (angle, warning) = angle_of(v, &plan.options);
+            diag.warn_if(Location::Arguments, warning)?;
+            let radians = angle.to_radians();
+            if !(radians > 0.0 && radians.is_finite()) {
+                return Err(Error::usage(format!(
+                    "--max-angle is an angle above 0, not {text}"
+                )));
+            }
+            Some(angle)
+        }
+    };
+    // Without --seed, one from the clock: a different sequence each run.
+    let seed = args.seed.unwrap_or_else(|| {
+        let t = std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .unwrap_or_default();
+        t.as_nanos() as u64 ^ u64::from(std::process::id()).rotate_left(32)
+    });
+    let mut draw = Draw::new(seed, max);
+    let quat = Some(Output::Form(plan.quat()));
+    let (to, all) = plan.outputs(&args.to.to, Format::Text, quat)?;
+    if all {
+        return Err(Error::usage("--to all is for rot convert"));
+    }
+    let mut codec = Codec::new(plan.quat(), to, plan.options, plan.sign);
+    let items = codec.items();
+    let width = codec.width();
+    let (mut writer, _) = plan.writer(None, items, false)?;
+    let mut run = plan.run(diag, None);
+    stream::generate(&mut run, &mut writer, args.count, width, |_, diag, out| {
+        let pose = Pose::from(draw.rotation());
+        codec.write(
+            &plan.frames.pose(&pose),
+            f64::EPSILON,
+            Location::Arguments,
+            diag,
+            out,
+        )
+    })
+}
