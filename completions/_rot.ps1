@@ -36,6 +36,7 @@ Register-ArgumentCompleter -Native -CommandName 'rot' -ScriptBlock {
             [CompletionResult]::new('slerp', 'slerp', [CompletionResultType]::ParameterValue, 'The rotations (or poses) a fraction T of the way from A to B: slerp along the shorter arc')
             [CompletionResult]::new('mean', 'mean', [CompletionResultType]::ParameterValue, 'The average of rotations (or poses): the chordal L2 mean, one record out')
             [CompletionResult]::new('random', 'random', [CompletionResultType]::ParameterValue, 'Rotations drawn uniformly at random (uniform on SO(3)), the same for the same --seed')
+            [CompletionResult]::new('align-vectors', 'align-vectors', [CompletionResultType]::ParameterValue, 'The rotation that best turns vectors b onto vectors a (Kabsch, Wahba), or the pose of points')
             [CompletionResult]::new('identify', 'identify', [CompletionResultType]::ParameterValue, 'Which convention are these numbers in? The readings that give the rotation they are known to be')
             [CompletionResult]::new('ape', 'ape', [CompletionResultType]::ParameterValue, 'The absolute pose error of an estimated trajectory against a reference, as evo_ape')
             [CompletionResult]::new('rpe', 'rpe', [CompletionResultType]::ParameterValue, 'The relative pose error of an estimated trajectory against a reference, as evo_rpe')
@@ -427,6 +428,47 @@ Register-ArgumentCompleter -Native -CommandName 'rot' -ScriptBlock {
             [CompletionResult]::new('--help', '--help', [CompletionResultType]::ParameterName, 'Print help (see more with ''--help'')')
             break
         }
+        'rot;align-vectors' {
+            [CompletionResult]::new('--weights', '--weights', [CompletionResultType]::ParameterName, 'Weigh each pair by this CSV column or JSON member (a number ≥ 0; 0 leaves the pair out)')
+            [CompletionResult]::new('-t', '-t', [CompletionResultType]::ParameterName, 'The forms of the output, comma-separated or repeated; their values share each output record (implied by a trajectory output: -o tum, kitti, euroc)')
+            [CompletionResult]::new('--to', '--to', [CompletionResultType]::ParameterName, 'The forms of the output, comma-separated or repeated; their values share each output record (implied by a trajectory output: -o tum, kitti, euroc)')
+            [CompletionResult]::new('--seq', '--seq', [CompletionResultType]::ParameterName, 'Euler sequence of the forms euler and t-euler: uppercase intrinsic, lowercase extrinsic')
+            [CompletionResult]::new('--angle-order', '--angle-order', [CompletionResultType]::ParameterName, 'The values of the forms euler and t-euler by axis rather than in --seq''s order: x, y, z once each, in the order the values come, - before an angle counted the other way (xyz)')
+            [CompletionResult]::new('--tolerance', '--tolerance', [CompletionResultType]::ParameterName, 'Largest ‖RᵀR − I‖ of a matrix, and |‖q‖ − 1| of a quaternion, accepted without a warning')
+            [CompletionResult]::new('--world', '--world', [CompletionResultType]::ParameterName, 'Re-express the reference frame: from one axis convention to another (enu:ned)')
+            [CompletionResult]::new('--body', '--body', [CompletionResultType]::ParameterName, 'Re-express the moving frame: from one axis convention to another (flu:frd, opencv:opengl)')
+            [CompletionResult]::new('--axes', '--axes', [CompletionResultType]::ParameterName, 'Re-express both frames at once: the same as --world FROM:TO --body FROM:TO (unity:ros)')
+            [CompletionResult]::new('--gimbal-tolerance', '--gimbal-tolerance', [CompletionResultType]::ParameterName, 'Largest uncertainty (radians) of the first and third Euler angles near gimbal lock accepted without a warning: the input''s own error (one ulp for exact input) over the sine of the middle angle''s distance to the singularity')
+            [CompletionResult]::new('--quat-sign', '--quat-sign', [CompletionResultType]::ParameterName, 'Sign of output quaternions')
+            [CompletionResult]::new('--precision', '--precision', [CompletionResultType]::ParameterName, 'Round output to N decimals, for people (default: shortest exact round-trip)')
+            [CompletionResult]::new('-i', '-i', [CompletionResultType]::ParameterName, 'Input format [default: what the input says: JSON where it starts with { or [, CSV where its first line is a header of names, TUM or EuRoC where it has their header; else from the --file extension, else text]; for two trajectory files (rot diff GT EST), one for both or one each (-i euroc,tum)')
+            [CompletionResult]::new('--input', '--input', [CompletionResultType]::ParameterName, 'Input format [default: what the input says: JSON where it starts with { or [, CSV where its first line is a header of names, TUM or EuRoC where it has their header; else from the --file extension, else text]; for two trajectory files (rot diff GT EST), one for both or one each (-i euroc,tum)')
+            [CompletionResult]::new('-o', '-o', [CompletionResultType]::ParameterName, 'Output format [default: from the --out extension, else the input''s]')
+            [CompletionResult]::new('--output', '--output', [CompletionResultType]::ParameterName, 'Output format [default: from the --out extension, else the input''s]')
+            [CompletionResult]::new('--format', '--format', [CompletionResultType]::ParameterName, 'Input and output format at once, as for a trajectory: rot compose T_a - T_b --format tum')
+            [CompletionResult]::new('--file', '--file', [CompletionResultType]::ParameterName, 'Read from this file rather than standard input (- is standard input)')
+            [CompletionResult]::new('--out', '--out', [CompletionResultType]::ParameterName, 'Write to this file rather than standard output (- is standard output)')
+            [CompletionResult]::new('--columns', '--columns', [CompletionResultType]::ParameterName, 'CSV columns of the values read, in the form''s order [default: the form''s own: qw,qx,qy,qz; r11,...,r33; ax,ay,az,angle; rx,ry,rz; yaw,pitch,roll (ZYX), roll,pitch,yaw (xyz) or euler_SEQ_1,euler_SEQ_2,euler_SEQ_3; tx,ty,tz,...]')
+            [CompletionResult]::new('--key', '--key', [CompletionResultType]::ParameterName, 'JSON key of the member read [default: the form''s own: quat, quat_xyzw, matrix, axis_angle, rotvec, ypr, rpy, euler_SEQ, tq, ...]')
+            [CompletionResult]::new('--delimiter', '--delimiter', [CompletionResultType]::ParameterName, 'CSV delimiter: one character, or tab [default: the header''s (a comma, a tab or a semicolon), tab for .tsv files, else ,]')
+            [CompletionResult]::new('--stamp-unit', '--stamp-unit', [CompletionResultType]::ParameterName, 'The unit of a TUM or EuRoC input''s timestamps, where the file does not hold its format''s (seconds for TUM, nanoseconds for EuRoC): a TUM file of nanoseconds, as some tools write; for two trajectory files, one for both or one each (--stamp-unit s,ns)')
+            [CompletionResult]::new('--on-error', '--on-error', [CompletionResultType]::ParameterName, 'What to do with a bad record')
+            [CompletionResult]::new('--points', '--points', [CompletionResultType]::ParameterName, 'The vectors are points: solve for the translation too (a ≈ R b + t), giving a pose')
+            [CompletionResult]::new('--scale', '--scale', [CompletionResultType]::ParameterName, 'With --points: solve for a scale too (a ≈ c R b + t, Umeyama), written before the pose')
+            [CompletionResult]::new('--rotation-only', '--rotation-only', [CompletionResultType]::ParameterName, 'Write a pose in a rotation form, dropping its translation')
+            [CompletionResult]::new('--scalar-last', '--scalar-last', [CompletionResultType]::ParameterName, 'Quaternions of the forms quat and tq are x y z w (ROS, TUM, scipy) rather than w x y z, on input and output alike (wxyz and xyzw are quaternions in one order, whatever this says)')
+            [CompletionResult]::new('-d', '-d', [CompletionResultType]::ParameterName, 'Angles in degrees, for input and output (a value''s own suffix still wins)')
+            [CompletionResult]::new('--degrees', '--degrees', [CompletionResultType]::ParameterName, 'Angles in degrees, for input and output (a value''s own suffix still wins)')
+            [CompletionResult]::new('--passive', '--passive', [CompletionResultType]::ParameterName, 'Matrices are frame transformations C = Rᵀ (passive, as DCMs), and pose matrices the transformation of coordinates [C, −C t]; quaternions and Euler angles are the same numbers')
+            [CompletionResult]::new('--strict', '--strict', [CompletionResultType]::ParameterName, 'Turn every warning into an error (exit 1)')
+            [CompletionResult]::new('-q', '-q', [CompletionResultType]::ParameterName, 'Do not print warnings')
+            [CompletionResult]::new('--quiet', '--quiet', [CompletionResultType]::ParameterName, 'Do not print warnings')
+            [CompletionResult]::new('--no-header', '--no-header', [CompletionResultType]::ParameterName, 'CSV without a header: the values read are the first fields, and no header is written')
+            [CompletionResult]::new('--keep-input', '--keep-input', [CompletionResultType]::ParameterName, 'Keep the input''s columns (members) of the values read, and add the output''s after them')
+            [CompletionResult]::new('-h', '-h', [CompletionResultType]::ParameterName, 'Print help (see more with ''--help'')')
+            [CompletionResult]::new('--help', '--help', [CompletionResultType]::ParameterName, 'Print help (see more with ''--help'')')
+            break
+        }
         'rot;identify' {
             [CompletionResult]::new('--as', '--as', [CompletionResultType]::ParameterName, 'The rotation or pose the values are known to be, a literal (quat:w,x,y,z, ZYX:30deg,20deg,10deg)')
             [CompletionResult]::new('--tolerance', '--tolerance', [CompletionResultType]::ParameterName, 'The largest residual angle of a reading that fits (radians unless a suffix) [default: two quanta of the least precise number given: 2e-4 for four decimals]')
@@ -582,6 +624,7 @@ Register-ArgumentCompleter -Native -CommandName 'rot' -ScriptBlock {
             [CompletionResult]::new('slerp', 'slerp', [CompletionResultType]::ParameterValue, 'The rotations (or poses) a fraction T of the way from A to B: slerp along the shorter arc')
             [CompletionResult]::new('mean', 'mean', [CompletionResultType]::ParameterValue, 'The average of rotations (or poses): the chordal L2 mean, one record out')
             [CompletionResult]::new('random', 'random', [CompletionResultType]::ParameterValue, 'Rotations drawn uniformly at random (uniform on SO(3)), the same for the same --seed')
+            [CompletionResult]::new('align-vectors', 'align-vectors', [CompletionResultType]::ParameterValue, 'The rotation that best turns vectors b onto vectors a (Kabsch, Wahba), or the pose of points')
             [CompletionResult]::new('identify', 'identify', [CompletionResultType]::ParameterValue, 'Which convention are these numbers in? The readings that give the rotation they are known to be')
             [CompletionResult]::new('ape', 'ape', [CompletionResultType]::ParameterValue, 'The absolute pose error of an estimated trajectory against a reference, as evo_ape')
             [CompletionResult]::new('rpe', 'rpe', [CompletionResultType]::ParameterValue, 'The relative pose error of an estimated trajectory against a reference, as evo_rpe')
@@ -618,6 +661,9 @@ Register-ArgumentCompleter -Native -CommandName 'rot' -ScriptBlock {
             break
         }
         'rot;help;random' {
+            break
+        }
+        'rot;help;align-vectors' {
             break
         }
         'rot;help;identify' {

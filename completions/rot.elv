@@ -33,6 +33,7 @@ set edit:completion:arg-completer[rot] = {|@words|
             cand slerp 'The rotations (or poses) a fraction T of the way from A to B: slerp along the shorter arc'
             cand mean 'The average of rotations (or poses): the chordal L2 mean, one record out'
             cand random 'Rotations drawn uniformly at random (uniform on SO(3)), the same for the same --seed'
+            cand align-vectors 'The rotation that best turns vectors b onto vectors a (Kabsch, Wahba), or the pose of points'
             cand identify 'Which convention are these numbers in? The readings that give the rotation they are known to be'
             cand ape 'The absolute pose error of an estimated trajectory against a reference, as evo_ape'
             cand rpe 'The relative pose error of an estimated trajectory against a reference, as evo_rpe'
@@ -413,6 +414,46 @@ set edit:completion:arg-completer[rot] = {|@words|
             cand -h 'Print help (see more with ''--help'')'
             cand --help 'Print help (see more with ''--help'')'
         }
+        &'rot;align-vectors'= {
+            cand --weights 'Weigh each pair by this CSV column or JSON member (a number ≥ 0; 0 leaves the pair out)'
+            cand -t 'The forms of the output, comma-separated or repeated; their values share each output record (implied by a trajectory output: -o tum, kitti, euroc)'
+            cand --to 'The forms of the output, comma-separated or repeated; their values share each output record (implied by a trajectory output: -o tum, kitti, euroc)'
+            cand --seq 'Euler sequence of the forms euler and t-euler: uppercase intrinsic, lowercase extrinsic'
+            cand --angle-order 'The values of the forms euler and t-euler by axis rather than in --seq''s order: x, y, z once each, in the order the values come, - before an angle counted the other way (xyz)'
+            cand --tolerance 'Largest ‖RᵀR − I‖ of a matrix, and |‖q‖ − 1| of a quaternion, accepted without a warning'
+            cand --world 'Re-express the reference frame: from one axis convention to another (enu:ned)'
+            cand --body 'Re-express the moving frame: from one axis convention to another (flu:frd, opencv:opengl)'
+            cand --axes 'Re-express both frames at once: the same as --world FROM:TO --body FROM:TO (unity:ros)'
+            cand --gimbal-tolerance 'Largest uncertainty (radians) of the first and third Euler angles near gimbal lock accepted without a warning: the input''s own error (one ulp for exact input) over the sine of the middle angle''s distance to the singularity'
+            cand --quat-sign 'Sign of output quaternions'
+            cand --precision 'Round output to N decimals, for people (default: shortest exact round-trip)'
+            cand -i 'Input format [default: what the input says: JSON where it starts with { or [, CSV where its first line is a header of names, TUM or EuRoC where it has their header; else from the --file extension, else text]; for two trajectory files (rot diff GT EST), one for both or one each (-i euroc,tum)'
+            cand --input 'Input format [default: what the input says: JSON where it starts with { or [, CSV where its first line is a header of names, TUM or EuRoC where it has their header; else from the --file extension, else text]; for two trajectory files (rot diff GT EST), one for both or one each (-i euroc,tum)'
+            cand -o 'Output format [default: from the --out extension, else the input''s]'
+            cand --output 'Output format [default: from the --out extension, else the input''s]'
+            cand --format 'Input and output format at once, as for a trajectory: rot compose T_a - T_b --format tum'
+            cand --file 'Read from this file rather than standard input (- is standard input)'
+            cand --out 'Write to this file rather than standard output (- is standard output)'
+            cand --columns 'CSV columns of the values read, in the form''s order [default: the form''s own: qw,qx,qy,qz; r11,...,r33; ax,ay,az,angle; rx,ry,rz; yaw,pitch,roll (ZYX), roll,pitch,yaw (xyz) or euler_SEQ_1,euler_SEQ_2,euler_SEQ_3; tx,ty,tz,...]'
+            cand --key 'JSON key of the member read [default: the form''s own: quat, quat_xyzw, matrix, axis_angle, rotvec, ypr, rpy, euler_SEQ, tq, ...]'
+            cand --delimiter 'CSV delimiter: one character, or tab [default: the header''s (a comma, a tab or a semicolon), tab for .tsv files, else ,]'
+            cand --stamp-unit 'The unit of a TUM or EuRoC input''s timestamps, where the file does not hold its format''s (seconds for TUM, nanoseconds for EuRoC): a TUM file of nanoseconds, as some tools write; for two trajectory files, one for both or one each (--stamp-unit s,ns)'
+            cand --on-error 'What to do with a bad record'
+            cand --points 'The vectors are points: solve for the translation too (a ≈ R b + t), giving a pose'
+            cand --scale 'With --points: solve for a scale too (a ≈ c R b + t, Umeyama), written before the pose'
+            cand --rotation-only 'Write a pose in a rotation form, dropping its translation'
+            cand --scalar-last 'Quaternions of the forms quat and tq are x y z w (ROS, TUM, scipy) rather than w x y z, on input and output alike (wxyz and xyzw are quaternions in one order, whatever this says)'
+            cand -d 'Angles in degrees, for input and output (a value''s own suffix still wins)'
+            cand --degrees 'Angles in degrees, for input and output (a value''s own suffix still wins)'
+            cand --passive 'Matrices are frame transformations C = Rᵀ (passive, as DCMs), and pose matrices the transformation of coordinates [C, −C t]; quaternions and Euler angles are the same numbers'
+            cand --strict 'Turn every warning into an error (exit 1)'
+            cand -q 'Do not print warnings'
+            cand --quiet 'Do not print warnings'
+            cand --no-header 'CSV without a header: the values read are the first fields, and no header is written'
+            cand --keep-input 'Keep the input''s columns (members) of the values read, and add the output''s after them'
+            cand -h 'Print help (see more with ''--help'')'
+            cand --help 'Print help (see more with ''--help'')'
+        }
         &'rot;identify'= {
             cand --as 'The rotation or pose the values are known to be, a literal (quat:w,x,y,z, ZYX:30deg,20deg,10deg)'
             cand --tolerance 'The largest residual angle of a reading that fits (radians unless a suffix) [default: two quanta of the least precise number given: 2e-4 for four decimals]'
@@ -563,6 +604,7 @@ set edit:completion:arg-completer[rot] = {|@words|
             cand slerp 'The rotations (or poses) a fraction T of the way from A to B: slerp along the shorter arc'
             cand mean 'The average of rotations (or poses): the chordal L2 mean, one record out'
             cand random 'Rotations drawn uniformly at random (uniform on SO(3)), the same for the same --seed'
+            cand align-vectors 'The rotation that best turns vectors b onto vectors a (Kabsch, Wahba), or the pose of points'
             cand identify 'Which convention are these numbers in? The readings that give the rotation they are known to be'
             cand ape 'The absolute pose error of an estimated trajectory against a reference, as evo_ape'
             cand rpe 'The relative pose error of an estimated trajectory against a reference, as evo_rpe'
@@ -589,6 +631,8 @@ set edit:completion:arg-completer[rot] = {|@words|
         &'rot;help;mean'= {
         }
         &'rot;help;random'= {
+        }
+        &'rot;help;align-vectors'= {
         }
         &'rot;help;identify'= {
         }

@@ -568,3 +568,256 @@ fn random_rotations_are_uniform_and_reproducible() {
         assert!(e.contains(says), "{args:?}: {e}");
     }
 }
+
+/// Each fixture set of pairs as CSV (ax,ay,az,bx,by,bz and w where it has weights): the rotation
+/// within 4 ε of the exact one (mpmath, from exactly these floats; Horn's quaternion of the exact
+/// sums, or the smallest rotation for one pair), the ill-conditioned sets too (vectors within 1e-6 of
+/// a line, where scipy is 1e-4 rad off; one pair π − 1e-9 apart, 1e-7 rad off in scipy); the
+/// translation within 8 ε of the points' size, the scale within 8 ε, the rms residual to rounding.
+#[test]
+fn align_vectors_is_exact_on_random_sets_and_the_hard_cases() {
+    let cases = fixture("align/expected.jsonl");
+    assert!(cases.len() >= 40);
+    for case in &cases {
+        let name = case["name"].as_str().unwrap();
+        let mode = case["mode"].as_str().unwrap();
+        let w = case["weights"].as_array().map(|_| floats(&case["weights"]));
+        let (a, b) = (case["a"].as_array().unwrap(), case["b"].as_array().unwrap());
+        let mut csv = String::from("ax,ay,az,bx,by,bz");
+        csv.push_str(if w.is_some() { ",w\n" } else { "\n" });
+        let mut size = 0.0f64;
+        for (i, (a, b)) in a.iter().zip(b).enumerate() {
+            let (a, b) = (floats(a), floats(b));
+            size = size.max(a.iter().chain(&b).fold(0.0, |m, x| m.max(x.abs())));
+            let values: Vec<String> = a.iter().chain(&b).map(|v| format!("{v:?}")).collect();
+            csv.push_str(&values.join(","));
+            if let Some(w) = &w {
+                csv.push_str(&format!(",{:?}", w[i]));
+            }
+            csv.push('\n');
+        }
+        let mut args = vec!["align-vectors", "-o", "json", "-q"];
+        if w.is_some() {
+            args.extend(["--weights", "w"]);
+        }
+        match mode {
+            "points" => args.extend(["--points", "--to", "tq"]),
+            "scale" => args.extend(["--points", "--scale", "--to", "tq"]),
+            _ => {}
+        }
+        let out: serde_json::Value =
+            serde_json::from_str(&stdout(&piped(&args, &csv).success())).unwrap();
+        let (q, t) = match mode {
+            "vectors" => (floats(&out["quat"]), vec![0.0; 3]),
+            _ => {
+                let tq = floats(&out["tq"]);
+                (tq[3..].to_vec(), tq[..3].to_vec())
+            }
+        };
+        let e = angle(&q, &floats(&case["exact"]));
+        assert!(
+            e <= 4.0 * EPS,
+            "{name}: {} ε from the exact rotation",
+            e / EPS
+        );
+        if !case["scipy"].is_null() {
+            let scipy = floats(&case["scipy"]);
+            let exact = floats(&case["exact"]);
+            assert!(
+                angle(&q, &scipy) <= angle(&scipy, &exact) + 4.0 * EPS,
+                "{name}"
+            );
+        }
+        let scale = case["scale"].as_f64().unwrap();
+        if mode == "scale" {
+            let c = out["scale"].as_f64().unwrap();
+            assert!(
+                (c - scale).abs() <= 8.0 * EPS * scale,
+                "{name}: scale {c} vs {scale}"
+            );
+        }
+        for (g, x) in t.iter().zip(floats(&case["translation"])) {
+            assert!(
+                (g - x).abs() <= 8.0 * EPS * scale.max(1.0) * size,
+                "{name}: t {t:?}"
+            );
+        }
+        let (rms, exact) = (out["rms"].as_f64().unwrap(), case["rms"].as_f64().unwrap());
+        assert!(
+            (rms - exact).abs() <= 16.0 * EPS * scale.max(1.0) * size,
+            "{name}: rms {rms} vs {exact}"
+        );
+    }
+}
+
+#[test]
+fn align_vectors_inputs_outputs_and_refusals() {
+    // One pair as VALUES: the smallest rotation taking b to a; its residual on stderr with text.
+    let a = run(&[
+        "align-vectors",
+        "0",
+        "1",
+        "0",
+        "2",
+        "0",
+        "0",
+        "--to",
+        "axis-angle",
+        "-d",
+    ])
+    .success();
+    assert_eq!(stdout(&a), "0 0 1 90\n");
+    assert!(
+        stderr(&a).contains("rms residual") && stderr(&a).contains("over 1 pair\n"),
+        "{}",
+        stderr(&a)
+    );
+    // Pairs from CSV, JSON and text give one rotation; CSV and JSON hold the rms.
+    let csv = "ax,ay,az,bx,by,bz\n0,1,0,1,0,0\n0,0,1,0,0,1\n";
+    let json = "{\"a\":[0,1,0],\"b\":[1,0,0]}\n{\"a\":[0,0,1],\"b\":[0,0,1]}\n";
+    let text = "0 1 0 1 0 0\n0 0 1 0 0 1\n";
+    let want = "0.7071067811865475 0 0 0.7071067811865475\n";
+    for input in [csv, json, text] {
+        assert_eq!(
+            stdout(&piped(&["align-vectors", "-q"], input).success()),
+            want,
+            "{input}"
+        );
+    }
+    assert_eq!(
+        stdout(&piped(&["align-vectors", "-o", "csv"], csv).success()),
+        "qw,qx,qy,qz,rms\n0.7071067811865475,0,0,0.7071067811865475,0\n"
+    );
+    // Weights: a pair of weight 0 is left out; an inconsistent pair pulls as its weight says.
+    let weighted = "ax,ay,az,bx,by,bz,w\n0,1,0,1,0,0,1\n0,0,1,0,0,1,1\n1,0,0,1,0,0,0\n";
+    assert_eq!(
+        stdout(&piped(&["align-vectors", "-q", "--weights", "w"], weighted).success()),
+        want
+    );
+    // Points: the translation too; with --scale the scale first.
+    let points = "0 0 0 1 2 3\n1 0 0 1 3 3\n0 2 0 -1 2 3\n0 0 3 1 2 6\n";
+    let out = stdout(
+        &piped(
+            &["align-vectors", "--points", "-q", "--to", "t-euler", "-d"],
+            points,
+        )
+        .success(),
+    );
+    let v = numbers(&out);
+    assert!(
+        v.iter()
+            .zip([-2.0, 1.0, -3.0, -90.0, 0.0, 0.0])
+            .all(|(a, b)| (a - b).abs() < 1e-13),
+        "{out}"
+    );
+    let doubled = "0 0 0 1 2 3\n2 0 0 1 3 3\n0 4 0 -1 2 3\n0 0 6 1 2 6\n";
+    let out = stdout(
+        &piped(
+            &["align-vectors", "--points", "--scale", "-q", "-o", "json"],
+            doubled,
+        )
+        .success(),
+    );
+    let out: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert!(
+        (out["scale"].as_f64().unwrap() - 2.0).abs() <= 4.0 * EPS,
+        "{out}"
+    );
+    let tq = floats(&out["tq"]);
+    assert!(
+        tq[..3]
+            .iter()
+            .zip([-4.0, 2.0, -6.0])
+            .all(|(a, b)| (a - b).abs() < 1e-14),
+        "{out}"
+    );
+    // Parallel vectors fix no turn about their line: said, and the smallest rotation given.
+    let a = piped(
+        &["align-vectors", "--to", "rotvec"],
+        "1 0 0 0 0 1\n2 0 0 0 0 3\n",
+    )
+    .success();
+    assert!(stderr(&a).contains("are parallel"), "{}", stderr(&a));
+    let v = numbers(&stdout(&a));
+    assert!(
+        (v[1] - std::f64::consts::FRAC_PI_2).abs() < 1e-15 && v[0] == 0.0 && v[2] == 0.0,
+        "{v:?}"
+    );
+    // Nearly on a line: warned. Opposite vectors: the half turn taken is named.
+    let a = piped(&["align-vectors"], "1 0 0 1 0 0\n1 1e-5 0 1 0 1e-5\n").success();
+    assert!(stderr(&a).contains("nearly on a line"), "{}", stderr(&a));
+    let a = run(&["align-vectors", "-1", "0", "0", "1", "0", "0"]).success();
+    assert!(
+        stderr(&a).contains("point opposite ways") && stderr(&a).contains("0,0,1"),
+        "{}",
+        stderr(&a)
+    );
+    assert_eq!(stdout(&a), "0 0 0 1\n");
+    // What has no alignment: input errors (exit 1).
+    for (args, input, says) in [
+        (&["align-vectors"][..], "", "no pairs to align"),
+        (
+            &["align-vectors", "--points"],
+            "1 2 3 4 5 6\n",
+            "1 is too few",
+        ),
+        (
+            &["align-vectors", "--points"],
+            "0 0 0 0 0 0\n1 1 1 1 1 1\n2 2 2 2 2 2\n",
+            "lie on a line",
+        ),
+        (&["align-vectors"], "0 0 0 1 0 0\n", "has a zero vector"),
+        (
+            &["align-vectors"],
+            "1 0 0 1 0\n",
+            "a and b take 6 values (ax ay az bx by bz), got 5",
+        ),
+        (
+            &["align-vectors", "--weights", "w"],
+            "ax,ay,az,bx,by,bz,w\n1,0,0,1,0,0,-1\n",
+            "line 2: a weight is at least 0",
+        ),
+        (
+            &["align-vectors", "--weights", "w"],
+            "ax,ay,az,bx,by,bz,w\n1,0,0,1,0,0,0\n",
+            "weights all 0",
+        ),
+        (
+            &["align-vectors"],
+            "ax,ay,az,bx,by\n1,0,0,1,0\n",
+            "no column 'bz'",
+        ),
+        (&["align-vectors"], "{\"a\":[1,0,0]}\n", "no \"b\" key"),
+        (&["align-vectors"], "1 0 0 1deg 0 0\n", "no unit"),
+    ] {
+        let e = stderr(&piped(args, input).code(1));
+        assert!(e.contains(says), "{args:?} {input:?}: {e}");
+    }
+    // What the command line cannot mean: usage errors (exit 2).
+    for (args, input, says) in [
+        (&["align-vectors", "--scale"][..], "", "--points"),
+        (
+            &["align-vectors", "--weights", "w"],
+            "1 0 0 1 0 0\n",
+            "text has no names",
+        ),
+        (
+            &["align-vectors", "--points", "--to", "quat"],
+            "0 0 0 0 0 0\n1 0 0 0 1 0\n0 1 0 -1 0 0\n",
+            "--rotation-only",
+        ),
+        (
+            &["align-vectors", "-o", "tum"],
+            "1 0 0 1 0 0\n",
+            "not a trajectory",
+        ),
+        (
+            &["align-vectors", "-i", "tum"],
+            "0 0 0 0 0 0 0 1\n",
+            "and this reads a",
+        ),
+    ] {
+        let e = stderr(&piped(args, input).code(2));
+        assert!(e.contains(says), "{args:?}: {e}");
+    }
+}

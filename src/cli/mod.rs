@@ -120,6 +120,13 @@ Examples:
   rot random -n 1000 --seed 42 --to matrix -o csv > rotations.csv
   rot random -n 3 --seed 7 --max-angle 1deg --to rotvec -d";
 
+const ALIGN_VECTORS_EXAMPLES: &str = "\
+Examples:
+  rot align-vectors 0 1 0 1 0 0 --to axis-angle -d
+  printf 'ax,ay,az,bx,by,bz\\n0,1,0,1,0,0\\n0,0,1,0,0,1\\n' | rot align-vectors --to ypr -d
+  printf 'ax,ay,az,bx,by,bz,w\\n0,1,0,1,0,0,2\\n-1,0,0,0,1,0,1\\n' | rot align-vectors --weights w
+  rot align-vectors --points --file points.csv --to pose34";
+
 const APE_EXAMPLES: &str = "\
 Examples:
   rot ape groundtruth.txt estimate.txt -a
@@ -257,6 +264,17 @@ pub enum Command {
     #[command(after_help = RANDOM_EXAMPLES)]
     Random(RandomArgs),
 
+    /// The rotation that best turns vectors b onto vectors a (Kabsch, Wahba), or the pose of points
+    ///
+    /// R minimising Σ wᵢ ‖aᵢ − R bᵢ‖² (scipy's align_vectors(a, b)), as Horn's quaternion, from pairs:
+    /// CSV columns ax,ay,az,bx,by,bz, JSON members "a" and "b", six values a line of text, or one
+    /// pair as VALUES. One pair: the smallest rotation taking b to a. --points solves for the
+    /// translation too (a ≈ R b + t, a pose), --scale also for a scale (a ≈ c R b + t, Umeyama). The
+    /// rms residual √(Σ w ‖a − (c R b + t)‖² / Σ w) is a column (rms) of CSV and a member of JSON,
+    /// and goes to stderr with text.
+    #[command(name = "align-vectors", after_help = ALIGN_VECTORS_EXAMPLES)]
+    AlignVectors(AlignVectorsArgs),
+
     /// Which convention are these numbers in? The readings that give the rotation they are known to be
     ///
     /// Every reading rot knows for that many values is tried: the forms of that count; the 24 Euler
@@ -325,6 +343,7 @@ impl Command {
             Command::Slerp(a) => &a.report,
             Command::Mean(a) => &a.report,
             Command::Random(a) => &a.report,
+            Command::AlignVectors(a) => &a.report,
             Command::Identify(a) => &a.report,
             Command::Ape(a) => &a.eval.write.report,
             Command::Rpe(a) => &a.eval.write.report,
@@ -551,6 +570,36 @@ pub struct RandomArgs {
     /// --degrees or a suffix)
     #[arg(long, value_name = "ANGLE", allow_negative_numbers = true)]
     pub max_angle: Option<String>,
+    #[command(flatten)]
+    pub to: ToArgs,
+    #[command(flatten)]
+    pub rotations: RotationArgs,
+    #[command(flatten)]
+    pub output: OutputArgs,
+    #[command(flatten)]
+    pub report: ReportArgs,
+    #[command(flatten)]
+    pub stream: StreamArgs,
+}
+
+/// `rot align-vectors`.
+#[derive(Args, Debug)]
+pub struct AlignVectorsArgs {
+    /// One pair a b, six values ax ay az bx by bz; none: read pairs from the stream
+    #[arg(value_name = "VALUES", allow_negative_numbers = true)]
+    pub values: Vec<String>,
+
+    /// The vectors are points: solve for the translation too (a ≈ R b + t), giving a pose
+    #[arg(long)]
+    pub points: bool,
+
+    /// With --points: solve for a scale too (a ≈ c R b + t, Umeyama), written before the pose
+    #[arg(long, requires = "points")]
+    pub scale: bool,
+
+    /// Weigh each pair by this CSV column or JSON member (a number ≥ 0; 0 leaves the pair out)
+    #[arg(long, value_name = "NAME")]
+    pub weights: Option<String>,
     #[command(flatten)]
     pub to: ToArgs,
     #[command(flatten)]

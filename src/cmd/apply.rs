@@ -37,7 +37,10 @@ pub fn run(args: &ApplyArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     };
     diag.warn_if(Location::Arguments, literal.warning)?;
     let (pose, frames) = (literal.pose, plan.frames);
-    let mut input = plan.open(Source::values_or_stream(&args.values), Holds::Vectors)?;
+    let mut input = plan.open(
+        Source::values_or_stream(&args.values),
+        Holds::Values(Item::VECTOR),
+    )?;
     let (mut writer, note) = plan.writer(Some(&input), vec![Item::VECTOR], false)?;
     let mut run = plan.run(diag, note);
     stream::map(

@@ -18,6 +18,7 @@ pub const GENERATED: &[(&str, &str)] = &[
     ("man-slerp", "man/rot-slerp.1"),
     ("man-mean", "man/rot-mean.1"),
     ("man-random", "man/rot-random.1"),
+    ("man-align-vectors", "man/rot-align-vectors.1"),
     ("man-identify", "man/rot-identify.1"),
     ("man-ape", "man/rot-ape.1"),
     ("man-rpe", "man/rot-rpe.1"),
@@ -133,5 +134,5 @@ rot compose rz:90deg \- \-i csv \-\-to quat < poses.csv
 rot diff quat:1,0,0,0 rotvec:0,0,1e\-9 \-\-max 1e\-6
 .fi
 .SH SEE ALSO
-\fBrot\-convert\fR(1), \fBrot\-compose\fR(1), \fBrot\-invert\fR(1), \fBrot\-apply\fR(1), \fBrot\-check\fR(1), \fBrot\-diff\fR(1), \fBrot\-hat\fR(1), \fBrot\-slerp\fR(1), \fBrot\-mean\fR(1), \fBrot\-random\fR(1), \fBrot\-identify\fR(1), \fBrot\-ape\fR(1), \fBrot\-rpe\fR(1), \fBrot\-align\fR(1), \fBrot\-resample\fR(1)
+\fBrot\-convert\fR(1), \fBrot\-compose\fR(1), \fBrot\-invert\fR(1), \fBrot\-apply\fR(1), \fBrot\-check\fR(1), \fBrot\-diff\fR(1), \fBrot\-hat\fR(1), \fBrot\-slerp\fR(1), \fBrot\-mean\fR(1), \fBrot\-random\fR(1), \fBrot\-align\-vectors\fR(1), \fBrot\-identify\fR(1), \fBrot\-ape\fR(1), \fBrot\-rpe\fR(1), \fBrot\-align\fR(1), \fBrot\-resample\fR(1)
 "#;

@@ -28,7 +28,10 @@ pub fn run(args: &HatArgs, diag: &mut Diagnostics) -> Result<(), Error> {
         &args.report,
         &args.stream,
     )?;
-    let mut input = plan.open(Source::values_or_stream(&args.values), Holds::Vectors)?;
+    let mut input = plan.open(
+        Source::values_or_stream(&args.values),
+        Holds::Values(Item::VECTOR),
+    )?;
     let (mut writer, note) = plan.writer(Some(&input), vec![HAT], false)?;
     let mut run = plan.run(diag, note);
     stream::map(

@@ -46,7 +46,7 @@ impl Sums {
 }
 
 /// The item of the weights named `name`: a CSV column or a JSON member of one number.
-fn weight_item(name: &str) -> Item {
+pub(super) fn weight_item(name: &str) -> Item {
     let name: &'static str = Location::intern(name);
     let names: &'static [&'static str; 1] = Box::leak(Box::new([name]));
     Item {

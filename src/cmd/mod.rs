@@ -1,6 +1,7 @@
 //! The commands: one module each, all reporting through one [`Diagnostics`].
 
 mod align;
+mod align_vectors;
 mod ape;
 mod apply;
 mod check;
@@ -55,6 +56,7 @@ fn run_command(command: &Command) -> u8 {
         Command::Slerp(args) => slerp::run(args, &mut diag),
         Command::Mean(args) => mean::run(args, &mut diag),
         Command::Random(args) => random::run(args, &mut diag),
+        Command::AlignVectors(args) => align_vectors::run(args, &mut diag),
         Command::Identify(args) => identify::run(args, &mut diag),
         Command::Ape(args) => ape::run(args, &mut diag),
         Command::Rpe(args) => rpe::run(args, &mut diag),

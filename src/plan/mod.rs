@@ -72,8 +72,8 @@ pub enum Holds {
         /// The form of input that names none.
         fallback: Option<Form>,
     },
-    /// Vectors x y z.
-    Vectors,
+    /// The values of an item that is no form: vectors x y z (`Item::VECTOR`), pairs of them.
+    Values(Item),
 }
 
 impl Holds {

@@ -213,13 +213,18 @@ impl ReadSpec {
     pub fn open(&self, source: Source, holds: Holds) -> Result<Input, Error> {
         let (given, fallback) = match holds {
             Holds::Form { given, fallback } => (given, fallback),
-            Holds::Vectors => (None, None),
+            Holds::Values(_) => (None, None),
         };
-        let vectors = holds == Holds::Vectors;
-        let item_of = |form: Option<Form>| match form {
-            Some(f) => Ok(*f.item()),
-            None if vectors => Ok(Item::VECTOR),
-            None => Err(Error::usage(match source {
+        // The item read where it is no form.
+        let plain = match holds {
+            Holds::Values(item) => Some(item),
+            Holds::Form { .. } => None,
+        };
+        let vectors = plain.is_some();
+        let item_of = |form: Option<Form>| match (form, plain) {
+            (Some(f), _) => Ok(*f.item()),
+            (None, Some(item)) => Ok(item),
+            (None, None) => Err(Error::usage(match source {
                 Source::Stream => NO_FORM.to_string(),
                 Source::Values(values) => no_form_of(values),
             })),
@@ -250,7 +255,7 @@ impl ReadSpec {
             })?),
         };
         if stdin_terminal {
-            crate::diag::message(&waiting(self.format, given, vectors));
+            crate::diag::message(&waiting(self.format, given, plain));
         }
         let (sniffed, input) = sniff(raw, &what)?;
         if sniffed.empty && self.format.is_none() && given.or(fallback).is_none() && !vectors {
@@ -280,8 +285,9 @@ impl ReadSpec {
                 let implied = Form::of_trajectory(format).expect("a trajectory format");
                 if vectors {
                     return Err(Error::usage(format!(
-                        "{} files hold poses ({implied}), and this reads vectors",
-                        format.name()
+                        "{} files hold poses ({implied}), and this reads {}",
+                        format.name(),
+                        plain.map_or("vectors", |i| i.label)
                     )));
                 }
                 if let Some(form) = given.filter(|f| *f != implied) {
@@ -308,12 +314,12 @@ impl ReadSpec {
                             b','
                         });
                 let mut r = CsvReader::open(input, &what, delimiter, self.header)?;
-                let form = self.csv_columns(&mut r, given, fallback, vectors)?;
+                let form = self.csv_columns(&mut r, given, fallback, plain)?;
                 (Reader::Csv(r), form)
             }
             Format::Json => {
                 let mut r = JsonReader::open(input, &what)?;
-                let form = self.json_key(&mut r, given, vectors)?;
+                let form = self.json_key(&mut r, given, plain)?;
                 (Reader::Json(r), form)
             }
         };
@@ -331,13 +337,9 @@ impl ReadSpec {
         r: &mut CsvReader,
         given: Option<Form>,
         fallback: Option<Form>,
-        vectors: bool,
+        plain: Option<Item>,
     ) -> Result<Option<Form>, Error> {
-        let item = match (given, vectors) {
-            (Some(f), _) => Some(*f.item()),
-            (None, true) => Some(Item::VECTOR),
-            (None, false) => None,
-        };
+        let item = given.map(|f| *f.item()).or(plain);
         if !self.columns.is_empty() || !self.header {
             let (given, item) = match (given, item, fallback) {
                 (_, Some(item), _) => (given, Some(item)),
@@ -400,16 +402,16 @@ impl ReadSpec {
         &self,
         r: &mut JsonReader,
         given: Option<Form>,
-        vectors: bool,
+        plain: Option<Item>,
     ) -> Result<Option<Form>, Error> {
-        let (form, key) = match (given, vectors, &self.key) {
+        let (form, key) = match (given, plain.is_some(), &self.key) {
             (None, false, Some(_)) => {
                 return Err(Error::usage(
                     "--from FORM is needed with --key: the key then does not name the form",
                 ))
             }
             (form, _, Some(key)) => (form, key.clone()),
-            (None, true, None) => (None, Item::VECTOR.key.to_string()),
+            (None, true, None) => (None, plain.map_or("", |i| i.key).to_string()),
             (Some(form), _, None) => (Some(form), self.named_key(r, form)?),
             (None, false, None) => match (r.first(), r.first_problem()) {
                 (Some(object), _) => {
@@ -426,7 +428,10 @@ impl ReadSpec {
                 (None, None) => return Ok(None), // an empty input
             },
         };
-        r.read_member(&key, form.map_or(Item::VECTOR, |f| *f.item()));
+        r.read_member(
+            &key,
+            form.map_or(plain.unwrap_or(Item::VECTOR), |f| *f.item()),
+        );
         Ok(form)
     }
 
@@ -476,9 +481,9 @@ impl ReadSpec {
 }
 
 /// What `rot` says when it reads a terminal, which would otherwise wait without a word.
-fn waiting(format: Option<Format>, form: Option<Form>, vectors: bool) -> String {
-    let what = match (format, form, vectors) {
-        (_, _, true) => "vectors (x y z), one a line,".to_string(),
+fn waiting(format: Option<Format>, form: Option<Form>, plain: Option<Item>) -> String {
+    let what = match (format, form, plain) {
+        (_, _, Some(item)) => format!("{} ({}), one a line,", item.label, item.columns.join(" ")),
         (None | Some(Format::Text), Some(form), _) => {
             let item = form.item();
             format!(
@@ -487,8 +492,8 @@ fn waiting(format: Option<Format>, form: Option<Form>, vectors: bool) -> String 
                 item.names.join(" ")
             )
         }
-        (Some(format), _, _) => format!("{} records", format.name()),
-        (None, None, _) => {
+        (Some(format), _, None) => format!("{} records", format.name()),
+        (None, None, None) => {
             "CSV with a header, JSON objects, or values (for which say --from FORM)".to_string()
         }
     };

@@ -188,30 +188,59 @@ pub(super) fn principal(hi: &Matrix4<f64>, lo: &Matrix4<f64>) -> Option<Principa
     let mut order = [0, 1, 2, 3];
     order.sort_by(|&i, &j| values[j].total_cmp(&values[i]));
     let lambda = values[order[0]];
-    let v: Vector4<f64> = vectors.column(order[0]).into();
-    // r = (hi + lo) v − λ v, each component summed with its rounding errors.
-    let r = Vector4::from_fn(|a, _| {
-        let mut s = Sum::default();
-        for b in 0..4 {
-            let p = hi[(a, b)] * v[b];
-            s.add(p);
-            s.add(hi[(a, b)].mul_add(v[b], -p));
-            s.add(lo[(a, b)] * v[b]);
+    let mut v: Vector4<f64> = vectors.column(order[0]).into();
+    // Each step gains about −log₁₀ of ε/gap digits: one where the eigenvalues are well apart, a few
+    // where they are close (vectors all within 1e-6 of a line); it stops where a step changes v by
+    // no more than rounding, or grows.
+    let mut last = f64::INFINITY;
+    for _ in 0..12 {
+        // r = (hi + lo) v − λ v, each component summed with its rounding errors.
+        let r = Vector4::from_fn(|a, _| {
+            let mut s = Sum::default();
+            for b in 0..4 {
+                let p = hi[(a, b)] * v[b];
+                s.add(p);
+                s.add(hi[(a, b)].mul_add(v[b], -p));
+                s.add(lo[(a, b)] * v[b]);
+            }
+            let p = lambda * v[a];
+            s.add(-p);
+            s.add(-lambda.mul_add(v[a], -p));
+            s.value()
+        });
+        // (Where λ is 0, M is: the deflation then adds nothing, and v stays.)
+        let deflated = hi - Matrix4::identity() * lambda + v * v.transpose() * lambda;
+        let Some(delta) = deflated.lu().solve(&(-r)) else {
+            break;
+        };
+        // The step across v (along it, it only rescales).
+        let across = delta - v * v.dot(&delta);
+        let size = across.norm();
+        if size.is_nan() || size >= last {
+            break;
         }
-        let p = lambda * v[a];
-        s.add(-p);
-        s.add(-lambda.mul_add(v[a], -p));
-        s.value()
-    });
-    // (Where λ is 0, M is: the deflation then adds nothing, and v stays.)
-    let deflated = hi - Matrix4::identity() * lambda + v * v.transpose() * lambda;
-    let refined = match deflated.lu().solve(&(-r)) {
-        Some(delta) if delta.iter().all(|d| d.is_finite()) => (v + delta).normalize(),
-        _ => v,
-    };
+        v = (v + delta).normalize();
+        last = size;
+        if size <= f64::EPSILON * 1e-3 {
+            break;
+        }
+    }
+    // The eigenvalue as v's Rayleigh quotient vᵀ M v, summed with its rounding errors: its error is
+    // the square of v's.
+    let mut quotient = Sum::default();
+    for a in 0..4 {
+        for b in 0..4 {
+            let va = v[a] * v[b];
+            let ve = v[a].mul_add(v[b], -va);
+            let p = hi[(a, b)] * va;
+            quotient.add(p);
+            quotient.add(hi[(a, b)].mul_add(va, -p));
+            quotient.add(hi[(a, b)] * ve + lo[(a, b)] * va);
+        }
+    }
     Some(Principal {
-        vector: [refined[0], refined[1], refined[2], refined[3]],
-        first: lambda,
+        vector: [v[0], v[1], v[2], v[3]],
+        first: quotient.value(),
         second: values[order[1]],
     })
 }

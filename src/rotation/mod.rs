@@ -78,6 +78,12 @@ pub enum RotationError {
     /// An axis-angle pair with a zero axis and a non-zero angle.
     #[error("the axis is zero but the angle is not, so the axis of the turn is unknown")]
     ZeroAxis,
+    /// A direction given as the zero vector.
+    #[error("the {what} is the zero vector, which has no direction")]
+    ZeroDirection {
+        /// Which direction it was.
+        what: &'static str,
+    },
 }
 
 /// Input that was accepted, but is not quite what it claims to be, or output that should be read with

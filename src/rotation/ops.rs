@@ -6,7 +6,7 @@
 //! so each result is rounded about once, as if computed exactly.
 
 use super::quat::positive;
-use super::{normalized, quaternion_matrix, Rotation};
+use super::{normalized, quaternion_matrix, Rotation, RotationError};
 
 /// Σ aᵢ·bᵢ, rounded about once (Ogita–Rump–Oishi Dot2).
 pub(super) fn dot<const N: usize>(a: [f64; N], b: [f64; N]) -> f64 {
@@ -20,6 +20,77 @@ pub(super) fn dot<const N: usize>(a: [f64; N], b: [f64; N]) -> f64 {
         sum = s;
     }
     sum + err
+}
+
+/// a × b, each component rounded about once (Dot2 of its two products).
+pub(super) fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        dot([a[1], -a[2]], [b[2], b[1]]),
+        dot([a[2], -a[0]], [b[0], b[2]]),
+        dot([a[0], -a[1]], [b[1], b[0]]),
+    ]
+}
+
+/// `v` scaled by a power of two (exactly) so that its largest component is in [1, 2): products of
+/// such vectors neither overflow nor underflow.
+fn scaled(v: [f64; 3]) -> [f64; 3] {
+    let largest = v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    if largest == 0.0 || !largest.is_finite() {
+        return v;
+    }
+    let e = largest.log2().floor() as i32;
+    // In two steps: 2^−e alone may not be a double at the ends of the range.
+    let (h, l) = (e / 2, e - e / 2);
+    v.map(|x| x * 2f64.powi(-h) * 2f64.powi(-l))
+}
+
+impl Rotation {
+    /// The smallest rotation taking the direction `from` to the direction `to` (their lengths do not
+    /// matter): the turn about from × to by the angle atan2(‖from × to‖, from · to), each summed with
+    /// its rounding errors, so that directions 1e-12 apart or π − 1e-9 apart keep their precision.
+    /// Where they are opposite, every half turn about an axis perpendicular to them is as small: the
+    /// one about from × e (e the axis of from's smallest component) is taken, and `true` says so.
+    ///
+    /// ```
+    /// use rot::rotation::Rotation;
+    ///
+    /// let (r, opposite) = Rotation::between([1.0, 0.0, 0.0], [0.0, 2.0, 0.0])?;
+    /// assert!(!opposite);
+    /// let v = r.apply([1.0, 0.0, 0.0]);
+    /// assert!((v[1] - 1.0).abs() < 1e-15 && v[0].abs() < 1e-15);
+    /// # Ok::<(), rot::rotation::RotationError>(())
+    /// ```
+    pub fn between(from: [f64; 3], to: [f64; 3]) -> Result<(Rotation, bool), RotationError> {
+        for (v, what) in [(from, "first direction"), (to, "second direction")] {
+            if v.iter().any(|x| !x.is_finite()) {
+                return Err(RotationError::NotFinite { what });
+            }
+            if v == [0.0; 3] {
+                return Err(RotationError::ZeroDirection { what });
+            }
+        }
+        let (a, b) = (scaled(from), scaled(to));
+        let axis = cross(a, b);
+        let (sin, cos) = (super::norm(&axis), dot(a, b));
+        if sin == 0.0 && cos > 0.0 {
+            return Ok((Rotation::identity(), false));
+        }
+        if sin == 0.0 {
+            let smallest = (0..3)
+                .min_by(|&i, &j| a[i].abs().total_cmp(&a[j].abs()))
+                .expect("three components");
+            let mut e = [0.0; 3];
+            e[smallest] = 1.0;
+            let perpendicular = cross(a, e);
+            let r = Rotation::from_axis_angle(perpendicular, super::Angle::degrees(180.0))?;
+            return Ok((r, true));
+        }
+        let angle = sin.atan2(cos);
+        Ok((
+            Rotation::from_axis_angle(axis, super::Angle::radians(angle))?,
+            false,
+        ))
+    }
 }
 
 /// The Hamilton product a ⊗ b of quaternions [w, x, y, z]. The terms are summed in pairs (w·v with

@@ -30,41 +30,103 @@ pub enum AlignError {
     Degenerate(usize),
 }
 
-/// The sums over pairs of points (x, y) that an alignment needs, taken one pair at a time so that a
-/// trajectory need not be held: about the first pair (which takes the trajectories' distance from
-/// the origin out of the products), each sum carried with its rounding errors.
+/// The sums over pairs of points (x, y), each of weight w, that an alignment needs, taken one pair
+/// at a time so that a trajectory need not be held: about the first pair (which takes the
+/// trajectories' distance from the origin out of the products), each sum carried with its rounding
+/// errors; and Σ w y xᵀ about the origin, for vectors rather than points.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Moments {
+    /// The pairs of weight above 0.
     n: usize,
+    /// Σ w.
+    weight: Sum,
     /// The first pair, the origin of the sums.
     origin: ([f64; 3], [f64; 3]),
-    /// Σ (x − x₀) and Σ (y − y₀).
+    /// Σ w (x − x₀) and Σ w (y − y₀).
     x: [Sum; 3],
     y: [Sum; 3],
-    /// Σ (y − y₀)(x − x₀)ᵀ, row by row.
+    /// Σ w (y − y₀)(x − x₀)ᵀ, row by row.
     yx: [[Sum; 3]; 3],
-    /// Σ ‖x − x₀‖².
+    /// Σ w ‖x − x₀‖².
     xx: Sum,
+    /// Σ w y xᵀ, row by row, each product kept whole.
+    raw: [[Sum; 3]; 3],
 }
 
-/// The means of x and y, the variance of x and the covariance of y and x.
-type Central = ([f64; 3], [f64; 3], f64, Matrix3<f64>);
+/// The means of x and y, the variance of x and the covariance of y and x (with the rounding errors
+/// of its entries).
+struct Central {
+    mean_x: [f64; 3],
+    mean_y: [f64; 3],
+    sigma_x: f64,
+    cov: Matrix3<f64>,
+    cov_lo: Matrix3<f64>,
+}
+
+/// An entry of Horn's matrix: the signed entries s(a, b) of Σ that it sums.
+type Terms = &'static [(f64, usize, usize)];
+
+/// a + b and its rounding error (Knuth's TwoSum).
+fn two_sum(a: f64, b: f64) -> (f64, f64) {
+    let s = a + b;
+    let bb = s - a;
+    (s, (a - (s - bb)) + (b - bb))
+}
+
+/// Adds w·(a_hi + a_lo)·(b_hi + b_lo) to `sum`, within about ε² of it.
+fn add_product(sum: &mut Sum, w: f64, (ah, al): (f64, f64), (bh, bl): (f64, f64)) {
+    let p = ah * bh;
+    let pe = ah.mul_add(bh, -p);
+    let wp = w * p;
+    sum.add(wp);
+    sum.add(w.mul_add(p, -wp));
+    sum.add(w * (pe + ah * bl + al * bh));
+}
+
+/// A sum's value and what rounding it left.
+fn parts(s: &Sum) -> (f64, f64) {
+    let v = s.value();
+    (v, (s.s - v) + s.c)
+}
+
+/// (a_hi + a_lo) / d, in two parts.
+fn divided((ah, al): (f64, f64), d: f64) -> (f64, f64) {
+    let q = ah / d;
+    let rest = (-q).mul_add(d, ah);
+    (q, (rest + al) / d)
+}
 
 impl Moments {
     /// Takes in the pair (x, y).
     pub fn add(&mut self, x: [f64; 3], y: [f64; 3]) {
+        self.add_weighted(x, y, 1.0);
+    }
+
+    /// Takes in the pair (x, y) with the weight `w` (≥ 0; 0 leaves it out).
+    pub fn add_weighted(&mut self, x: [f64; 3], y: [f64; 3], w: f64) {
+        if w == 0.0 {
+            return;
+        }
         if self.n == 0 {
             self.origin = (x, y);
         }
         self.n += 1;
-        let dx: [f64; 3] = std::array::from_fn(|k| x[k] - self.origin.0[k]);
-        let dy: [f64; 3] = std::array::from_fn(|k| y[k] - self.origin.1[k]);
+        self.weight.add(w);
+        // The differences from the origin exactly, in two parts.
+        let dx: [(f64, f64); 3] = std::array::from_fn(|k| two_sum(x[k], -self.origin.0[k]));
+        let dy: [(f64, f64); 3] = std::array::from_fn(|k| two_sum(y[k], -self.origin.1[k]));
+        let wx = x.map(|v| v * w);
         for k in 0..3 {
-            self.x[k].add(dx[k]);
-            self.y[k].add(dy[k]);
-            self.xx.add(dx[k] * dx[k]);
+            add_product(&mut self.x[k], w, dx[k], (1.0, 0.0));
+            add_product(&mut self.y[k], w, dy[k], (1.0, 0.0));
+            add_product(&mut self.xx, w, dx[k], dx[k]);
             for (sum, d) in self.yx[k].iter_mut().zip(dx) {
-                sum.add(dy[k] * d);
+                add_product(sum, w, dy[k], d);
+            }
+            for (sum, v) in self.raw[k].iter_mut().zip(wx) {
+                let p = y[k] * v;
+                sum.add(p);
+                sum.add(y[k].mul_add(v, -p));
             }
         }
     }
@@ -81,20 +143,47 @@ impl Moments {
 
     /// The means of x and y (eq. 34 and 35), the variance of x (eq. 36) and the covariance of y and
     /// x (eq. 38).
+    ///
+    /// The covariance is (Σ w dy dxᵀ − Σ w dy Σ w dxᵀ / W) / W (d the differences from the first
+    /// pair, W = Σ w), each part in two doubles: the points' rounding errors cancel in it no more
+    /// than they do exactly.
     fn central(&self) -> Result<Central, AlignError> {
-        let count = self.n as f64;
-        let sx = self.x.map(|s| s.value());
-        let sy = self.y.map(|s| s.value());
-        let mean_x = std::array::from_fn(|k| self.origin.0[k] + sx[k] / count);
-        let mean_y = std::array::from_fn(|k| self.origin.1[k] + sy[k] / count);
-        let sigma_x =
-            (self.xx.value() - (sx[0] * sx[0] + sx[1] * sx[1] + sx[2] * sx[2]) / count) / count;
-        let cov = Matrix3::from_fn(|r, c| (self.yx[r][c].value() - sy[r] * sx[c] / count) / count);
+        let count = self.weight.value();
+        let sx = self.x.map(|s| parts(&s));
+        let sy = self.y.map(|s| parts(&s));
+        let mean_x = std::array::from_fn(|k| self.origin.0[k] + divided(sx[k], count).0);
+        let mean_y = std::array::from_fn(|k| self.origin.1[k] + divided(sy[k], count).0);
+        // Takes a·b / W (a, b in two parts) from a sum: Σ w a bᵀ − Σ w a Σ w bᵀ / W.
+        let less = |s: &mut Sum, a: (f64, f64), b: (f64, f64)| {
+            let p = a.0 * b.0;
+            let (hi, lo) = divided((p, a.0.mul_add(b.0, -p) + a.0 * b.1 + a.1 * b.0), count);
+            s.add(-hi);
+            s.add(-lo);
+        };
+        let mut xx = self.xx;
+        for s in sx {
+            less(&mut xx, s, s);
+        }
+        let sigma_x = divided(parts(&xx), count).0;
+        let (mut cov, mut cov_lo) = (Matrix3::zeros(), Matrix3::zeros());
+        for r in 0..3 {
+            for c in 0..3 {
+                let mut s = self.yx[r][c];
+                less(&mut s, sy[r], sx[c]);
+                (cov[(r, c)], cov_lo[(r, c)]) = divided(parts(&s), count);
+            }
+        }
         let finite = mean_x.iter().chain(&mean_y).all(|v| v.is_finite())
             && sigma_x.is_finite()
-            && cov.iter().all(|v| v.is_finite());
+            && cov.iter().chain(cov_lo.iter()).all(|v| v.is_finite());
         if finite {
-            Ok((mean_x, mean_y, sigma_x, cov))
+            Ok(Central {
+                mean_x,
+                mean_y,
+                sigma_x,
+                cov,
+                cov_lo,
+            })
         } else {
             Err(AlignError::TooLarge)
         }
@@ -136,33 +225,46 @@ impl Moments {
     /// the largest eigenvalue of Horn's (1987) symmetric 4×4 matrix of Σ, with that eigenvalue (tr(D
     /// S) of Umeyama's eq. 42) and the next. Umeyama's R = U S Vᵀ is that rotation; found through an
     /// eigenvector of a matrix linear in Σ, it keeps the precision an SVD through ΣᵀΣ loses (the
-    /// rotation of points spread 1e-4 across a line, to 1e-8 rather than 1e-1).
-    fn horn(cov: &Matrix3<f64>) -> ([f64; 4], f64, f64) {
-        // s(a, b) = Σ x_a y_b.
-        let s = |a: usize, b: usize| cov[(b, a)];
-        let (xx, xy, xz) = (s(0, 0), s(0, 1), s(0, 2));
-        let (yx, yy, yz) = (s(1, 0), s(1, 1), s(1, 2));
-        let (zx, zy, zz) = (s(2, 0), s(2, 1), s(2, 2));
-        let n = Matrix4::new(
-            xx + yy + zz,
-            yz - zy,
-            zx - xz,
-            xy - yx,
-            yz - zy,
-            xx - yy - zz,
-            xy + yx,
-            zx + xz,
-            zx - xz,
-            xy + yx,
-            -xx + yy - zz,
-            yz + zy,
-            xy - yx,
-            zx + xz,
-            yz + zy,
-            -xx - yy + zz,
-        );
+    /// rotation of points spread 1e-4 across a line, to 1e-8 rather than 1e-1). Σ = hi + lo, lo the
+    /// rounding errors of hi's entries: N is summed from both, and in two parts as well.
+    fn horn(hi: &Matrix3<f64>, lo: &Matrix3<f64>) -> ([f64; 4], f64, f64) {
+        // N (Horn 1987) from s(a, b) = Σ x_a y_b = Σ[(b, a)]: each entry a signed sum of three or
+        // two of them.
+        const P: f64 = 1.0;
+        const M: f64 = -1.0;
+        let terms: [[Terms; 4]; 4] = {
+            let d0: Terms = &[(P, 0, 0), (P, 1, 1), (P, 2, 2)];
+            let d1: Terms = &[(P, 0, 0), (M, 1, 1), (M, 2, 2)];
+            let d2: Terms = &[(M, 0, 0), (P, 1, 1), (M, 2, 2)];
+            let d3: Terms = &[(M, 0, 0), (M, 1, 1), (P, 2, 2)];
+            let e01: Terms = &[(P, 1, 2), (M, 2, 1)];
+            let e02: Terms = &[(P, 2, 0), (M, 0, 2)];
+            let e03: Terms = &[(P, 0, 1), (M, 1, 0)];
+            let e12: Terms = &[(P, 0, 1), (P, 1, 0)];
+            let e13: Terms = &[(P, 2, 0), (P, 0, 2)];
+            let e23: Terms = &[(P, 1, 2), (P, 2, 1)];
+            [
+                [d0, e01, e02, e03],
+                [e01, d1, e12, e13],
+                [e02, e12, d2, e23],
+                [e03, e13, e23, d3],
+            ]
+        };
+        let (mut n_hi, mut n_lo) = (Matrix4::zeros(), Matrix4::zeros());
+        for r in 0..4 {
+            for c in 0..4 {
+                let mut sum = Sum::default();
+                for &(sign, a, b) in terms[r][c] {
+                    sum.add(sign * hi[(b, a)]);
+                    sum.add(sign * lo[(b, a)]);
+                }
+                let v = sum.value();
+                n_hi[(r, c)] = v;
+                n_lo[(r, c)] = (sum.s - v) + sum.c;
+            }
+        }
         // (Σ is finite: Moments::central says so.)
-        let p = super::mean::principal(&n, &Matrix4::zeros()).expect("a finite matrix");
+        let p = super::mean::principal(&n_hi, &n_lo).expect("a finite matrix");
         (p.vector, p.first, p.second)
     }
 
@@ -173,28 +275,77 @@ impl Moments {
         if n < 2 {
             return Err(AlignError::TooFew(n));
         }
-        let (mean_x, mean_y, sigma_x, cov) = self.central()?;
-        let (q, largest, second) = Moments::horn(&cov);
+        let c = self.central()?;
+        let (q, largest, second) = Moments::horn(&c.cov, &c.cov_lo);
         if across(largest, second) < 1e-6 {
             return Err(AlignError::Degenerate(n));
         }
         // Scale and translation, eq. 42 and 41.
-        let scale = if with_scale { largest / sigma_x } else { 1.0 };
+        let scale = if with_scale { largest / c.sigma_x } else { 1.0 };
         let rotation = Rotation::from_quat(q, f64::INFINITY)
             .map_err(|_| AlignError::Degenerate(n))?
             .rotation;
-        Ok(Similarity::moving(rotation, scale, mean_x, mean_y))
+        Ok(Similarity::moving(rotation, scale, c.mean_x, c.mean_y))
     }
 
     /// How far the points spread across the line they lie nearest, relative to their spread along
     /// it (the square root of Umeyama's (d₂ + s d₃)/d₁): below about 1e-6 the rotation about the line
     /// is rounding, and refused; below 1e-3, it is fixed by little (millimetres in metres).
     pub fn spread(&self) -> f64 {
-        let Ok((_, _, _, cov)) = self.central() else {
+        let Ok(c) = self.central() else {
             return 0.0;
         };
-        let (_, first, second) = Moments::horn(&cov);
+        let (_, first, second) = Moments::horn(&c.cov, &c.cov_lo);
         across(first, second)
+    }
+
+    /// The rotation R minimising Σ w ‖y − R x‖² of vectors (no translation: Wahba's problem, solved
+    /// as Kabsch and scipy's `align_vectors(y, x)`): Horn's quaternion of Σ w y xᵀ, with the spread
+    /// of the pairs across the line they lie nearest. One pair, or pairs all parallel (which leave
+    /// the turn about their line unknown; spread 0): the smallest rotation taking the x's direction
+    /// to the y's (`true` where they are opposite: then any half turn about an axis perpendicular to
+    /// them is as good, and one is taken). Pairs that fix no one rotation otherwise (a reflection of
+    /// a symmetric set) are `Degenerate`.
+    pub fn rotation(&self) -> Result<(Rotation, f64, bool), AlignError> {
+        let n = self.n;
+        let raw = Matrix3::from_fn(|r, c| self.raw[r][c].value());
+        let rest = Matrix3::from_fn(|r, c| {
+            let s = self.raw[r][c];
+            (s.s - s.value()) + s.c
+        });
+        if raw.iter().chain(rest.iter()).any(|v| !v.is_finite()) {
+            return Err(AlignError::TooLarge);
+        }
+        if n == 0 {
+            return Err(AlignError::TooFew(0));
+        }
+        if n == 1 {
+            let (x, y) = self.origin;
+            let (r, opposite) = Rotation::between(x, y).map_err(|_| AlignError::Degenerate(1))?;
+            return Ok((r, 0.0, opposite));
+        }
+        let (q, largest, second) = Moments::horn(&raw, &rest);
+        let spread = across(largest, second);
+        if largest - second <= 16.0 * f64::EPSILON * largest.abs() {
+            let (r, opposite) = self.parallel(&raw).ok_or(AlignError::Degenerate(n))?;
+            return Ok((r, 0.0, opposite));
+        }
+        let rotation = Rotation::from_quat(q, f64::INFINITY)
+            .map_err(|_| AlignError::Degenerate(n))?
+            .rotation;
+        Ok((rotation, spread, false))
+    }
+
+    /// Where Σ w y xᵀ = v uᵀ has rank one (the x all along u): the smallest rotation taking u to v.
+    fn parallel(&self, raw: &Matrix3<f64>) -> Option<(Rotation, bool)> {
+        let row = (0..3).max_by(|&i, &j| raw.row(i).norm().total_cmp(&raw.row(j).norm()))?;
+        let u = raw.row(row).transpose().normalize();
+        let v = raw * u;
+        let rest = raw - v * u.transpose();
+        if rest.norm().is_nan() || rest.norm() > 1e-12 * raw.norm() {
+            return None;
+        }
+        Rotation::between([u[0], u[1], u[2]], [v[0], v[1], v[2]]).ok()
     }
 
     /// The turn about z and the translation that best map the points x onto the y (the "posyaw"
@@ -205,7 +356,12 @@ impl Moments {
         if n < 2 {
             return Err(AlignError::TooFew(n));
         }
-        let (mean_x, mean_y, _, cov) = self.central()?;
+        let Central {
+            mean_x,
+            mean_y,
+            cov,
+            ..
+        } = self.central()?;
         // cov is Σ (y − ȳ)(x − x̄)ᵀ / n, the transpose of the matrix C maximised: trace(R_z C) is
         // cos θ (C₀₀ + C₁₁) + sin θ (C₀₁ − C₁₀).
         let (a, b) = (cov[(1, 0)] - cov[(0, 1)], cov[(0, 0)] + cov[(1, 1)]);
