@@ -137,6 +137,11 @@ impl fmt::Display for Convention {
 }
 
 impl Convention {
+    /// The map of coordinates into this convention from those of the reference (FLU, ENU).
+    pub fn reference_map(&self) -> AxisMap {
+        self.from_reference
+    }
+
     /// Whether the convention is right-handed.
     pub fn is_right_handed(&self) -> bool {
         self.from_reference.det() == 1

@@ -4,7 +4,7 @@
 
 use crate::diag::{Error, Location, Warning};
 use crate::form::{angle_of, AngleOrder, FormName, FormOptions, Role};
-use crate::rotation::{EulerSequence, Pose, Rotation};
+use crate::rotation::{AxisMap, EulerSequence, Pose, Reexpression, Rotation};
 use crate::value::{parse_value, tokens, Value};
 
 /// One operand of a command: a literal, or the records of the input stream.
@@ -33,7 +33,8 @@ pub const LITERAL_HELP: &str =
     "FORM:values, such as quat:1,0,0,0, xyzw:0,0,0,1, matrix:1,0,0,0,1,0,0,0,1, \
 axis-angle:0,0,1,90deg, rotvec:0,0,1.57, euler:90deg,0,0 (in --seq), ZYX:90deg,0,0 (any sequence), \
 rx:30deg, ry:30deg, rz:30deg; poses: pose:(16 values), pose34:(12 values), tq:tx,ty,tz,w,x,y,z, \
-t-euler:tx,ty,tz,a1,a2,a3, t:x,y,z (a translation); or inv:LITERAL";
+t-euler:tx,ty,tz,a1,a2,a3, t:x,y,z (a translation); from-to:ux,uy,uz,vx,vy,vz (the smallest \
+rotation taking u to v), look-at:fx,fy,fz,ux,uy,uz (the frame looking along f, u up); or inv:LITERAL";
 
 /// How the names of literals resolve: the sequence of `euler:` and `t-euler:`, and whether `quat:`
 /// and `tq:` are x y z w.
@@ -45,6 +46,9 @@ pub struct Names {
     pub scalar_last: bool,
     /// `--angle-order`, of `euler:` and `t-euler:`.
     pub angle_order: Option<AngleOrder>,
+    /// The axes of the world and body frames values are read in (`--world`'s and `--body`'s FROM),
+    /// which `look-at:` builds its frame in.
+    pub read_axes: [AxisMap; 2],
 }
 
 /// Parses an operand: `-` or a literal, its names resolved by `names`; `options` give the default
@@ -82,6 +86,25 @@ fn parse_literal(
         "rz" => Some([0.0, 0.0, 1.0]),
         _ => None,
     };
+    let lower = name.to_ascii_lowercase();
+    if lower == "from-to" || lower == "look-at" {
+        let values = plain_values(values, &lower, &bad)?;
+        let (u, v) = (
+            [values[0], values[1], values[2]],
+            [values[3], values[4], values[5]],
+        );
+        let r = if lower == "from-to" {
+            from_to(u, v)
+        } else {
+            look_at(u, v, names.read_axes)
+        };
+        return Ok(Literal {
+            pose: Pose::from(r.map_err(bad)?),
+            warning: None,
+            error: f64::EPSILON,
+            is_pose: false,
+        });
+    }
     // The name first: an unknown one is a usage error, whatever the values.
     let form = match axis.is_some() || name.eq_ignore_ascii_case("t") {
         true => None,
@@ -142,6 +165,61 @@ fn parse_literal(
     })
 }
 
+/// The six plain numbers of a `from-to:` or `look-at:` literal.
+fn plain_values(text: &str, name: &str, bad: &dyn Fn(String) -> Error) -> Result<[f64; 6], Error> {
+    let values = tokens(text)
+        .enumerate()
+        .map(|(i, t)| parse_value(t).map_err(|e| bad(format!("value {}: {e}", i + 1))))
+        .collect::<Result<Vec<Value>, Error>>()?;
+    let what = if name == "from-to" {
+        "two directions, from and to (ux uy uz vx vy vz)"
+    } else {
+        "two directions, forward and up (fx fy fz ux uy uz)"
+    };
+    if values.len() != 6 {
+        return Err(bad(format!(
+            "{name} takes {what}: 6 values, got {}",
+            values.len()
+        )));
+    }
+    if values.iter().any(|v| v.unit.is_some()) {
+        return Err(bad(format!(
+            "{name} takes {what}, whose values take no unit"
+        )));
+    }
+    if values.iter().any(|v| !v.number.is_finite()) {
+        return Err(bad(format!("{name} takes {what}: finite numbers")));
+    }
+    Ok(std::array::from_fn(|i| values[i].number))
+}
+
+/// `from-to:u,v`: the smallest rotation taking the direction u to v.
+fn from_to(u: [f64; 3], v: [f64; 3]) -> Result<Rotation, String> {
+    let (r, opposite) = Rotation::between(u, v).map_err(|e| e.to_string())?;
+    if opposite {
+        return Err(
+            "the directions point opposite ways: every half turn about an axis perpendicular to \
+             them takes one to the other, and none is the smallest; name the one meant \
+             (axis-angle:x,y,z,180deg)"
+                .to_string(),
+        );
+    }
+    Ok(r)
+}
+
+/// `look-at:f,u`: the frame looking along f with u up ([`Rotation::look_at`]), with its axes named
+/// as the body frame read (`--body`'s FROM: FLU unless it says otherwise), in the world axes read.
+fn look_at(f: [f64; 3], u: [f64; 3], [world, body]: [AxisMap; 2]) -> Result<Rotation, String> {
+    // Into the reference axes (ENU's x y z), where the frame is built as FLU.
+    let back = world.inverse();
+    let r = Rotation::look_at(back.apply(f), back.apply(u)).map_err(|e| e.to_string())?;
+    let change = Reexpression::new(world, body).ok_or_else(|| {
+        "the world and body frames read are of different handedness: no rotation relates them"
+            .to_string()
+    })?;
+    Ok(change.rotation(&r))
+}
+
 /// The roles of a literal's values (angles, translations, plain numbers), in order, for what their
 /// digits say of their precision; none where the literal does not parse so far.
 pub fn literal_roles(text: &str, names: Names) -> Option<(Vec<Role>, &str)> {
@@ -152,6 +230,7 @@ pub fn literal_roles(text: &str, names: Names) -> Option<(Vec<Role>, &str)> {
     let (name, values) = text.split_once(':')?;
     let roles = match name.to_ascii_lowercase().as_str() {
         "rx" | "ry" | "rz" => vec![Role::Angle],
+        "from-to" | "look-at" => vec![Role::Number; 6],
         "t" => vec![Role::Translation; 3],
         _ => {
             let form = name.parse::<FormName>().ok()?.resolve_by(
@@ -174,6 +253,7 @@ mod tests {
         seq: EulerSequence::ZYX,
         scalar_last: false,
         angle_order: None,
+        read_axes: [AxisMap::IDENTITY; 2],
     };
 
     fn literal(text: &str) -> Literal {

@@ -821,3 +821,125 @@ fn align_vectors_inputs_outputs_and_refusals() {
         assert!(e.contains(says), "{args:?}: {e}");
     }
 }
+
+/// The rotation vector of `literal`, through `rot compose`.
+fn rotvec_of(literal: &str, extra: &[&str]) -> Vec<f64> {
+    let mut args = vec!["compose", literal, "--to", "rotvec"];
+    args.extend(extra);
+    numbers(&stdout(&run(&args).success()))
+}
+
+#[test]
+fn from_to_and_look_at_literals() {
+    let h = std::f64::consts::FRAC_1_SQRT_2;
+    let quat = |literal: &str, extra: &[&str]| {
+        let mut args = vec!["compose", literal, "--to", "quat"];
+        args.extend(extra);
+        numbers(&stdout(&run(&args).success()))
+    };
+    // from-to: the smallest rotation taking u to v, whatever their lengths.
+    assert_eq!(quat("from-to:1,0,0,0,1,0", &[]), [h, 0.0, 0.0, h]);
+    assert_eq!(quat("from-to:2,0,0,0,3,0", &[]), [h, 0.0, 0.0, h]);
+    assert_eq!(quat("from-to:0,0,1,0,0,7", &[]), [1.0, 0.0, 0.0, 0.0]);
+    // Directions 1e-12 apart keep their relative precision; π − 1e-9 apart, the angle and axis.
+    let v = rotvec_of("from-to:1,0,0,1,1e-12,0", &[]);
+    assert!(
+        v[..2] == [0.0, 0.0] && (v[2] - 1e-12).abs() <= 2.0 * EPS * 1e-12,
+        "{v:?}"
+    );
+    let out = stdout(&run(&["compose", "from-to:1,0,0,-1,1e-9,0", "--to", "axis-angle"]).success());
+    let v = numbers(&out);
+    assert_eq!(v[..3], [0.0, 0.0, 1.0], "{out}");
+    let want = std::f64::consts::PI - 1e-9;
+    assert!((v[3] - want).abs() <= 2.0 * EPS * want, "{out}");
+    // R u is along v, to rounding, for directions of all kinds.
+    let mut rng = common::Rng::new(15);
+    for _ in 0..200 {
+        let (u, w) = (rng.unit_vector(), rng.unit_vector());
+        let s = rng.log_uniform(-3.0, 3.0);
+        let literal = format!(
+            "from-to:{:?},{:?},{:?},{:?},{:?},{:?}",
+            u[0],
+            u[1],
+            u[2],
+            s * w[0],
+            s * w[1],
+            s * w[2]
+        );
+        let values: Vec<String> = u.iter().map(|x| format!("{x:?}")).collect();
+        let mut args = vec!["apply", literal.as_str()];
+        args.extend(values.iter().map(String::as_str));
+        let got = numbers(&stdout(&run(&args).success()));
+        let e: f64 = got
+            .iter()
+            .zip(w)
+            .map(|(g, w)| (g - w).powi(2))
+            .sum::<f64>()
+            .sqrt();
+        assert!(e <= 8.0 * EPS, "{literal}: {got:?}");
+    }
+    // look-at: forward is the body's x, up its z (FLU), in the world axes read.
+    assert_eq!(quat("look-at:0,5,0,0,0.2,1", &[]), [h, 0.0, 0.0, h]);
+    let m = |literal: &str, extra: &[&str]| {
+        let mut args = vec!["compose", literal, "--to", "matrix"];
+        args.extend(extra);
+        numbers(&stdout(&run(&args).success()))
+    };
+    assert_eq!(
+        m("look-at:1,0,0,0,0,1", &[]),
+        [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]
+    );
+    // An OpenCV camera (x right, y down, z forward) looking along the world's x.
+    let camera = [0.0, 0.0, 1.0, -1.0, 0.0, 0.0, 0.0, -1.0, 0.0];
+    assert_eq!(m("look-at:1,0,0,0,0,1", &["--body", "flu:opencv"]), camera);
+    // Built in --body's FROM axes, the same frame: re-expressed to FLU, the identity.
+    assert_eq!(
+        m("look-at:1,0,0,0,0,1", &["--body", "opencv:flu"]),
+        m("look-at:1,0,0,0,0,1", &[])
+    );
+    // In NED, level and facing north: an FLU body is rolled half a turn from NED's FRD.
+    let out = stdout(
+        &run(&[
+            "compose",
+            "look-at:1,0,0,0,0,-1",
+            "--world",
+            "ned:ned",
+            "--to",
+            "ypr",
+            "-d",
+        ])
+        .success(),
+    );
+    assert_eq!(numbers(&out), [0.0, 0.0, 180.0], "{out}");
+    // An up direction that is not square to forward: its part across forward.
+    let v = m("look-at:1,1,0,0,0.5,1", &[]);
+    let s = std::f64::consts::FRAC_1_SQRT_2;
+    assert!(
+        (v[0] - s).abs() < 1e-15 && (v[3] - s).abs() < 1e-15 && v[6].abs() < 1e-15,
+        "{v:?}"
+    );
+    let z = [-0.25, 0.25, 1.0].map(|c: f64| c / 1.125f64.sqrt());
+    assert!(
+        [v[2], v[5], v[8]]
+            .iter()
+            .zip(z)
+            .all(|(a, b)| (a - b).abs() < 1e-15),
+        "{v:?}"
+    );
+    // What they refuse.
+    for (literal, says) in [
+        ("from-to:1,0,0,-2,0,0", "point opposite ways"),
+        ("from-to:0,0,0,1,0,0", "zero vector"),
+        ("from-to:1,0,0", "6 values, got 3"),
+        ("from-to:1,0,0,0,1deg,0", "take no unit"),
+        ("look-at:1,0,0,2,0,0", "parallel to forward"),
+        ("look-at:1,0,0,0,0,0", "up direction is the zero vector"),
+        (
+            "look-at:1,0,0,0,1",
+            "forward and up (fx fy fz ux uy uz): 6 values, got 5",
+        ),
+    ] {
+        let e = stderr(&run(&["compose", literal]).code(1));
+        assert!(e.contains(says), "{literal}: {e}");
+    }
+}

@@ -104,6 +104,20 @@ pub struct FrameArgs {
 }
 
 impl FrameArgs {
+    /// The axes values are read in: the FROM conventions of the world and body frames (the
+    /// references, ENU's x y z and FLU, where none is named), as maps from the references.
+    pub fn read_axes(&self) -> [crate::rotation::AxisMap; 2] {
+        let from = |c: Option<crate::frame::Change>| {
+            c.map_or(crate::rotation::AxisMap::IDENTITY, |c| {
+                c.from.reference_map()
+            })
+        };
+        [
+            from(self.axes.or(self.world)),
+            from(self.axes.or(self.body)),
+        ]
+    }
+
     /// The changes these options ask for.
     pub fn settle(&self) -> Result<crate::frame::Frames, crate::diag::Error> {
         crate::frame::Frames::new(self.world, self.body, self.axes)

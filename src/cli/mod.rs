@@ -56,6 +56,8 @@ const LITERALS_HELP: &str = "\
 Rotation literals (angles in radians unless --degrees or a suffix):
   quat:w,x,y,z  wxyz:w,x,y,z  xyzw:x,y,z,w  matrix:r11,...,r33  axis-angle:x,y,z,θ  rotvec:x,y,z
   euler:a1,a2,a3 (in --seq)  ZYX:yaw,pitch,roll (any Euler sequence)  rx:θ  ry:θ  rz:θ
+  from-to:ux,uy,uz,vx,vy,vz (the smallest rotation taking the direction u to v)
+  look-at:fx,fy,fz,ux,uy,uz (the frame looking along f with u up, in --body's axes, FLU)
   inv:LITERAL (the inverse)
 Pose literals (a rotation literal is a pose with no translation):
   tq:tx,ty,tz,w,x,y,z  t-euler:tx,ty,tz,a1,a2,a3  pose:(16 values)  pose34:(12 values)  t:x,y,z

@@ -35,6 +35,8 @@ pub struct Plan {
     pub on_error: OnError,
     /// The changes of axes of the rotations read.
     pub frames: Frames,
+    /// The axes of the world and body frames that values are read in (what look-at: builds in).
+    pub read_axes: [crate::rotation::AxisMap; 2],
     /// How the input is opened.
     pub read: ReadSpec,
     /// How the output is opened.
@@ -155,6 +157,7 @@ impl Plan {
                 None => None,
             },
             frames: rotations.frames.settle()?,
+            read_axes: rotations.frames.read_axes(),
             seq: rotations.seq,
             scalar_last: rotations.scalar_last,
             sign: output.quat_sign,
@@ -219,6 +222,7 @@ impl Plan {
             seq: self.seq,
             scalar_last: self.scalar_last,
             angle_order: self.angle_order,
+            read_axes: self.read_axes,
         }
     }
 

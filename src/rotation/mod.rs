@@ -78,6 +78,9 @@ pub enum RotationError {
     /// An axis-angle pair with a zero axis and a non-zero angle.
     #[error("the axis is zero but the angle is not, so the axis of the turn is unknown")]
     ZeroAxis,
+    /// An up direction along the forward one.
+    #[error("the up direction is parallel to forward, which leaves the turn about forward unknown; give an up direction across it")]
+    UpAlongForward,
     /// A direction given as the zero vector.
     #[error("the {what} is the zero vector, which has no direction")]
     ZeroDirection {

@@ -46,8 +46,9 @@ fn scaled(v: [f64; 3]) -> [f64; 3] {
 
 impl Rotation {
     /// The smallest rotation taking the direction `from` to the direction `to` (their lengths do not
-    /// matter): the turn about from × to by the angle atan2(‖from × to‖, from · to), each summed with
-    /// its rounding errors, so that directions 1e-12 apart or π − 1e-9 apart keep their precision.
+    /// matter): the turn about from × to by the angle between them, whose cosine and sine are
+    /// from · to and ‖from × to‖ (over the lengths), each summed with its rounding errors, so that
+    /// directions 1e-12 apart or π − 1e-9 apart keep their precision.
     /// Where they are opposite, every half turn about an axis perpendicular to them is as small: the
     /// one about from × e (e the axis of from's smallest component) is taken, and `true` says so.
     ///
@@ -85,11 +86,60 @@ impl Rotation {
             let r = Rotation::from_axis_angle(perpendicular, super::Angle::degrees(180.0))?;
             return Ok((r, true));
         }
-        let angle = sin.atan2(cos);
-        Ok((
-            Rotation::from_axis_angle(axis, super::Angle::radians(angle))?,
-            false,
-        ))
+        // The half angle's cosine and sine from cos θ and sin θ, each by the formula that does not
+        // cancel: √((1 ± cos θ)/2) where 1 ± cos θ is not small, else sin θ over twice the other
+        // (exact quarter turns: both are √½ there).
+        let length = super::norm(&a) * super::norm(&b);
+        let (c, s) = (cos / length, sin / length);
+        let (half_cos, half_sin) = if c.abs() <= 0.5 {
+            (((1.0 + c) / 2.0).sqrt(), ((1.0 - c) / 2.0).sqrt())
+        } else if c > 0.0 {
+            let w = ((1.0 + c) / 2.0).sqrt();
+            (w, s / (2.0 * w))
+        } else {
+            let v = ((1.0 - c) / 2.0).sqrt();
+            (s / (2.0 * v), v)
+        };
+        let [x, y, z] = axis.map(|k| half_sin * (k / sin));
+        Ok((Rotation::from_product([half_cos, x, y, z]), false))
+    }
+}
+
+impl Rotation {
+    /// The frame looking along `forward` with `up` up: its x axis the direction of forward, its z
+    /// axis the part of up across forward (Gram–Schmidt), y = z × x — a body frame FLU, as the
+    /// rotation whose matrix has those axes as columns.
+    ///
+    /// ```
+    /// use rot::rotation::{QuatSign, Rotation};
+    ///
+    /// // Looking along y (north in ENU) with z up: a quarter turn about z.
+    /// let r = Rotation::look_at([0.0, 5.0, 0.0], [0.0, 0.2, 1.0])?;
+    /// let h = std::f64::consts::FRAC_1_SQRT_2;
+    /// assert_eq!(r.to_quat(QuatSign::Positive), [h, 0.0, 0.0, h]);
+    /// # Ok::<(), rot::rotation::RotationError>(())
+    /// ```
+    pub fn look_at(forward: [f64; 3], up: [f64; 3]) -> Result<Rotation, RotationError> {
+        for (v, what) in [(forward, "forward direction"), (up, "up direction")] {
+            if v.iter().any(|x| !x.is_finite()) {
+                return Err(RotationError::NotFinite { what });
+            }
+            if v == [0.0; 3] {
+                return Err(RotationError::ZeroDirection { what });
+            }
+        }
+        let x = normalized(scaled(forward));
+        let u = scaled(up);
+        let along = dot(u, x);
+        let z: [f64; 3] = std::array::from_fn(|k| (-along).mul_add(x[k], u[k]));
+        let n = super::norm(&z);
+        if n <= 1e-12 * super::norm(&u) {
+            return Err(RotationError::UpAlongForward);
+        }
+        let z = z.map(|c| c / n);
+        let y = cross(z, x);
+        let m = [[x[0], y[0], z[0]], [x[1], y[1], z[1]], [x[2], y[2], z[2]]];
+        Ok(Rotation::from_matrix(m, f64::INFINITY)?.rotation)
     }
 }
 

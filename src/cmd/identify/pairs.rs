@@ -78,6 +78,7 @@ pub fn pairs(args: &IdentifyArgs, plan: &Plan) -> Result<Vec<Pair>, Error> {
         seq: EulerSequence::ZYX,
         scalar_last: false,
         angle_order: None,
+        read_axes: [crate::rotation::AxisMap::IDENTITY; 2],
     };
     let options = FormOptions {
         tolerance: f64::INFINITY,
