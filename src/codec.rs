@@ -7,7 +7,7 @@ use crate::diag::{Diagnostics, Error, Location};
 use crate::form::{Form, FormError, FormOptions, Kind, Output, Read};
 use crate::io::{Item, Reader, Source};
 use crate::plan::{Input, Plan};
-use crate::rotation::{Pose, QuatSign};
+use crate::rotation::{AngleUnit, Pose, QuatSign};
 use crate::stream;
 use crate::value::Value;
 
@@ -97,6 +97,8 @@ pub struct Codec {
     options: FormOptions,
     sign: SignPolicy,
     previous: Option<[f64; 4]>,
+    /// With `--euler-continuity`: the Euler angles each output wrote last (none before the first).
+    angles: Option<Vec<Option<[f64; 3]>>>,
 }
 
 /// A form's error as the error of the record at `at`.
@@ -105,14 +107,16 @@ pub fn form_error(e: FormError, at: Location) -> Error {
 }
 
 impl Codec {
-    /// Reads `from`, writes `to`, with `options` and the sign policy `sign`.
-    pub fn new(from: Form, to: Vec<Output>, options: FormOptions, sign: SignPolicy) -> Codec {
+    /// Reads `from`, writes `to`, with the options, sign policy and Euler continuity of `plan`.
+    pub fn new(from: Form, to: Vec<Output>, plan: &Plan) -> Codec {
+        let angles = plan.euler_continuity.then(|| vec![None; to.len()]);
         Codec {
             from,
             to,
-            options,
-            sign,
+            options: plan.options,
+            sign: plan.sign,
             previous: None,
+            angles,
         }
     }
 
@@ -191,13 +195,30 @@ impl Codec {
             (SignPolicy::Keep, _) => QuatSign::Positive,
         };
         let mut offset = 0;
-        for output in &self.to {
+        for (i, output) in self.to.iter().enumerate() {
             let out = &mut results[offset..];
             match output {
                 Output::Form(form) => {
                     let n = form.value_count();
                     let warning = form.write(pose, input_error, &options, &mut out[..n]);
                     diag.warn_if(at, warning)?;
+                    if let (Some(angles), Some(seq)) = (&mut self.angles, form.sequence()) {
+                        let at = if form.is_pose() { 3 } else { 0 };
+                        let slots = &mut out[at..at + 3];
+                        let middle = match form.angle_order() {
+                            Some(order) => order.places(seq).map_or(1, |p| p[1].0),
+                            None => 1,
+                        };
+                        let now = [slots[0], slots[1], slots[2]];
+                        let near = match angles[i] {
+                            None => now,
+                            Some(last) => {
+                                continuous(now, last, middle, seq.is_proper(), self.options.unit)
+                            }
+                        };
+                        slots.copy_from_slice(&near);
+                        angles[i] = Some(near);
+                    }
                     offset += n;
                 }
                 Output::QuatLeft | Output::QuatRight => {
@@ -215,5 +236,46 @@ impl Codec {
             self.previous = Some(rotation.to_quat(options.quat_sign));
         }
         Ok(())
+    }
+}
+
+/// The Euler angles `now` as near as they can be to `last`: of the two sets of angles of one
+/// rotation (a, b, c and a + π, π − b, c + π; for a proper sequence a + π, −b, c + π, with b the
+/// value at `middle`), each angle moved by whole turns to the nearest to the last, the nearer set.
+/// (Values by axis count some angles the other way: π − b and a + π are the same for them, a turn
+/// apart.)
+fn continuous(
+    now: [f64; 3],
+    last: [f64; 3],
+    middle: usize,
+    proper: bool,
+    unit: AngleUnit,
+) -> [f64; 3] {
+    let (turn, half) = match unit {
+        AngleUnit::Degrees => (360.0, 180.0),
+        AngleUnit::Radians => (std::f64::consts::TAU, std::f64::consts::PI),
+    };
+    let unwrapped = |set: [f64; 3]| -> [f64; 3] {
+        std::array::from_fn(|k| {
+            let turns = ((last[k] - set[k]) / turn).round();
+            if turns == 0.0 {
+                set[k]
+            } else {
+                turns.mul_add(turn, set[k])
+            }
+        })
+    };
+    let other: [f64; 3] = std::array::from_fn(|k| match (k == middle, proper) {
+        (true, true) => -now[k],
+        (true, false) => half - now[k],
+        (false, _) => now[k] + half,
+    });
+    let distance =
+        |set: &[f64; 3]| -> f64 { set.iter().zip(last).map(|(a, b)| (a - b).powi(2)).sum() };
+    let (a, b) = (unwrapped(now), unwrapped(other));
+    if distance(&b) < distance(&a) {
+        b
+    } else {
+        a
     }
 }

@@ -943,3 +943,153 @@ fn from_to_and_look_at_literals() {
         assert!(e.contains(says), "{literal}: {e}");
     }
 }
+
+/// The quaternions of turns by `degrees` about `axis`, one a line.
+fn turns(axis: [f64; 3], degrees: impl Iterator<Item = f64>) -> String {
+    degrees
+        .map(|d| {
+            let (s, c) = (d.to_radians() / 2.0).sin_cos();
+            format!(
+                "{c:?} {:?} {:?} {:?}\n",
+                s * axis[0],
+                s * axis[1],
+                s * axis[2]
+            )
+        })
+        .collect()
+}
+
+#[test]
+fn euler_continuity_unwraps_turns_and_keeps_the_nearer_branch() {
+    let rows = |out: &str| -> Vec<Vec<f64>> { out.lines().map(numbers).collect() };
+    // A yaw of two whole turns: 0 to 720° rather than back and forth across ±180°.
+    let yaw = turns([0.0, 0.0, 1.0], (0..=16).map(|k| 45.0 * k as f64));
+    let args = [
+        "convert",
+        "--from",
+        "quat",
+        "--to",
+        "ypr",
+        "-d",
+        "--euler-continuity",
+    ];
+    let out = rows(&stdout(&piped(&args, &yaw).success()));
+    for (k, r) in out.iter().enumerate() {
+        assert!(
+            (r[0] - 45.0 * k as f64).abs() < 1e-12 && r[1] == 0.0 && r[2] == 0.0,
+            "{k}: {r:?}"
+        );
+    }
+    // Pitch over the top: 0 to 360° on the other branch, where the plain output turns back at 90°
+    // with yaw and roll jumping by 180°.
+    let pitch = turns([0.0, 1.0, 0.0], (0..=12).map(|k| 30.0 * k as f64));
+    let plain = rows(&stdout(&piped(&args[..6], &pitch).success()));
+    assert!(
+        (plain[4][0] - 180.0).abs() < 1e-12 && (plain[4][1] - 60.0).abs() < 1e-12,
+        "{plain:?}"
+    );
+    let out = rows(&stdout(
+        &piped(&[&args[..], &["-q"]].concat(), &pitch).success(),
+    ));
+    for (k, r) in out.iter().enumerate() {
+        assert!((r[1] - 30.0 * k as f64).abs() < 1e-12, "{k}: {r:?}");
+        assert!(r[0].abs() < 1e-12 && r[2].abs() < 1e-12, "{k}: {r:?}");
+    }
+    // Radians too; values by axis (Unreal's order, two counted the other way); a proper sequence.
+    let rad = rows(&stdout(
+        &piped(
+            &[
+                "convert",
+                "--from",
+                "quat",
+                "--to",
+                "ypr",
+                "--euler-continuity",
+                "-q",
+            ],
+            &pitch,
+        )
+        .success(),
+    ));
+    assert!(
+        (rad[12][1] - std::f64::consts::TAU).abs() < 1e-12,
+        "{rad:?}"
+    );
+    let by_axis = rows(&stdout(
+        &piped(
+            &[
+                "convert",
+                "--from",
+                "quat",
+                "--to",
+                "euler",
+                "-d",
+                "--angle-order=-y,z,-x",
+                "--euler-continuity",
+                "-q",
+            ],
+            &pitch,
+        )
+        .success(),
+    ));
+    for (k, r) in by_axis.iter().enumerate() {
+        assert!(
+            (r[0] + 30.0 * k as f64).abs() < 1e-12 && r[1].abs() < 1e-12,
+            "{k}: {r:?}"
+        );
+    }
+    let roll = turns([1.0, 0.0, 0.0], (0..=12).map(|k| 30.0 * k as f64));
+    let zxz = rows(&stdout(
+        &piped(
+            &[
+                "convert",
+                "--from",
+                "quat",
+                "--to",
+                "ZXZ",
+                "-d",
+                "--euler-continuity",
+                "-q",
+            ],
+            &roll,
+        )
+        .success(),
+    ));
+    for (k, r) in zxz.iter().enumerate() {
+        assert!((r[1] - 30.0 * k as f64).abs() < 1e-12, "{k}: {r:?}");
+    }
+    // t-euler: the angles after the translation; several outputs keep their own last angles.
+    let poses: String = turns([0.0, 0.0, 1.0], (0..=8).map(|k| 60.0 * k as f64))
+        .lines()
+        .map(|q| format!("1 2 3 {q}\n"))
+        .collect();
+    let out = rows(&stdout(
+        &piped(
+            &[
+                "convert",
+                "--from",
+                "tq",
+                "--to",
+                "t-euler,rpy",
+                "-d",
+                "--euler-continuity",
+                "--rotation-only",
+            ],
+            &poses,
+        )
+        .success(),
+    ));
+    for (k, r) in out.iter().enumerate() {
+        assert_eq!(r[..3], [1.0, 2.0, 3.0]);
+        assert!(
+            (r[3] - 60.0 * k as f64).abs() < 1e-12 && (r[8] - 60.0 * k as f64).abs() < 1e-12,
+            "{k}: {r:?}"
+        );
+    }
+    // Each record alone is unchanged: the first record, and rot convert of one set of values.
+    let one = [
+        "convert", "--from", "quat", "--to", "ypr", "-d", "0", "0", "1", "0",
+    ];
+    let with = stdout(&run(&[&one[..], &["--euler-continuity"]].concat()).success());
+    assert_eq!(with, stdout(&run(&one).success()));
+}

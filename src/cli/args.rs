@@ -161,6 +161,12 @@ pub struct OutputArgs {
         help_heading = "Output"
     )]
     pub quat_sign: SignPolicy,
+
+    /// Make each record's Euler angles continuous with the last record's: every angle unwrapped by
+    /// whole turns, and of the two equivalent sets of angles the one nearer (the angles then leave
+    /// their ranges, as a plot of a turning vehicle needs)
+    #[arg(long, help_heading = "Output")]
+    pub euler_continuity: bool,
 }
 
 /// The sign of output quaternions in a stream.

@@ -43,7 +43,7 @@ pub fn run(args: &AlignArgs, diag: &mut Diagnostics) -> Result<(), Error> {
         };
         // In EST's own format, whatever the name of --out says, unless -o says otherwise.
         let plan = output_plan(&args.write, Some(input.format), args.degrees)?;
-        let codec = Codec::new(from, vec![Output::Form(from)], plan.options, plan.sign);
+        let codec = Codec::new(from, vec![Output::Form(from)], &plan);
         return map_poses(&plan, &mut input, codec, diag, 0.0, |p| s.apply(&p));
     }
     if let Some(format) = args

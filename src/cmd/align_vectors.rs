@@ -193,7 +193,7 @@ fn write(
             format.name()
         )));
     }
-    let mut codec = Codec::new(plan.quat(), to, plan.options, plan.sign);
+    let mut codec = Codec::new(plan.quat(), to, plan);
     codec.check_rotation_only(args.points, args.to.rotation_only)?;
     let labelled = matches!(plan.write.named_format(), Some(Format::Csv | Format::Json));
     let mut items = Vec::new();

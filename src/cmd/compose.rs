@@ -69,7 +69,7 @@ fn trajectories(args: &ComposeArgs, two: TwoFiles, diag: &mut Diagnostics) -> Re
             ))
         }
     };
-    let mut codec = Codec::new(form, vec![Output::Form(to)], plan.options, plan.sign);
+    let mut codec = Codec::new(form, vec![Output::Form(to)], &plan);
     codec.check_rotation_only(true, args.to.rotation_only)?;
     let mut writer = plan
         .write
@@ -113,7 +113,7 @@ pub fn run(args: &ComposeArgs, diag: &mut Diagnostics) -> Result<(), Error> {
         if all {
             return Err(Error::usage("--to all is for rot convert"));
         }
-        let mut codec = Codec::new(plan.quat(), to, plan.options, plan.sign);
+        let mut codec = Codec::new(plan.quat(), to, &plan);
         codec.check_rotation_only(ops.poses, args.to.rotation_only)?;
         let (mut writer, _) = plan.writer(None, codec.items(), false)?;
         let width = codec.width();
@@ -144,7 +144,7 @@ pub fn run(args: &ComposeArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     let Some(from) = input.form else {
         return Ok(()); // an empty stream, which names no form
     };
-    let codec = Codec::new(from, to, plan.options, plan.sign);
+    let codec = Codec::new(from, to, &plan);
     codec.check_rotation_only(ops.poses || from.is_pose(), args.to.rotation_only)?;
     let frames = plan.frames;
     map_poses(&plan, &mut input, codec, diag, ops.error, |pose| {

@@ -21,7 +21,7 @@ pub fn run(args: &ConvertArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     let Some(from) = input.form else {
         return Ok(()); // an empty stream, which names no form
     };
-    let codec = Codec::new(from, to, plan.options, plan.sign);
+    let codec = Codec::new(from, to, &plan);
     codec.check_rotation_only(from.is_pose(), args.to.rotation_only)?;
     codec.check_angle_order_used(&plan)?;
     let frames = plan.frames;

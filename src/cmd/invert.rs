@@ -19,7 +19,7 @@ pub fn run(args: &InvertArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     if all {
         return Err(Error::usage("--to all is for rot convert"));
     }
-    let codec = Codec::new(from, to, plan.options, plan.sign);
+    let codec = Codec::new(from, to, &plan);
     codec.check_rotation_only(from.is_pose(), args.to.rotation_only)?;
     codec.check_angle_order_used(&plan)?;
     // The frames are those of the inverse, the pose written: a world-to-camera pose read (COLMAP's)

@@ -85,7 +85,7 @@ pub fn run(args: &MeanArgs, diag: &mut Diagnostics) -> Result<(), Error> {
             }
             input.reader.also_read(&[weight_item(name)])?;
         }
-        let codec = Codec::new(form, Vec::new(), plan.options, plan.sign);
+        let codec = Codec::new(form, Vec::new(), &plan);
         sums.poses = form.is_pose();
         let mut run = plan.run(diag, None);
         sums = stream::reduce(
@@ -185,7 +185,7 @@ fn write(
     if all {
         return Err(Error::usage("--to all is for rot convert"));
     }
-    let mut codec = Codec::new(plan.quat(), to, plan.options, plan.sign);
+    let mut codec = Codec::new(plan.quat(), to, plan);
     codec.check_rotation_only(sums.poses, args.to.rotation_only)?;
     let mut items = codec.items();
     let spread = sums.held.as_ref().map(|held| {

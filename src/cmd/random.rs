@@ -43,7 +43,7 @@ pub fn run(args: &RandomArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     if all {
         return Err(Error::usage("--to all is for rot convert"));
     }
-    let mut codec = Codec::new(plan.quat(), to, plan.options, plan.sign);
+    let mut codec = Codec::new(plan.quat(), to, &plan);
     let items = codec.items();
     let width = codec.width();
     let (mut writer, _) = plan.writer(None, items, false)?;

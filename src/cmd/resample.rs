@@ -338,7 +338,7 @@ pub fn run(args: &ResampleArgs, diag: &mut Diagnostics) -> Result<(), Error> {
         .named_format()
         .and_then(Form::of_trajectory)
         .unwrap_or(form);
-    let mut codec = Codec::new(form, vec![Output::Form(out_form)], plan.options, plan.sign);
+    let mut codec = Codec::new(form, vec![Output::Form(out_form)], &plan);
     let mut writer = plan
         .write
         .open_stamped(Some(times_unit), format, codec.items())?;

@@ -105,7 +105,7 @@ pub fn run(args: &SlerpArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     if all {
         return Err(Error::usage("--to all is for rot convert"));
     }
-    let mut codec = Codec::new(plan.quat(), to, plan.options, plan.sign);
+    let mut codec = Codec::new(plan.quat(), to, &plan);
     codec.check_rotation_only(a.is_pose || b.is_pose, args.to.rotation_only)?;
     // CSV and JSON records say their fraction; text is the values alone.
     let labelled = matches!(plan.write.named_format(), Some(Format::Csv | Format::Json));

@@ -31,6 +31,8 @@ pub struct Plan {
     pub angle_order: Option<AngleOrder>,
     /// The sign of output quaternions.
     pub sign: SignPolicy,
+    /// Whether Euler angles are made continuous from record to record (`--euler-continuity`).
+    pub euler_continuity: bool,
     /// What a bad record does.
     pub on_error: OnError,
     /// The changes of axes of the rotations read.
@@ -161,6 +163,7 @@ impl Plan {
             seq: rotations.seq,
             scalar_last: rotations.scalar_last,
             sign: output.quat_sign,
+            euler_continuity: output.euler_continuity,
             on_error: stream.on_error,
             read: ReadSpec::new(stream, rotations.scalar_last)?,
             write: WriteSpec::new(stream, report.precision.map(usize::from)),
