@@ -1093,3 +1093,124 @@ fn euler_continuity_unwraps_turns_and_keeps_the_nearer_branch() {
     let with = stdout(&run(&[&one[..], &["--euler-continuity"]].concat()).success());
     assert_eq!(with, stdout(&run(&one).success()));
 }
+
+/// The fixture's poses (tests/fixtures/twist/make.py: random ones, φ from 0 to 1e-16 and near and
+/// at π, translations along and across the axis) to exponential coordinates and back: φ within 8 ε
+/// of the exact one (relative to |φ| where it is small), v within 8 ε of its size; the exact twist
+/// read back gives the pose within 8 ε.
+#[test]
+fn twist_is_exact_near_zero_and_half_a_turn() {
+    let cases = fixture("twist/expected.jsonl");
+    assert!(cases.len() >= 60);
+    let text = |v: &[f64]| v.iter().map(|x| format!("{x:?}")).collect::<Vec<_>>();
+    let size = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
+    for case in &cases {
+        let name = case["name"].as_str().unwrap();
+        let (q, t, exact) = (
+            floats(&case["q"]),
+            floats(&case["t"]),
+            floats(&case["exact"]),
+        );
+        let mut args = vec![
+            "convert".to_string(),
+            "--from".into(),
+            "tq".into(),
+            "--to".into(),
+            "twist".into(),
+        ];
+        args.extend(text(&t).into_iter().chain(text(&q)));
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        let got = numbers(&stdout(&run(&args).success()));
+        let (phi, v) = (&got[..3], &got[3..]);
+        let dphi = size(
+            &phi.iter()
+                .zip(&exact[..3])
+                .map(|(a, b)| a - b)
+                .collect::<Vec<_>>(),
+        );
+        assert!(
+            dphi <= 8.0 * EPS * size(&exact[..3]).max(1e-300),
+            "{name}: φ {phi:?} vs {:?}",
+            &exact[..3]
+        );
+        let dv = size(
+            &v.iter()
+                .zip(&exact[3..])
+                .map(|(a, b)| a - b)
+                .collect::<Vec<_>>(),
+        );
+        assert!(
+            dv <= 8.0 * EPS * size(&exact[3..]).max(size(&t)),
+            "{name}: v {v:?} vs {:?}",
+            &exact[3..]
+        );
+        // And back: the exact twist gives the pose.
+        let mut args = vec![
+            "convert".to_string(),
+            "--from".into(),
+            "twist".into(),
+            "--to".into(),
+            "tq".into(),
+        ];
+        args.extend(text(&exact));
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        let back = numbers(&stdout(&run(&args).success()));
+        assert!(angle(&back[3..], &q) <= 8.0 * EPS, "{name}: q {back:?}");
+        let dt = size(
+            &back[..3]
+                .iter()
+                .zip(&t)
+                .map(|(a, b)| a - b)
+                .collect::<Vec<_>>(),
+        );
+        assert!(dt <= 8.0 * EPS * size(&t), "{name}: t {back:?} vs {t:?}");
+    }
+    // Named columns and keys; degrees; a rotation is a twist with v = 0.
+    let csv = stdout(
+        &run(&[
+            "convert", "--from", "tq", "--to", "twist", "-o", "csv", "1", "2", "3", "1", "0", "0",
+            "0",
+        ])
+        .success(),
+    );
+    assert_eq!(csv, "rx,ry,rz,vx,vy,vz\n0,0,0,1,2,3\n");
+    let read = stdout(
+        &piped(
+            &["convert", "--to", "tq"],
+            "rx,ry,rz,vx,vy,vz\n0,0,0,1,2,3\n",
+        )
+        .success(),
+    );
+    assert!(
+        read.starts_with("tx,ty,tz,qw,qx,qy,qz\n1,2,3,1,0,0,0"),
+        "{read}"
+    );
+    let json = stdout(&piped(&["convert", "--to", "tq"], "{\"twist\":[0,0,0,1,2,3]}\n").success());
+    assert!(json.starts_with("{\"tq\":[1,2,3,1,0,0,0]"), "{json}");
+    let deg = stdout(
+        &run(&[
+            "convert",
+            "--from",
+            "twist",
+            "--to",
+            "axis-angle",
+            "-d",
+            "--rotation-only",
+            "0",
+            "0",
+            "90deg",
+            "1",
+            "0",
+            "0",
+        ])
+        .success(),
+    );
+    assert_eq!(deg, "0 0 1 90\n");
+    let e = stderr(
+        &run(&[
+            "convert", "--from", "twist", "--to", "tq", "0", "0", "1", "1", "0", "1deg",
+        ])
+        .code(1),
+    );
+    assert!(e.contains("value 6"), "{e}");
+}

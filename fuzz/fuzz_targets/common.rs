@@ -69,6 +69,11 @@ pub fn check_records(mut reader: Reader, from: Form, options: &FormOptions) -> u
             continue;
         };
         for to in forms() {
+            // (A twist's v is up to π/2 times |t|: past the largest double for a translation past
+            // 1.1e308.)
+            if to == Form::Twist && read.pose.translation.iter().any(|t| t.abs() > 1e307) {
+                continue;
+            }
             let mut out = vec![0.0; to.value_count()];
             to.write(&read.pose, read.error, options, &mut out);
             assert!(out.iter().all(|x| x.is_finite()), "{to}: {out:?}");
@@ -79,9 +84,11 @@ pub fn check_records(mut reader: Reader, from: Form, options: &FormOptions) -> u
             };
             let again = to.read(&back, &loose).expect("output reads back");
             let (angle, _) = read.pose.rotation.angle_to(&again.pose.rotation);
-            // A translation is written as it is, but for a passive pose matrix, which holds −C t:
-            // read back, t = −Cᵀ(−C t) is t to rounding.
-            let passive = options.passive && matches!(to, Form::Pose | Form::Pose34);
+            // A translation is written as it is, but for a passive pose matrix, which holds −C t,
+            // and a twist, which holds J⁻¹ t: read back, t = −Cᵀ(−C t) and J J⁻¹ t are t to
+            // rounding (of the largest component: J mixes them).
+            let passive =
+                options.passive && matches!(to, Form::Pose | Form::Pose34) || to == Form::Twist;
             if to.is_pose() && !passive {
                 assert_eq!(
                     again.pose.translation, read.pose.translation,

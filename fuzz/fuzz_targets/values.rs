@@ -29,6 +29,15 @@ fuzz_target!(|data: &[u8]| {
             seq,
             scalar_last: seq != EulerSequence::ZYX,
             angle_order: (seq == EulerSequence::ZYX).then(rot::form::AngleOrder::xyz),
+            // (look-at: in the axes of OpenCV's camera, RDF, for the second.)
+            read_axes: [
+                rot::rotation::AxisMap::IDENTITY,
+                if seq == EulerSequence::ZYX {
+                    rot::rotation::AxisMap::IDENTITY
+                } else {
+                    "opencv".parse::<rot::frame::Convention>().unwrap().reference_map()
+                },
+            ],
         };
         if let Ok(Operand::Literal(l)) = parse_operand(&text, names, &FormOptions::default()) {
             let q = l.pose.rotation.to_quat(QuatSign::Keep);

@@ -49,6 +49,8 @@ pub enum Form {
     Tq(QuatOrder),
     /// tx ty tz, then Euler angles in the order of the sequence, or by axis.
     TEuler(EulerSequence, Option<AngleOrder>),
+    /// The exponential coordinates rx ry rz vx vy vz: the rotation vector φ, then v = J(φ)⁻¹ t.
+    Twist,
 }
 
 impl Form {
@@ -79,6 +81,7 @@ impl Form {
                     Kind::Pose34 => Box::new(std::iter::once(Form::Pose34)),
                     Kind::Tq => Box::new(orders.into_iter().map(Form::Tq)),
                     Kind::TEuler => Box::new(EulerSequence::all().map(|s| Form::TEuler(s, None))),
+                    Kind::Twist => Box::new(std::iter::once(Form::Twist)),
                 }
             })
     }
@@ -95,6 +98,7 @@ impl Form {
             Form::Pose34 => Kind::Pose34,
             Form::Tq(_) => Kind::Tq,
             Form::TEuler(..) => Kind::TEuler,
+            Form::Twist => Kind::Twist,
         }
     }
 
@@ -108,7 +112,8 @@ impl Form {
             | Form::Euler(..)
             | Form::Pose
             | Form::Pose34
-            | Form::TEuler(..) => None,
+            | Form::TEuler(..)
+            | Form::Twist => None,
         }
     }
 
@@ -122,7 +127,8 @@ impl Form {
             | Form::Rotvec
             | Form::Pose
             | Form::Pose34
-            | Form::Tq(_) => None,
+            | Form::Tq(_)
+            | Form::Twist => None,
         }
     }
 
@@ -174,7 +180,8 @@ impl Form {
             | Form::Rotvec
             | Form::Pose
             | Form::Pose34
-            | Form::Tq(QuatOrder::ScalarFirst) => name.to_string(),
+            | Form::Tq(QuatOrder::ScalarFirst)
+            | Form::Twist => name.to_string(),
         }
     }
 }
@@ -285,6 +292,7 @@ impl FormName {
             Kind::Pose34 => Form::Pose34,
             Kind::Tq => Form::Tq(order),
             Kind::TEuler => Form::TEuler(seq, by_axis),
+            Kind::Twist => Form::Twist,
         }
     }
 

@@ -29,6 +29,8 @@ pub enum Kind {
     Tq,
     /// A translation and Euler angles.
     TEuler,
+    /// The exponential coordinates of a pose: the rotation vector, then v of log T.
+    Twist,
 }
 
 /// What one value of a form is.
@@ -160,7 +162,7 @@ const POSE_VALUES: [ValueSpec; 16] = [
 ];
 
 /// Every kind of form, in the order of [`Kind`].
-pub static TABLE: [Row; 9] = [
+pub static TABLE: [Row; 10] = [
     Row {
         kind: Kind::Matrix,
         names: &[
@@ -361,6 +363,29 @@ pub static TABLE: [Row; 9] = [
         shape: Shape::Array,
         checks: Checks::None,
     },
+    Row {
+        kind: Kind::Twist,
+        names: &[
+            name(
+                "twist",
+                Flags,
+                Line("rx ry rz vx vy vz: log T in se(3), the rotation vector then v = J⁻¹t (scipy's exp coords)"),
+            ),
+            name("exp-coords", Flags, Alias),
+            name("se3", Flags, Hidden),
+        ],
+        values: &[
+            v("rx", "rx", Angle),
+            v("ry", "ry", Angle),
+            v("rz", "rz", Angle),
+            t("vx"),
+            t("vy"),
+            t("vz"),
+        ],
+        key: "twist",
+        shape: Shape::Array,
+        checks: Checks::None,
+    },
 ];
 
 /// The entries of q⁺ and q⊕, row by row, named alike in CSV and JSON.
@@ -422,7 +447,7 @@ impl Kind {
     /// Whether some of its values are angles (what its row's roles say; a test checks).
     pub fn has_angles(self) -> bool {
         match self {
-            Kind::AxisAngle | Kind::Rotvec | Kind::Euler | Kind::TEuler => true,
+            Kind::AxisAngle | Kind::Rotvec | Kind::Euler | Kind::TEuler | Kind::Twist => true,
             Kind::Matrix | Kind::Quat | Kind::Pose | Kind::Pose34 | Kind::Tq => false,
         }
     }

@@ -244,6 +244,29 @@ impl Form {
             }
             Form::Tq(order) => (quat(3, *order)?, translation([0, 1, 2])?),
             Form::TEuler(seq, order) => (euler(3, *seq, *order)?, translation([0, 1, 2])?),
+            Form::Twist => {
+                // As a rotation vector: one unit for all where the angles share one.
+                let angles = [angle(0), angle(1), angle(2)];
+                let unit = angles
+                    .iter()
+                    .find(|a| a.value != 0.0)
+                    .map_or(angles[0].unit, |a| a.unit);
+                let (phi, unit) = if angles.iter().all(|a| a.unit == unit || a.value == 0.0) {
+                    (angles.map(|a| a.value), unit)
+                } else {
+                    (angles.map(Angle::to_radians), AngleUnit::Radians)
+                };
+                let twist = [phi[0], phi[1], phi[2], x(3), x(4), x(5)];
+                let pose = Pose::from_twist(twist, unit)?;
+                (
+                    Reading {
+                        rotation: pose.rotation,
+                        error: f64::EPSILON,
+                        warning: None,
+                    },
+                    pose.translation,
+                )
+            }
         };
         let warning = match reading.warning {
             Some(w) => Some(Warning::Rotation(w)),
@@ -366,6 +389,7 @@ impl Form {
                 out[..3].copy_from_slice(&pose.translation);
                 return euler(*seq, *order, &mut out[3..]);
             }
+            Form::Twist => out.copy_from_slice(&pose.to_twist(options.unit)),
         }
         None
     }
@@ -522,6 +546,11 @@ mod tests {
                 prop_assert!((n - 1.0).abs() < 1e-15, "{q:?}");
                 prop_assert!(read.error >= f64::EPSILON && read.error.is_finite());
                 for to in Form::all() {
+                    // (A twist's v is up to π/2 times |t|: past the largest double for a
+                    // translation past 1.1e308.)
+                    if to == Form::Twist && read.pose.translation.iter().any(|t| t.abs() > 1e307) {
+                        continue;
+                    }
                     let mut out = [0.0; 16];
                     to.write(&read.pose, read.error, &options, &mut out[..to.value_count()]);
                     prop_assert!(out.iter().all(|x| x.is_finite()), "{to}: {out:?}");

@@ -21,6 +21,7 @@ mod pose;
 mod quat;
 mod random;
 mod rotvec;
+mod twist;
 mod umeyama;
 
 pub use angle::{from_radians, Angle, AngleUnit};

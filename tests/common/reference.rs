@@ -89,6 +89,8 @@ pub fn exact(form: Form, v: &[f64], scalar_last: bool, degrees: bool) -> Mat {
         }
         Form::Tq(order) => exact(Form::Quat(order), &v[3..], scalar_last, degrees),
         Form::TEuler(seq, order) => exact(Form::Euler(seq, order), &v[3..], scalar_last, degrees),
+        // The rotation of a twist is that of its rotation vector.
+        Form::Twist => exact(Form::Rotvec, &v[..3], scalar_last, degrees),
         Form::Quat(order) => {
             let q = if scalar_last || order == QuatOrder::ScalarLast {
                 [d[3], d[0], d[1], d[2]]
