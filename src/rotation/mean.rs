@@ -349,3 +349,59 @@ mod tests {
         assert_eq!(m.average(), Err(MeanError::NotUnique));
     }
 }
+
+#[cfg(test)]
+mod properties {
+    use super::*;
+    use crate::rotation::{Angle, QuatSign};
+    use proptest::prelude::*;
+
+    fn rotation() -> impl Strategy<Value = Rotation> {
+        (
+            0.0f64..std::f64::consts::PI,
+            -1.0f64..1.0,
+            0.0f64..std::f64::consts::TAU,
+        )
+            .prop_map(|(a, z, phi)| {
+                let r = (1.0 - z * z).sqrt();
+                Rotation::from_axis_angle([r * phi.cos(), r * phi.sin(), z], Angle::radians(a))
+                    .unwrap()
+            })
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(2000))]
+
+        /// The mean of rotations clustered about any one is near it, does not change when
+        /// quaternions change sign (to the bit: q qᵀ is the same), and turns with the set:
+        /// mean(R Rᵢ) = R mean(Rᵢ) within 4 ε.
+        #[test]
+        fn means_ignore_signs_and_turn_with_the_set(
+            base in rotation(), turn in rotation(),
+            offsets in prop::collection::vec((rotation(), 0.0f64..1.0, 0.01f64..2.0), 1..12),
+            flips in prop::collection::vec(any::<bool>(), 12),
+        ) {
+            let (mut plain, mut flipped, mut turned) = (Mean::default(), Mean::default(), Mean::default());
+            for (k, (r, scale, w)) in offsets.iter().enumerate() {
+                // Offsets up to `scale` of a turn by r: clustered about base.
+                let small = Rotation::identity().slerp(r, *scale * 0.3);
+                let q = base.compose(&small);
+                plain.add(&Pose::from(q), *w).unwrap();
+                let signed = if flips[k] {
+                    let [a, b, c, d] = q.to_quat(QuatSign::Keep);
+                    Rotation::from_quat([-a, -b, -c, -d], f64::INFINITY).unwrap().rotation
+                } else {
+                    q
+                };
+                flipped.add(&Pose::from(signed), *w).unwrap();
+                turned.add(&Pose::from(turn.compose(&q)), *w).unwrap();
+            }
+            let m = plain.average().unwrap().pose.rotation;
+            let f = flipped.average().unwrap().pose.rotation;
+            prop_assert_eq!(m.to_quat(QuatSign::Positive), f.to_quat(QuatSign::Positive));
+            let t = turned.average().unwrap().pose.rotation;
+            prop_assert!(t.angle_to(&turn.compose(&m)).0 <= 4.0 * f64::EPSILON);
+            prop_assert!(m.angle_to(&base).0 <= 0.3 * std::f64::consts::PI + 1e-12);
+        }
+    }
+}

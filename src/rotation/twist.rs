@@ -116,3 +116,45 @@ impl Pose {
         Ok(Pose::new(rotation, t))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rotation::Angle;
+    use proptest::prelude::*;
+
+    /// A rotation by an angle near 0, anywhere, or near π, about any axis.
+    fn rotation() -> impl Strategy<Value = Rotation> {
+        let angle = prop_oneof![
+            (-16.0f64..0.0).prop_map(|e| 10f64.powf(e)),
+            0.0f64..std::f64::consts::PI,
+            (-12.0f64..0.0).prop_map(|e| std::f64::consts::PI - 10f64.powf(e)),
+        ];
+        (angle, -1.0f64..1.0, 0.0f64..std::f64::consts::TAU).prop_map(|(a, z, phi)| {
+            let r = (1.0 - z * z).sqrt();
+            let axis = [r * phi.cos(), r * phi.sin(), z];
+            Rotation::from_axis_angle(axis, Angle::radians(a)).unwrap()
+        })
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(5000))]
+
+        /// exp(log T) = T: the rotation within 8 ε, the translation within 8 ε of its size; and a
+        /// pure translation's twist is (0, t) exactly.
+        #[test]
+        fn twists_read_back_to_their_pose(
+            r in rotation(), t in prop::array::uniform3(-100.0f64..100.0)
+        ) {
+            let pose = Pose::new(r, t);
+            let twist = pose.to_twist(AngleUnit::Radians);
+            let back = Pose::from_twist(twist, AngleUnit::Radians).unwrap();
+            prop_assert!(back.rotation.angle_to(&r).0 <= 8.0 * f64::EPSILON);
+            let size = super::super::norm(&t);
+            let d: Vec<f64> = back.translation.iter().zip(t).map(|(a, b)| a - b).collect();
+            prop_assert!(super::super::norm(&d) <= 8.0 * f64::EPSILON * size, "{t:?} {:?}", back.translation);
+            let plain = Pose::translation(t).to_twist(AngleUnit::Radians);
+            prop_assert_eq!(plain, [0.0, 0.0, 0.0, t[0], t[1], t[2]]);
+        }
+    }
+}

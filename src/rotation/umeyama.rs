@@ -498,4 +498,43 @@ mod tests {
         ];
         assert_eq!(umeyama(&line, &line, false), Err(AlignError::Degenerate(4)));
     }
+
+    use proptest::prelude::*;
+
+    fn direction() -> impl Strategy<Value = [f64; 3]> {
+        (-1.0f64..1.0, 0.0f64..std::f64::consts::TAU).prop_map(|(z, phi)| {
+            let r = (1.0 - z * z).sqrt();
+            [r * phi.cos(), r * phi.sin(), z]
+        })
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(3000))]
+
+        /// Vectors turned exactly by R (to rounding) give R back within 4 ε, whatever their
+        /// lengths and weights; one pair gives the smallest rotation, which takes b onto a.
+        #[test]
+        fn aligned_vectors_give_their_rotation(
+            axis in direction(), angle in 0.0f64..3.1,
+            pairs in prop::collection::vec((direction(), -3.0f64..3.0, 0.1f64..10.0), 2..20),
+        ) {
+            let r = Rotation::from_axis_angle(axis, Angle::radians(angle)).unwrap();
+            let mut m = Moments::default();
+            for (b, e, w) in &pairs {
+                let b = b.map(|c| c * 10f64.powf(*e));
+                m.add_weighted(b, r.apply(b), *w);
+            }
+            if let Ok((got, spread, _)) = m.rotation() {
+                if spread > 1e-3 {
+                    prop_assert!(got.angle_to(&r).0 <= 4.0 * f64::EPSILON, "{spread}");
+                }
+            }
+            let (b, a) = (pairs[0].0, pairs[1].0);
+            if let Ok((one, false)) = Rotation::between(b, a) {
+                let turned = one.apply(b);
+                let d: f64 = turned.iter().zip(a).map(|(x, y)| (x - y).powi(2)).sum::<f64>().sqrt();
+                prop_assert!(d <= 4.0 * f64::EPSILON, "{b:?} {a:?} {turned:?}");
+            }
+        }
+    }
 }
