@@ -174,15 +174,29 @@ fn mean_weights_poses_signs_and_formats() {
     let csv = "qw,qx,qy,qz,w\n1,0,0,0,1\n0.7071067811865476,0,0,0.7071067811865476,1\n0,1,0,0,0\n";
     let json = "{\"quat\":[1,0,0,0],\"w\":1}\n{\"quat\":[0.7071067811865476,0,0,0.7071067811865476],\"w\":1}\n{\"quat\":[0,1,0,0],\"w\":0}\n";
     for input in [csv, json] {
-        let out =
-            stdout(&piped(&["mean", "--weights", "w", "--to", "rotvec", "-d"], input).success());
+        let out = stdout(
+            &piped(
+                &[
+                    "mean",
+                    "--weights",
+                    "w",
+                    "--to",
+                    "rotvec",
+                    "-d",
+                    "-o",
+                    "text",
+                ],
+                input,
+            )
+            .success(),
+        );
         let v = numbers(&out);
         assert!(v[..2] == [0.0, 0.0] && (v[2] - 45.0).abs() < 1e-13, "{out}");
     }
     // Unequal weights pull the mean toward the heavier: 3:1 about one axis.
     let out = stdout(
         &piped(
-            &["mean", "--weights", "w", "--to", "rotvec"],
+            &["mean", "--weights", "w", "--to", "rotvec", "-o", "text"],
             &format!("qw,qx,qy,qz,w\n1,0,0,0,3\n{h},0,0,{h},1\n"),
         )
         .success(),
@@ -299,7 +313,8 @@ fn mean_refuses_what_has_no_mean() {
         "qw,qx,qy,qz,w\n1,0,0,0,1\n0,1,0,0,-1\n",
     )
     .success();
-    assert_eq!(stdout(&a), "1 0 0 0\n");
+    // (In the input's format: CSV in, CSV out.)
+    assert_eq!(stdout(&a), "qw,qx,qy,qz\n1,0,0,0\n");
     // A weight column that is not there; a JSON object without the member.
     let e = stderr(
         &piped(
@@ -412,7 +427,11 @@ fn slerp_steps_poses_formats_and_refusals() {
         (2.0 * v[6].atan2(v[3]) - std::f64::consts::FRAC_PI_4).abs() < 1e-15,
         "{out}"
     );
-    let e = stderr(&run(&["slerp", "tq:0,0,0,1,0,0,0", "rz:1", "0.5"]).code(2));
+    // Between poses the default output is tq; a rotation form drops the translation only when
+    // told to.
+    let out = stdout(&run(&["slerp", "tq:0,0,0,1,0,0,0", "rz:1", "0.5"]).success());
+    assert_eq!(numbers(&out).len(), 7, "{out}");
+    let e = stderr(&run(&["slerp", "tq:0,0,0,1,0,0,0", "rz:1", "0.5", "--to", "quat"]).code(2));
     assert!(e.contains("--rotation-only"), "{e}");
     // CSV and JSON say each record's fraction.
     let csv = stdout(
@@ -678,20 +697,29 @@ fn align_vectors_inputs_outputs_and_refusals() {
     let text = "0 1 0 1 0 0\n0 0 1 0 0 1\n";
     let want = "0.7071067811865475 0 0 0.7071067811865475\n";
     for input in [csv, json, text] {
-        assert_eq!(
-            stdout(&piped(&["align-vectors", "-q"], input).success()),
-            want,
-            "{input}"
-        );
+        let out = stdout(&piped(&["align-vectors", "-q", "-o", "text"], input).success());
+        assert_eq!(out, want, "{input}");
     }
+    // CSV in, CSV out (and JSON likewise), with the rms.
     assert_eq!(
-        stdout(&piped(&["align-vectors", "-o", "csv"], csv).success()),
+        stdout(&piped(&["align-vectors"], csv).success()),
         "qw,qx,qy,qz,rms\n0.7071067811865475,0,0,0.7071067811865475,0\n"
+    );
+    let out = stdout(&piped(&["align-vectors"], json).success());
+    assert!(
+        out.starts_with("{\"quat\":[0.7071067811865475,0,0,0.7071067811865475],\"rms\":0"),
+        "{out}"
     );
     // Weights: a pair of weight 0 is left out; an inconsistent pair pulls as its weight says.
     let weighted = "ax,ay,az,bx,by,bz,w\n0,1,0,1,0,0,1\n0,0,1,0,0,1,1\n1,0,0,1,0,0,0\n";
     assert_eq!(
-        stdout(&piped(&["align-vectors", "-q", "--weights", "w"], weighted).success()),
+        stdout(
+            &piped(
+                &["align-vectors", "-q", "--weights", "w", "-o", "text"],
+                weighted
+            )
+            .success()
+        ),
         want
     );
     // Points: the translation too; with --scale the scale first.
@@ -925,6 +953,12 @@ fn from_to_and_look_at_literals() {
             .zip(z)
             .all(|(a, b)| (a - b).abs() < 1e-15),
         "{v:?}"
+    );
+    // rot convert reads values, and says where literals go.
+    let e = stderr(&run(&["convert", "from-to:1,0,0,0,1,0", "--to", "quat"]).code(2));
+    assert!(
+        e.contains("rot compose from-to:1,0,0,0,1,0 --to FORM converts it"),
+        "{e}"
     );
     // What they refuse.
     for (literal, says) in [

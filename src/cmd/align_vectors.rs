@@ -38,8 +38,9 @@ type Pair = ([f64; 3], [f64; 3], f64);
 
 /// Runs `rot align-vectors`.
 pub fn run(args: &AlignVectorsArgs, diag: &mut Diagnostics) -> Result<(), Error> {
-    let plan = Plan::new(&args.rotations, &args.output, &args.report, &args.stream)?;
+    let mut plan = Plan::new(&args.rotations, &args.output, &args.report, &args.stream)?;
     let mut input = plan.open(Source::values_or_stream(&args.values), Holds::Values(A))?;
+    plan.write.or_format(input.format);
     let mut also = vec![B];
     if let Some(name) = &args.weights {
         if matches!(input.reader, Reader::Text(_) | Reader::Values(_)) {

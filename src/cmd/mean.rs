@@ -60,7 +60,7 @@ pub(super) fn weight_item(name: &str) -> Item {
 
 /// Runs `rot mean`.
 pub fn run(args: &MeanArgs, diag: &mut Diagnostics) -> Result<(), Error> {
-    let plan = Plan::new(&args.rotations, &args.output, &args.report, &args.stream)?;
+    let mut plan = Plan::new(&args.rotations, &args.output, &args.report, &args.stream)?;
     let mut sums = Sums {
         mean: Mean::default(),
         error: f64::EPSILON,
@@ -72,6 +72,7 @@ pub fn run(args: &MeanArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     // The form written where --to names none: the stream's, or a quaternion (tq for poses).
     let form = if args.literals.is_empty() {
         let mut input = plan.open(Source::Stream, Holds::given(given))?;
+        plan.write.or_format(input.format);
         let Some(form) = input.form else {
             return Err(MeanError::Empty.into_error());
         };

@@ -100,8 +100,13 @@ pub fn run(args: &SlerpArgs, diag: &mut Diagnostics) -> Result<(), Error> {
             axis.map(shortest).join(",")
         ))?;
     }
-    let quat = Some(Output::Form(plan.quat()));
-    let (to, all) = plan.outputs(&args.to.to, Format::Text, quat)?;
+    // Where --to names none: a quaternion, or tq between poses (as rot mean writes them).
+    let default = if a.is_pose || b.is_pose {
+        crate::form::Form::Tq(crate::form::QuatOrder::ScalarFirst)
+    } else {
+        plan.quat()
+    };
+    let (to, all) = plan.outputs(&args.to.to, Format::Text, Some(Output::Form(default)))?;
     if all {
         return Err(Error::usage("--to all is for rot convert"));
     }

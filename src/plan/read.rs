@@ -31,6 +31,14 @@ fn no_form_of(values: &[String]) -> String {
         .map(String::as_str)
         .take_while(|v| v.parse::<crate::form::OutputName>().is_ok())
         .collect();
+    // A literal given as values: rot compose reads literals.
+    if let Some(literal) = values.iter().find(|v| v.contains(':')) {
+        return format!(
+            "--from FORM is needed: values do not say their form ('{literal}' is a rotation literal, \
+             which rot compose, apply, diff, mean and slerp take: rot compose {literal} --to FORM \
+             converts it)"
+        );
+    }
     match names[..] {
         [] => "--from FORM is needed: values do not say their form".to_string(),
         [from] => format!("--from FORM is needed: '{from}' is a form, not a value; say --from {from}"),

@@ -43,6 +43,14 @@ impl WriteSpec {
             .or_else(|| named(&self.out).and_then(Format::of_path))
     }
 
+    /// Writes in `format` where the command line names none: a command that reads records and
+    /// writes one of its own (a mean, an alignment) writes in its input's CSV or JSON.
+    pub fn or_format(&mut self, format: Format) {
+        if self.named_format().is_none() && matches!(format, Format::Csv | Format::Json) {
+            self.format = Some(format);
+        }
+    }
+
     /// Opens the writer of `items` for `input`; also says what the run should warn about as a
     /// whole.
     pub fn open(

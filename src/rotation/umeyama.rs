@@ -511,8 +511,10 @@ mod tests {
     proptest! {
         #![proptest_config(ProptestConfig::with_cases(3000))]
 
-        /// Vectors turned exactly by R (to rounding) give R back within 4 ε, whatever their
-        /// lengths and weights; one pair gives the smallest rotation, which takes b onto a.
+        /// Vectors turned by R (a = R b, rounded) give R back within 4 ε where they spread across
+        /// their line (the rounding of a moves the best rotation by about ε over the square of the
+        /// spread: 4 ε from 0.1 across), whatever their lengths and weights; one pair gives the
+        /// smallest rotation, which takes b onto a.
         #[test]
         fn aligned_vectors_give_their_rotation(
             axis in direction(), angle in 0.0f64..3.1,
@@ -525,8 +527,9 @@ mod tests {
                 m.add_weighted(b, r.apply(b), *w);
             }
             if let Ok((got, spread, _)) = m.rotation() {
-                if spread > 1e-3 {
-                    prop_assert!(got.angle_to(&r).0 <= 4.0 * f64::EPSILON, "{spread}");
+                if spread > 0.0 {
+                    let bound = 4.0 * f64::EPSILON * (0.01 / (spread * spread)).max(1.0);
+                    prop_assert!(got.angle_to(&r).0 <= bound, "{spread}");
                 }
             }
             let (b, a) = (pairs[0].0, pairs[1].0);

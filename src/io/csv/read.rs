@@ -132,9 +132,24 @@ impl CsvReader {
     /// Reads the columns of `also` too, after the values: by their names, or (with no header) the
     /// fields after the values'.
     pub fn also_read(&mut self, also: &[Item]) -> Result<(), Error> {
-        for column in also.iter().flat_map(|item| item.columns) {
+        for (item, column) in also
+            .iter()
+            .flat_map(|item| item.columns.iter().map(move |c| (item, c)))
+        {
             if self.header.is_some() {
-                let i = self.column(column)?;
+                let i = self.column(column).map_err(|e| {
+                    match self.names.iter().any(|n| n == column) {
+                        true => e,
+                        false => Error::input(
+                            self.header_at(),
+                            format!(
+                                "the header has no column '{column}' for the {} (its columns: {})",
+                                item.label,
+                                self.names.join(", ")
+                            ),
+                        ),
+                    }
+                })?;
                 self.read.push(i);
             } else {
                 self.read.push(self.read.len());
