@@ -433,6 +433,19 @@ fn slerp_steps_poses_formats_and_refusals() {
     assert_eq!(numbers(&out).len(), 7, "{out}");
     let e = stderr(&run(&["slerp", "tq:0,0,0,1,0,0,0", "rz:1", "0.5", "--to", "quat"]).code(2));
     assert!(e.contains("--rotation-only"), "{e}");
+    // A trajectory output numbers the poses, and says so.
+    for args in [
+        &["slerp", "rz:0", "rz:1", "--steps", "3", "-o", "tum"][..],
+        &["random", "-n", "3", "--seed", "1", "-o", "tum"],
+        &["mean", "rz:0", "rz:1", "-o", "euroc"],
+    ] {
+        let a = run(args).success();
+        assert!(
+            stderr(&a).contains("has no timestamps"),
+            "{args:?}: {}",
+            stderr(&a)
+        );
+    }
     // CSV and JSON say each record's fraction.
     let csv = stdout(
         &run(&[

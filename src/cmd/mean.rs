@@ -208,8 +208,9 @@ fn write(
         items.extend([MAX_ANGLE, RMS_ANGLE, COUNT]);
     }
     let width = items.iter().map(Item::len).sum();
-    let (mut writer, _) = plan.writer(None, items, spread.is_some())?;
-    let mut run = plan.run(diag, None);
+    // (Timestamps a trajectory output makes up are said.)
+    let (mut writer, note) = plan.writer(None, items, spread.is_some())?;
+    let mut run = plan.run(diag, note);
     let rotation_width = codec.width();
     stream::generate(&mut run, &mut writer, 1, width, |_, diag, out| {
         codec.write(

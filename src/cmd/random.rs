@@ -46,8 +46,9 @@ pub fn run(args: &RandomArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     let mut codec = Codec::new(plan.quat(), to, &plan);
     let items = codec.items();
     let width = codec.width();
-    let (mut writer, _) = plan.writer(None, items, false)?;
-    let mut run = plan.run(diag, None);
+    // (Timestamps a trajectory output makes up are said.)
+    let (mut writer, note) = plan.writer(None, items, false)?;
+    let mut run = plan.run(diag, note);
     stream::generate(&mut run, &mut writer, args.count, width, |_, diag, out| {
         let pose = Pose::from(draw.rotation());
         codec.write(

@@ -120,8 +120,9 @@ pub fn run(args: &SlerpArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     }
     items.extend(codec.items());
     let width = items.iter().map(Item::len).sum();
-    let (mut writer, _) = plan.writer(None, items, false)?;
-    let mut run = plan.run(diag, None);
+    // (Timestamps a trajectory output makes up are said.)
+    let (mut writer, note) = plan.writer(None, items, false)?;
+    let mut run = plan.run(diag, note);
     let error = a.error.max(b.error).max(f64::EPSILON);
     let at = usize::from(labelled);
     stream::generate(
