@@ -109,8 +109,9 @@ impl Mean {
         Ok(())
     }
 
-    /// The mean: the principal eigenvector of M, refined by one Newton step on M as summed (to
-    /// about ε where the eigenvalues are apart); the one pose itself where all were alike.
+    /// The mean: the principal eigenvector of M, refined by Newton steps on M as summed (to about
+    /// ε, and to about ε² over the gap where the eigenvalues are close); the one pose itself where
+    /// all were alike.
     pub fn average(&self) -> Result<Average, MeanError> {
         let Some(first) = self.first else {
             return Err(MeanError::Empty);
@@ -177,9 +178,11 @@ pub(super) struct Principal {
 
 /// The principal eigenvector of the symmetric M = hi + lo (lo the rounding errors of hi's entries,
 /// or zero): Jacobi's rotations on hi, which leave an entry that is exactly zero alone (rotations
-/// about one axis average to one about it, with no 1e-30 about the others), then one Newton step
-/// on hi + lo: v + δ with (M − λI + λ v vᵀ) δ = −(M v − λ v), the residual summed with its rounding
-/// errors and solved by elimination (which keeps those zeros too). None where M is not finite.
+/// about one axis average to one about it, with no 1e-30 about the others), then Newton steps on
+/// hi + lo until one changes v by no more than rounding: v + δ with (M − λI + λ v vᵀ) δ = −(M v −
+/// λ v), the residual summed with its rounding errors and solved by elimination (which keeps those
+/// zeros too); the eigenvalue is v's Rayleigh quotient, summed likewise. None where M is not
+/// finite.
 pub(super) fn principal(hi: &Matrix4<f64>, lo: &Matrix4<f64>) -> Option<Principal> {
     if hi.iter().chain(lo.iter()).any(|x| !x.is_finite()) {
         return None;
