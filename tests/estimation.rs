@@ -578,6 +578,17 @@ fn random_rotations_are_uniform_and_reproducible() {
         assert!(q[0] >= 0.0 && (n - 1.0).abs() < 4.0 * EPS, "{l}");
     }
     assert_eq!(stdout(&run(&["random", "-n", "0"]).success()), "");
+    // A bound of half a turn or more bounds nothing: said, and the draws are those of no bound.
+    let a = run(&["random", "-n", "3", "--seed", "4", "--max-angle", "180deg"]).success();
+    assert!(
+        stderr(&a).contains("every rotation is within"),
+        "{}",
+        stderr(&a)
+    );
+    assert_eq!(
+        stdout(&a),
+        stdout(&run(&["random", "-n", "3", "--seed", "4"]).success())
+    );
     // Forms and formats as any command writes them.
     let csv = stdout(
         &run(&[

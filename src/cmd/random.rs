@@ -27,6 +27,12 @@ pub fn run(args: &RandomArgs, diag: &mut Diagnostics) -> Result<(), Error> {
                     "--max-angle is an angle above 0, not {text}"
                 )));
             }
+            if radians >= std::f64::consts::PI {
+                diag.inform(&format!(
+                    "--max-angle {text} is half a turn or more, which every rotation is within: \
+                     drawn from all of them"
+                ));
+            }
             Some(angle)
         }
     };
