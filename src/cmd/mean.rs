@@ -8,7 +8,6 @@ use crate::diag::{Diagnostics, Error, ErrorKind, Location};
 use crate::form::{Form, Output};
 use crate::format::short;
 use crate::io::{Item, Shape};
-use crate::literal::{parse_operand, Operand};
 use crate::plan::{Holds, Plan, Source};
 use crate::rotation::{from_radians, Mean, MeanError, Pose};
 use crate::stream;
@@ -122,20 +121,15 @@ pub fn run(args: &MeanArgs, diag: &mut Diagnostics) -> Result<(), Error> {
             ));
         }
         plan.no_input()?;
-        for text in &args.literals {
-            match parse_operand(text, plan.names(), &plan.options)? {
-                Operand::Stream => {
-                    return Err(Error::usage(
-                        "rot mean averages literals or, with none, the stream: - is not one",
-                    ))
-                }
-                Operand::Literal(literal) => {
-                    diag.warn_if(Location::Arguments, literal.warning.clone())?;
-                    sums.poses |= literal.is_pose;
-                    sums.add(literal.pose, 1.0, literal.error)
-                        .map_err(|e| weighed(e, Location::Arguments))?;
-                }
-            }
+        let literals = plan.literals(
+            &args.literals,
+            diag,
+            "rot mean averages literals or, with none, the stream: - is not one",
+        )?;
+        for literal in literals {
+            sums.poses |= literal.is_pose;
+            sums.add(literal.pose, 1.0, literal.error)
+                .map_err(|e| weighed(e, Location::Arguments))?;
         }
         if sums.poses {
             Form::Tq(crate::form::QuatOrder::ScalarFirst)

@@ -8,7 +8,6 @@ use crate::diag::{Diagnostics, Error, Location};
 use crate::form::Output;
 use crate::format::shortest;
 use crate::io::{Format, Item};
-use crate::literal::{parse_operand, Operand};
 use crate::plan::Plan;
 use crate::stream;
 use crate::value::parse_plain;
@@ -77,20 +76,11 @@ pub fn run(args: &SlerpArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     let plan = Plan::new(&args.rotations, &args.output, &args.report, &args.stream)?;
     plan.no_input()?;
     let ts = fractions(args)?;
-    let mut ends = Vec::with_capacity(2);
-    for text in &args.operands[..2] {
-        match parse_operand(text, plan.names(), &plan.options)? {
-            Operand::Stream => {
-                return Err(Error::usage(
-                    "rot slerp goes between two literals, A B: - is not one",
-                ))
-            }
-            Operand::Literal(literal) => {
-                diag.warn_if(Location::Arguments, literal.warning.clone())?;
-                ends.push(literal);
-            }
-        }
-    }
+    let ends = plan.literals(
+        &args.operands[..2],
+        diag,
+        "rot slerp goes between two literals, A B: - is not one",
+    )?;
     let (a, b) = (&ends[0], &ends[1]);
     let (apart, axis) = a.pose.rotation.angle_to(&b.pose.rotation);
     if std::f64::consts::PI - apart <= 4.0 * f64::EPSILON {

@@ -206,18 +206,8 @@ impl Form {
                 none,
             ),
             Form::Rotvec => {
-                // One unit for all (a zero is zero in any), so that degrees are reduced exactly.
-                let angles = [angle(0), angle(1), angle(2)];
-                let unit = angles
-                    .iter()
-                    .find(|a| a.value != 0.0)
-                    .map_or(angles[0].unit, |a| a.unit);
-                let r = if angles.iter().all(|a| a.unit == unit || a.value == 0.0) {
-                    Rotation::from_rotvec(angles.map(|a| a.value), unit)
-                } else {
-                    Rotation::from_rotvec(angles.map(Angle::to_radians), AngleUnit::Radians)
-                };
-                (exact(r)?, none)
+                let (phi, unit) = one_unit([angle(0), angle(1), angle(2)]);
+                (exact(Rotation::from_rotvec(phi, unit))?, none)
             }
             Form::Euler(seq, order) => (euler(0, *seq, *order)?, none),
             Form::Pose | Form::Pose34 => {
@@ -245,17 +235,7 @@ impl Form {
             Form::Tq(order) => (quat(3, *order)?, translation([0, 1, 2])?),
             Form::TEuler(seq, order) => (euler(3, *seq, *order)?, translation([0, 1, 2])?),
             Form::Twist => {
-                // As a rotation vector: one unit for all where the angles share one.
-                let angles = [angle(0), angle(1), angle(2)];
-                let unit = angles
-                    .iter()
-                    .find(|a| a.value != 0.0)
-                    .map_or(angles[0].unit, |a| a.unit);
-                let (phi, unit) = if angles.iter().all(|a| a.unit == unit || a.value == 0.0) {
-                    (angles.map(|a| a.value), unit)
-                } else {
-                    (angles.map(Angle::to_radians), AngleUnit::Radians)
-                };
+                let (phi, unit) = one_unit([angle(0), angle(1), angle(2)]);
                 let twist = [phi[0], phi[1], phi[2], x(3), x(4), x(5)];
                 let pose = Pose::from_twist(twist, unit)?;
                 (
@@ -392,6 +372,20 @@ impl Form {
             Form::Twist => out.copy_from_slice(&pose.to_twist(options.unit)),
         }
         None
+    }
+}
+
+/// The components of a rotation vector in one unit (a zero is zero in any), so that degrees are
+/// reduced exactly: theirs where they share one, else radians.
+fn one_unit(angles: [Angle; 3]) -> ([f64; 3], AngleUnit) {
+    let unit = angles
+        .iter()
+        .find(|a| a.value != 0.0)
+        .map_or(angles[0].unit, |a| a.unit);
+    if angles.iter().all(|a| a.unit == unit || a.value == 0.0) {
+        (angles.map(|a| a.value), unit)
+    } else {
+        (angles.map(Angle::to_radians), AngleUnit::Radians)
     }
 }
 

@@ -219,6 +219,28 @@ impl Plan {
         })
     }
 
+    /// The literals `texts` of a command that takes no stream operand, their warnings reported; `-`
+    /// is refused with `dash`, which says what the command takes instead.
+    pub fn literals(
+        &self,
+        texts: &[String],
+        diag: &mut crate::diag::Diagnostics,
+        dash: &str,
+    ) -> Result<Vec<crate::literal::Literal>, Error> {
+        texts
+            .iter()
+            .map(
+                |text| match crate::literal::parse_operand(text, self.names(), &self.options)? {
+                    crate::literal::Operand::Stream => Err(Error::usage(dash)),
+                    crate::literal::Operand::Literal(literal) => {
+                        diag.warn_if(crate::diag::Location::Arguments, literal.warning.clone())?;
+                        Ok(literal)
+                    }
+                },
+            )
+            .collect()
+    }
+
     /// How literals' names resolve.
     pub fn names(&self) -> crate::literal::Names {
         crate::literal::Names {
