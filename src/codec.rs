@@ -7,7 +7,7 @@ use crate::diag::{Diagnostics, Error, Location};
 use crate::form::{Form, FormError, FormOptions, Kind, Output, Read};
 use crate::io::{Item, Reader, Source};
 use crate::plan::{Input, Plan};
-use crate::rotation::{AngleUnit, Pose, QuatSign};
+use crate::rotation::{Pose, QuatSign};
 use crate::stream;
 use crate::value::Value;
 
@@ -212,9 +212,7 @@ impl Codec {
                         let now = [slots[0], slots[1], slots[2]];
                         let near = match angles[i] {
                             None => now,
-                            Some(last) => {
-                                continuous(now, last, middle, seq.is_proper(), self.options.unit)
-                            }
+                            Some(last) => seq.nearest(now, last, middle, self.options.unit),
                         };
                         slots.copy_from_slice(&near);
                         angles[i] = Some(near);
@@ -236,46 +234,5 @@ impl Codec {
             self.previous = Some(rotation.to_quat(options.quat_sign));
         }
         Ok(())
-    }
-}
-
-/// The Euler angles `now` as near as they can be to `last`: of the two sets of angles of one
-/// rotation (a, b, c and a + π, π − b, c + π; for a proper sequence a + π, −b, c + π, with b the
-/// value at `middle`), each angle moved by whole turns to the nearest to the last, the nearer set.
-/// (Values by axis count some angles the other way: π − b and a + π are the same for them, a turn
-/// apart.)
-fn continuous(
-    now: [f64; 3],
-    last: [f64; 3],
-    middle: usize,
-    proper: bool,
-    unit: AngleUnit,
-) -> [f64; 3] {
-    let (turn, half) = match unit {
-        AngleUnit::Degrees => (360.0, 180.0),
-        AngleUnit::Radians => (std::f64::consts::TAU, std::f64::consts::PI),
-    };
-    let unwrapped = |set: [f64; 3]| -> [f64; 3] {
-        std::array::from_fn(|k| {
-            let turns = ((last[k] - set[k]) / turn).round();
-            if turns == 0.0 {
-                set[k]
-            } else {
-                turns.mul_add(turn, set[k])
-            }
-        })
-    };
-    let other: [f64; 3] = std::array::from_fn(|k| match (k == middle, proper) {
-        (true, true) => -now[k],
-        (true, false) => half - now[k],
-        (false, _) => now[k] + half,
-    });
-    let distance =
-        |set: &[f64; 3]| -> f64 { set.iter().zip(last).map(|(a, b)| (a - b).powi(2)).sum() };
-    let (a, b) = (unwrapped(now), unwrapped(other));
-    if distance(&b) < distance(&a) {
-        b
-    } else {
-        a
     }
 }

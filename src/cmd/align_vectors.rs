@@ -3,7 +3,7 @@
 //! `--points` the pose [R, t] of points a ≈ R b + t, and with `--scale` the similarity a ≈ c R b + t
 //! (Umeyama). The rms residual goes with it.
 
-use super::mean::weight_item;
+use super::mean::{weight, weight_item};
 use crate::cli::AlignVectorsArgs;
 use crate::codec::Codec;
 use crate::diag::{Diagnostics, Error, ErrorKind, Location};
@@ -59,25 +59,15 @@ pub fn run(args: &AlignVectorsArgs, diag: &mut Diagnostics) -> Result<(), Error>
         &mut input.reader,
         Vec::<Pair>::new(),
         |pairs, values, _, at, _| {
-            if values.iter().any(|v| v.unit.is_some()) {
+            if values[..6].iter().any(|v| v.unit.is_some()) {
                 return Err(Error::record(
                     at,
                     ErrorKind::BadValue,
-                    "a vector's values and a weight are plain numbers, with no unit",
+                    "a vector's values are plain numbers, with no unit",
                 ));
             }
             let n: [f64; 6] = std::array::from_fn(|k| values[k].number);
-            let w = values.get(6).map_or(1.0, |v| v.number);
-            if !(w >= 0.0 && w.is_finite()) {
-                return Err(Error::record(
-                    at,
-                    ErrorKind::BadValue,
-                    format!(
-                        "a weight is at least 0 and finite, not {}",
-                        crate::format::shortest(w)
-                    ),
-                ));
-            }
+            let w = weight(values.get(6), at)?;
             if n.iter().any(|x| !x.is_finite()) {
                 return Err(Error::record(
                     at,
@@ -132,10 +122,8 @@ pub fn run(args: &AlignVectorsArgs, diag: &mut Diagnostics) -> Result<(), Error>
     // The rms residual √(Σ w ‖a − (c R b + t)‖² / Σ w), from the pairs held.
     let (mut squares, mut weights) = (0.0, 0.0);
     for &(a, b, w) in &pairs {
-        let r = s.rotation.apply(b);
-        let d: f64 = (0..3)
-            .map(|k| (a[k] - (s.scale * r[k] + s.translation[k])).powi(2))
-            .sum();
+        let moved = s.point(b);
+        let d: f64 = (0..3).map(|k| (a[k] - moved[k]).powi(2)).sum();
         squares += w * d;
         weights += w;
     }

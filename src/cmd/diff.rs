@@ -6,14 +6,14 @@ use super::compare::{two_files, TwoFiles};
 use crate::cli::{DiffArgs, OutputArgs};
 use crate::codec::form_error;
 use crate::diag::{Diagnostics, Error, Location};
-use crate::form::{angle_of, FormOptions};
+use crate::form::FormOptions;
 use crate::format::shortest;
 use crate::io::{Fields, Format, Item, Record};
 use crate::literal::{parse_operand, Operand};
 use crate::plan::{Holds, Plan, Source};
 use crate::rotation::{from_radians, AngleUnit, Pose};
 use crate::stream;
-use crate::value::{parse_plain, parse_value};
+use crate::value::parse_plain;
 
 const DISTANCE: Item = Item::number(&["distance"]);
 
@@ -56,9 +56,7 @@ fn limits(
     let max_angle = match max_angle {
         None => None,
         Some((flag, text)) => {
-            let v = parse_value(text).map_err(|e| Error::usage(format!("{flag}: {e}")))?;
-            let (angle, warning) = angle_of(v, options);
-            diag.warn_if(Location::Arguments, warning)?;
+            let angle = super::angle_option(flag, text, options, diag)?;
             Some(Limit {
                 flag,
                 value: angle.to_radians(),

@@ -11,6 +11,7 @@ use crate::io::{Item, Shape};
 use crate::plan::{Holds, Plan, Source};
 use crate::rotation::{from_radians, Mean, MeanError, Pose};
 use crate::stream;
+use crate::value::Value;
 
 const MAX_ANGLE: Item = Item {
     label: "max angle",
@@ -57,6 +58,19 @@ pub(super) fn weight_item(name: &str) -> Item {
     }
 }
 
+/// The weight of a record: its `--weights` value (none: 1), a plain number at least 0.
+pub(super) fn weight(value: Option<&Value>, at: Location) -> Result<f64, Error> {
+    let bad = |message: String| Error::record(at, ErrorKind::BadValue, message);
+    match value {
+        None => Ok(1.0),
+        Some(v) if v.unit.is_some() => {
+            Err(bad("a weight is a plain number, with no unit".to_string()))
+        }
+        Some(v) if v.number >= 0.0 && v.number.is_finite() => Ok(v.number),
+        Some(v) => Err(bad(MeanError::BadWeight(v.number).to_string())),
+    }
+}
+
 /// Runs `rot mean`.
 pub fn run(args: &MeanArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     let mut plan = Plan::new(&args.rotations, &args.output, &args.report, &args.stream)?;
@@ -94,17 +108,7 @@ pub fn run(args: &MeanArgs, diag: &mut Diagnostics) -> Result<(), Error> {
             sums,
             |sums, values, _, at, diag| {
                 let (pose, error) = codec.read(&values[..width], at, diag)?;
-                let weight = match values.get(width) {
-                    Some(v) if v.unit.is_some() => {
-                        return Err(Error::record(
-                            at,
-                            ErrorKind::BadValue,
-                            "a weight is a plain number, with no unit",
-                        ))
-                    }
-                    Some(v) => v.number,
-                    None => 1.0,
-                };
+                let weight = weight(values.get(width), at)?;
                 sums.add(pose, weight, error).map_err(|e| weighed(e, at))
             },
         )?;

@@ -23,6 +23,19 @@ use crate::cli::{Cli, Command};
 use crate::diag::{message, Diagnostics, Error};
 use std::io::Write;
 
+/// The angle an option gives (radians unless --degrees or a suffix), its warning reported.
+fn angle_option(
+    flag: &str,
+    text: &str,
+    options: &crate::form::FormOptions,
+    diag: &mut Diagnostics,
+) -> Result<crate::rotation::Angle, Error> {
+    let v = crate::value::parse_value(text).map_err(|e| Error::usage(format!("{flag}: {e}")))?;
+    let (angle, warning) = crate::form::angle_of(v, options);
+    diag.warn_if(crate::diag::Location::Arguments, warning)?;
+    Ok(angle)
+}
+
 /// Writes a whole text to stdout (for what is not a stream of records).
 fn write_stdout(text: &[u8]) -> Result<(), Error> {
     let mut out = std::io::stdout().lock();

@@ -4,12 +4,11 @@
 use crate::cli::RandomArgs;
 use crate::codec::Codec;
 use crate::diag::{Diagnostics, Error, Location};
-use crate::form::{angle_of, Output};
+use crate::form::Output;
 use crate::io::Format;
 use crate::plan::Plan;
 use crate::rotation::{Draw, Pose};
 use crate::stream;
-use crate::value::parse_value;
 
 /// Runs `rot random`.
 pub fn run(args: &RandomArgs, diag: &mut Diagnostics) -> Result<(), Error> {
@@ -18,9 +17,7 @@ pub fn run(args: &RandomArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     let max = match &args.max_angle {
         None => None,
         Some(text) => {
-            let v = parse_value(text).map_err(|e| Error::usage(format!("--max-angle: {e}")))?;
-            let (angle, warning) = angle_of(v, &plan.options);
-            diag.warn_if(Location::Arguments, warning)?;
+            let angle = super::angle_option("--max-angle", text, &plan.options, diag)?;
             let radians = angle.to_radians();
             if !(radians > 0.0 && radians.is_finite()) {
                 return Err(Error::usage(format!(

@@ -109,6 +109,49 @@ impl EulerSequence {
     }
 }
 
+impl EulerSequence {
+    /// The Euler angles `now` of this sequence as near as they can be to `last`: of the two sets of
+    /// angles of one rotation (a, b, c and a + π, π − b, c + π; for a proper sequence a + π, −b,
+    /// c + π, with b the value at `middle`), each angle moved by whole turns to the nearest to the
+    /// last, the nearer set (`--euler-continuity`). Values by axis count some angles the other way:
+    /// π − b and a + π are the same for them, a turn apart.
+    pub fn nearest(
+        &self,
+        now: [f64; 3],
+        last: [f64; 3],
+        middle: usize,
+        unit: AngleUnit,
+    ) -> [f64; 3] {
+        let (turn, half) = match unit {
+            AngleUnit::Degrees => (360.0, 180.0),
+            AngleUnit::Radians => (std::f64::consts::TAU, std::f64::consts::PI),
+        };
+        let unwrapped = |set: [f64; 3]| -> [f64; 3] {
+            std::array::from_fn(|k| {
+                let turns = ((last[k] - set[k]) / turn).round();
+                if turns == 0.0 {
+                    set[k]
+                } else {
+                    turns.mul_add(turn, set[k])
+                }
+            })
+        };
+        let other: [f64; 3] = std::array::from_fn(|k| match (k == middle, self.is_proper()) {
+            (true, true) => -now[k],
+            (true, false) => half - now[k],
+            (false, _) => now[k] + half,
+        });
+        let distance =
+            |set: &[f64; 3]| -> f64 { set.iter().zip(last).map(|(a, b)| (a - b).powi(2)).sum() };
+        let (a, b) = (unwrapped(now), unwrapped(other));
+        if distance(&b) < distance(&a) {
+            b
+        } else {
+            a
+        }
+    }
+}
+
 impl fmt::Display for EulerSequence {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         for axis in self.axes {

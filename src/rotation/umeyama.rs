@@ -422,6 +422,11 @@ impl Similarity {
         Pose::new(self.rotation, self.translation)
     }
 
+    /// The point p moved: c R p + t.
+    pub fn point(&self, p: [f64; 3]) -> [f64; 3] {
+        self.apply(&Pose::translation(p)).translation
+    }
+
     /// The pose p moved: [R R_p, c R t_p + t] (evo scales the positions, then transforms).
     pub fn apply(&self, p: &Pose) -> Pose {
         let t = p.translation.map(|x| x * self.scale);
