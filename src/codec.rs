@@ -200,7 +200,9 @@ impl Codec {
             match output {
                 Output::Form(form) => {
                     let n = form.value_count();
-                    let warning = form.write(pose, input_error, &options, &mut out[..n]);
+                    let warning = form
+                        .write(pose, input_error, &options, &mut out[..n])
+                        .map_err(|e| form_error(e, at))?;
                     diag.warn_if(at, warning)?;
                     if let (Some(angles), Some(seq)) = (&mut self.angles, form.sequence()) {
                         let at = if form.is_pose() { 3 } else { 0 };

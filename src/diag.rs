@@ -63,6 +63,8 @@ pub enum ErrorKind {
     NotARotation,
     /// Values that are no pose.
     NotAPose,
+    /// A rotation or pose in space that a planar form cannot hold.
+    OutOfPlane,
     /// Input that is wrong as a whole.
     BadInput,
     /// A warning, turned into an error by `--strict`.
@@ -78,6 +80,7 @@ impl fmt::Display for ErrorKind {
             ErrorKind::MalformedJson => "malformed JSON",
             ErrorKind::NotARotation => "not a rotation",
             ErrorKind::NotAPose => "not a pose",
+            ErrorKind::OutOfPlane => "not in the plane",
             ErrorKind::BadInput => "bad input",
             ErrorKind::Strict(w) => w.name(),
         })
@@ -196,6 +199,10 @@ pub enum WarningKind {
     NonOrthogonal,
     /// [`rotation::Warning::NonUnitQuaternion`].
     NonUnitQuaternion,
+    /// [`rotation::Warning::NonUnitComplex`].
+    NonUnitComplex,
+    /// [`rotation::Warning::Projected`].
+    Projected,
     /// [`rotation::Warning::GimbalLock`].
     GimbalLock,
     /// [`Warning::LargeAngle`].
@@ -214,6 +221,8 @@ impl WarningKind {
         match self {
             WarningKind::NonOrthogonal => "non-orthogonal matrix",
             WarningKind::NonUnitQuaternion => "non-unit quaternion",
+            WarningKind::NonUnitComplex => "non-unit complex number",
+            WarningKind::Projected => "projected to the plane",
             WarningKind::GimbalLock => "gimbal lock",
             WarningKind::LargeAngle => "angle past a turn",
             WarningKind::StampOrder => "timestamp out of order",
@@ -262,6 +271,10 @@ impl Warning {
             Warning::Rotation(rotation::Warning::NonUnitQuaternion { .. }) => {
                 WarningKind::NonUnitQuaternion
             }
+            Warning::Rotation(rotation::Warning::NonUnitComplex { .. }) => {
+                WarningKind::NonUnitComplex
+            }
+            Warning::Rotation(rotation::Warning::Projected { .. }) => WarningKind::Projected,
             Warning::Rotation(rotation::Warning::GimbalLock { .. }) => WarningKind::GimbalLock,
             Warning::LargeAngle { .. } => WarningKind::LargeAngle,
             Warning::StampOrder { .. } => WarningKind::StampOrder,
@@ -278,6 +291,13 @@ impl Warning {
             Warning::Rotation(rotation::Warning::NonUnitQuaternion { norm, .. }) => {
                 Some((norm - 1.0).abs())
             }
+            Warning::Rotation(rotation::Warning::NonUnitComplex { norm, .. }) => {
+                Some((norm - 1.0).abs())
+            }
+            Warning::Rotation(rotation::Warning::Projected {
+                roll_pitch: [roll, pitch],
+                ..
+            }) => Some(roll.abs().max(pitch.abs())),
             Warning::Rotation(rotation::Warning::GimbalLock { uncertainty, .. }) => {
                 Some(*uncertainty)
             }

@@ -3,7 +3,7 @@
 //! rotation or pose of the input stream.
 
 use crate::diag::{Error, Location, Warning};
-use crate::form::{angle_of, AngleOrder, FormName, FormOptions, Role};
+use crate::form::{angle_of, AngleOrder, Form, FormName, FormOptions, Role};
 use crate::rotation::{AxisMap, EulerSequence, Pose, Reexpression, Rotation};
 use crate::value::{parse_value, tokens, Value};
 
@@ -26,6 +26,28 @@ pub struct Literal {
     pub error: f64,
     /// Whether it was written as a pose (a pose form or `t:`), so that it has a translation to lose.
     pub is_pose: bool,
+    /// The form it was written in; none for `rx:`, `ry:`, `rz:`, `t:`, `from-to:` and `look-at:`,
+    /// which are in space.
+    pub form: Option<Form>,
+}
+
+/// The form results are written in where `--to` names none, of operands in `forms` (a literal's,
+/// or the stream's; none for a literal in space with no form): the planar form they all share, or
+/// where all are planar `angle` (`pose2` with `poses`); in space the quaternion `quat` (`tq` with
+/// `poses`).
+pub fn default_form(forms: &[Option<Form>], poses: bool, quat: Form) -> Form {
+    let planar = forms
+        .iter()
+        .copied()
+        .collect::<Option<Vec<Form>>>()
+        .filter(|fs| !fs.is_empty() && fs.iter().all(Form::is_planar));
+    match planar {
+        Some(fs) if fs.iter().all(|f| *f == fs[0]) && (fs[0].is_pose() || !poses) => fs[0],
+        Some(_) if poses => Form::Pose2,
+        Some(_) => Form::Angle,
+        None if poses => Form::Tq(quat.order().expect("a quaternion form")),
+        None => quat,
+    }
 }
 
 /// What a literal looks like, for messages.
@@ -103,6 +125,7 @@ fn parse_literal(
             warning: None,
             error: f64::EPSILON,
             is_pose: false,
+            form: None,
         });
     }
     // The name first: an unknown one is a usage error, whatever the values.
@@ -129,6 +152,7 @@ fn parse_literal(
             warning: read.warning,
             error: read.error,
             is_pose: form.is_pose(),
+            form: Some(form),
         });
     }
     if name.eq_ignore_ascii_case("t") {
@@ -146,6 +170,7 @@ fn parse_literal(
             warning: None,
             error: f64::EPSILON,
             is_pose: true,
+            form: None,
         });
     }
     let axis = axis.expect("rx, ry or rz");
@@ -162,6 +187,7 @@ fn parse_literal(
         warning,
         error: f64::EPSILON,
         is_pose: false,
+        form: None,
     })
 }
 

@@ -73,7 +73,8 @@ fn options(degrees: bool) -> FormOptions {
 
 fn write(form: Form, r: &Rotation) -> Vec<f64> {
     let mut out = vec![0.0; form.value_count()];
-    form.write(&Pose::from(*r), EPS, &options(false), &mut out);
+    form.write(&Pose::from(*r), EPS, &options(false), &mut out)
+        .expect("a form in space holds every rotation");
     out
 }
 

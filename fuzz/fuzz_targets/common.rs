@@ -4,7 +4,7 @@
 
 use rot::cli::OnError;
 use rot::diag::{Diagnostics, Error};
-use rot::form::{AngleOrder, Form, FormOptions};
+use rot::form::{AngleOrder, Form, FormError, FormOptions};
 use rot::io::sink::Sink;
 use rot::io::{Format, Layout, Reader, Writer};
 use rot::rotation::AngleUnit;
@@ -75,7 +75,17 @@ pub fn check_records(mut reader: Reader, from: Form, options: &FormOptions) -> u
                 continue;
             }
             let mut out = vec![0.0; to.value_count()];
-            to.write(&read.pose, read.error, options, &mut out);
+            // A planar form refuses what is not in the plane (past the tolerance), and drops what
+            // tilts or lifts it within.
+            let (tilt, height) = (read.pose.rotation.tilt(), read.pose.translation[2]);
+            match to.write(&read.pose, read.error, options, &mut out) {
+                Err(FormError::OutOfPlane { .. }) if to.is_planar() && !options.project => {
+                    assert!(tilt > options.tolerance || height != 0.0, "{to}");
+                    continue;
+                }
+                Err(e) => panic!("{to}: {e}"),
+                Ok(_) => {}
+            }
             assert!(out.iter().all(|x| x.is_finite()), "{to}: {out:?}");
             let back: Vec<_> = out.iter().map(|&x| rot::value::Value::plain(x)).collect();
             let loose = FormOptions {
@@ -87,22 +97,27 @@ pub fn check_records(mut reader: Reader, from: Form, options: &FormOptions) -> u
             // A translation is written as it is, but for a passive pose matrix, which holds −C t,
             // and a twist, which holds J⁻¹ t: read back, t = −Cᵀ(−C t) and J J⁻¹ t are t to
             // rounding (of the largest component: J mixes them).
-            let passive =
-                options.passive && matches!(to, Form::Pose | Form::Pose34) || to == Form::Twist;
+            let passive = options.passive
+                && matches!(to, Form::Pose | Form::Pose34 | Form::Pose2Matrix)
+                || to == Form::Twist;
+            // (A planar pose holds x y: its height is dropped, within the tolerance.)
+            let n = if to.is_planar() { 2 } else { 3 };
             if to.is_pose() && !passive {
                 assert_eq!(
-                    again.pose.translation, read.pose.translation,
+                    again.pose.translation[..n],
+                    read.pose.translation[..n],
                     "{to}: {out:?}"
                 );
             } else if to.is_pose() {
                 let t = read.pose.translation;
                 let scale = t.iter().fold(f64::MIN_POSITIVE, |m, x| m.max(x.abs()));
-                for (a, b) in again.pose.translation.iter().zip(t) {
+                for (a, b) in again.pose.translation[..n].iter().zip(t) {
                     assert!((a - b).abs() <= 8.0 * f64::EPSILON * scale, "{to}: {out:?}");
                 }
             }
+            let dropped = if to.is_planar() { tilt } else { 0.0 };
             assert!(
-                angle <= 32.0 * f64::EPSILON,
+                angle <= 32.0 * f64::EPSILON + dropped * (1.0 + 1e-9),
                 "{to}: {out:?} is {angle} rad off"
             );
         }
@@ -155,7 +170,8 @@ pub fn convert(
         to.value_count(),
         |values, at, _, results| {
             let read = from.read(values, &opts).map_err(|e| Error::input(at, e))?;
-            to.write(&read.pose, read.error, &opts, results);
+            to.write(&read.pose, read.error, &opts, results)
+                .map_err(|e| Error::input(at, e))?;
             Ok(())
         },
     );

@@ -167,6 +167,12 @@ pub struct OutputArgs {
     /// their ranges, as a plot of a turning vehicle needs)
     #[arg(long, help_heading = "Output")]
     pub euler_continuity: bool,
+
+    /// Write a rotation or pose in space in a planar form (angle, complex, matrix2, pose2,
+    /// pose2-matrix) by its turn about z (the yaw, ZYX), dropping its roll, pitch and height with a
+    /// warning; without it, a tilt or height past --tolerance is an error
+    #[arg(long, help_heading = "Output")]
+    pub project: bool,
 }
 
 /// The sign of output quaternions in a stream.

@@ -80,7 +80,9 @@ pub fn run(args: &AlignArgs, diag: &mut Diagnostics) -> Result<(), Error> {
         if sim3 {
             out[0] = s.scale;
         }
-        let warning = form.write(&pose, f64::EPSILON, &options, &mut out[at..]);
+        let warning = form
+            .write(&pose, f64::EPSILON, &options, &mut out[at..])
+            .map_err(|e| crate::codec::form_error(e, Location::Arguments))?;
         diag.warn_if(Location::Arguments, warning)
     })
 }

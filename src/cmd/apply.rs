@@ -1,5 +1,15 @@
 //! `rot apply LITERAL [x y z]`: moves points by a pose, R p + t, or (`--vector`, or a rotation) turns
-//! vectors, R v (equal to p v p* of §3.3.3), given as values or read from a stream.
+//! vectors, R v (equal to p v p* of §3.3.3), given as values or read from a stream; a planar literal
+//! moves points of the plane, x y.
+
+/// A vector of the plane, x y.
+const PLANE_VECTOR: Item = Item {
+    label: "a vector of the plane",
+    key: "vector",
+    columns: &["x", "y"],
+    names: &["x", "y"],
+    shape: crate::io::Shape::Array,
+};
 
 use crate::cli::{ApplyArgs, OutputArgs};
 use crate::diag::{Diagnostics, Error, Location};
@@ -18,7 +28,11 @@ pub(super) fn vector(values: &[Value], at: Location) -> Result<[f64; 3], Error> 
             "a vector's values are not angles and take no unit",
         ));
     }
-    Ok([values[0].number, values[1].number, values[2].number])
+    Ok([
+        values[0].number,
+        values[1].number,
+        values.get(2).map_or(0.0, |v| v.number),
+    ])
 }
 
 /// Runs `rot apply`.
@@ -37,24 +51,29 @@ pub fn run(args: &ApplyArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     };
     diag.warn_if(Location::Arguments, literal.warning)?;
     let (pose, frames) = (literal.pose, plan.frames);
-    let mut input = plan.open(
-        Source::values_or_stream(&args.values),
-        Holds::Values(Item::VECTOR),
-    )?;
-    let (mut writer, note) = plan.writer(Some(&input), vec![Item::VECTOR], false)?;
+    let planar = literal.form.is_some_and(|f| f.is_planar());
+    let item = if planar { PLANE_VECTOR } else { Item::VECTOR };
+    let mut input = plan.open(Source::values_or_stream(&args.values), Holds::Values(item))?;
+    let (mut writer, note) = plan.writer(Some(&input), vec![item], false)?;
     let mut run = plan.run(diag, note);
     stream::map(
         &mut run,
         &mut input.reader,
         &mut writer,
-        3,
+        item.len(),
         |values, at, _, results| {
             let v = vector(values, at)?;
-            results.copy_from_slice(&frames.world_point(if args.vector {
+            let moved = frames.world_point(if args.vector {
                 pose.apply_vector(v)
             } else {
                 pose.apply(v)
-            }));
+            });
+            if planar && moved[2] != 0.0 {
+                return Err(Error::usage(
+                    "--world and --body take the plane's z elsewhere: the points moved leave the plane; apply a literal in space to x y 0",
+                ));
+            }
+            results.copy_from_slice(&moved[..item.len()]);
             Ok(())
         },
     )

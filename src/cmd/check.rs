@@ -1,6 +1,7 @@
 //! `rot check [--from FORM] [VALUES]`: what the input is. For a matrix (or a pose's rotation block)
-//! its orthogonality error and determinant, for a quaternion its norm; for every rotation the axis and
-//! angle, the Euler angles in `--seq` with the distance to gimbal lock; and a verdict: exit 0 when
+//! its orthogonality error and determinant, for a quaternion (or a complex number) its norm; for every
+//! rotation the axis and angle, the Euler angles in `--seq` with the distance to gimbal lock (in the
+//! plane, the angle θ); and a verdict: exit 0 when
 //! every record is a rotation within `--tolerance`, 1 when not. Values that are no rotation at all (a
 //! reflection, a singular matrix, a zero quaternion) are reported as far as they go.
 
@@ -22,6 +23,8 @@ const VALID: Item = Item {
 const ORTHOGONALITY: Item = Item::number(&["orthogonality"]);
 const DET: Item = Item::number(&["det"]);
 const NORM: Item = Item::number(&["norm"]);
+/// The angle θ ∈ (−π, π] of a turn in the plane.
+const THETA: Item = Item::number(&["theta"]);
 const LOCK: Item = Item {
     label: "lock distance",
     ..Item::number(&["lock_distance"])
@@ -47,17 +50,21 @@ pub fn run(args: &CheckArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     let (seq, tolerance) = (plan.seq, plan.options.tolerance);
     let mut items = vec![VALID];
     match from.kind().row().checks {
-        Checks::Matrix(_) => items.extend([ORTHOGONALITY, DET]),
-        Checks::Quat(_) => items.push(NORM),
+        Checks::Matrix(_) | Checks::Matrix2(_) => items.extend([ORTHOGONALITY, DET]),
+        Checks::Quat(_) | Checks::Complex(_) => items.push(NORM),
         Checks::None => {}
     }
     let first_report = items.len();
-    items.extend([
-        Item::AXIS,
-        Item::ANGLE,
-        *Form::Euler(seq, None).item(),
-        LOCK,
-    ]);
+    if from.is_planar() {
+        items.push(THETA);
+    } else {
+        items.extend([
+            Item::AXIS,
+            Item::ANGLE,
+            *Form::Euler(seq, None).item(),
+            LOCK,
+        ]);
+    }
     let width = items.iter().map(Item::len).sum();
     // (A report keeps what it is about, not the input's timestamps: no note of them dropped.)
     let (mut writer, _) = plan.writer(Some(&input), items, true)?;
@@ -111,6 +118,7 @@ pub fn run(args: &CheckArgs, diag: &mut Diagnostics) -> Result<(), Error> {
             match from.read(values, &quiet) {
                 Ok(read) => report(
                     &plan.frames.pose(&read.pose).rotation,
+                    from.is_planar(),
                     seq,
                     plan.options.unit,
                     &mut results[first_report..],
@@ -150,8 +158,12 @@ fn too_large(at: Location) -> Error {
     Error::record(at, ErrorKind::BadValue, "the values are too large to check")
 }
 
-/// Axis, angle, Euler angles and the distance to gimbal lock, in `unit`.
-fn report(rotation: &Rotation, seq: EulerSequence, unit: AngleUnit, out: &mut [f64]) {
+/// Axis, angle, Euler angles and the distance to gimbal lock, in `unit`; in the plane, the angle.
+fn report(rotation: &Rotation, planar: bool, seq: EulerSequence, unit: AngleUnit, out: &mut [f64]) {
+    if planar {
+        out[0] = rotation.to_angle(unit);
+        return;
+    }
     let (axis, angle) = rotation.to_axis_angle(unit);
     out[..3].copy_from_slice(&axis);
     out[3] = angle;

@@ -7,7 +7,7 @@ use crate::cli::ComposeArgs;
 use crate::codec::{map_poses, Codec};
 use crate::diag::{Diagnostics, Error, Location};
 use crate::form::Output;
-use crate::literal::{parse_operand, Operand};
+use crate::literal::{default_form, parse_operand, Operand};
 use crate::plan::{Holds, Plan, Source};
 use crate::rotation::Pose;
 use crate::stream;
@@ -21,6 +21,8 @@ struct Operands {
     poses: bool,
     /// The literals' own errors, added up.
     error: f64,
+    /// The literals' forms (none for one in space with no form).
+    forms: Vec<Option<crate::form::Form>>,
 }
 
 /// Parses operands, reports their warnings, and multiplies those on each side of `-`.
@@ -31,6 +33,7 @@ fn operands(texts: &[String], plan: &Plan, diag: &mut Diagnostics) -> Result<Ope
         stream: false,
         poses: false,
         error: 0.0,
+        forms: Vec::new(),
     };
     for text in texts {
         match parse_operand(text, plan.names(), &plan.options)? {
@@ -42,6 +45,7 @@ fn operands(texts: &[String], plan: &Plan, diag: &mut Diagnostics) -> Result<Ope
                 diag.warn_if(Location::Arguments, literal.warning)?;
                 ops.poses |= literal.is_pose;
                 ops.error += literal.error;
+                ops.forms.push(literal.form);
                 if ops.stream {
                     ops.right = ops.right.compose(&literal.pose);
                 } else {
@@ -101,7 +105,18 @@ pub fn run(args: &ComposeArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     }
     let plan = Plan::new(&args.rotations, &args.output, &args.report, &args.stream)?;
     let ops = operands(&args.operands, &plan, diag)?;
-    let quat = Some(Output::Form(plan.quat()));
+    // Where --to names none: a quaternion (tq for poses), or in the plane the literals' form.
+    let default = |more: Option<crate::form::Form>| {
+        let forms: Vec<_> = ops.forms.iter().copied().chain(more.map(Some)).collect();
+        let poses = ops.poses || more.is_some_and(|f| f.is_pose());
+        let form = default_form(&forms, poses, plan.quat());
+        // In space a stream's product is a quaternion (tq is asked for, with --to).
+        Some(Output::Form(if form.is_planar() {
+            form
+        } else {
+            plan.quat()
+        }))
+    };
     if !ops.stream {
         if args.from.from.is_some() {
             return Err(Error::usage(
@@ -109,7 +124,7 @@ pub fn run(args: &ComposeArgs, diag: &mut Diagnostics) -> Result<(), Error> {
             ));
         }
         plan.no_input()?;
-        let (to, all) = plan.outputs(&args.to.to, crate::io::Format::Text, quat)?;
+        let (to, all) = plan.outputs(&args.to.to, crate::io::Format::Text, default(None))?;
         if all {
             return Err(Error::usage("--to all is for rot convert"));
         }
@@ -134,10 +149,14 @@ pub fn run(args: &ComposeArgs, diag: &mut Diagnostics) -> Result<(), Error> {
         Source::Stream,
         Holds::Form {
             given: from,
-            fallback: Some(plan.quat()),
+            // Text names no form: planar literals compose with planar values.
+            fallback: Some(match default(None) {
+                Some(Output::Form(f)) if f.is_planar() && !ops.forms.is_empty() => f,
+                _ => plan.quat(),
+            }),
         },
     )?;
-    let (to, all) = plan.outputs(&args.to.to, input.format, quat)?;
+    let (to, all) = plan.outputs(&args.to.to, input.format, default(input.form))?;
     if all {
         return Err(Error::usage("--to all is for rot convert"));
     }

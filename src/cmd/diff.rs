@@ -16,6 +16,8 @@ use crate::stream;
 use crate::value::parse_plain;
 
 const DISTANCE: Item = Item::number(&["distance"]);
+/// The signed angle θ ∈ (−π, π] of A⁻¹B, where A and B are in the plane.
+const THETA: Item = Item::number(&["theta"]);
 
 /// A limit given on the command line: its flag, its value (radians for an angle) and its text.
 struct Limit {
@@ -235,7 +237,16 @@ pub fn run(args: &DiffArgs, diag: &mut Diagnostics) -> Result<(), Error> {
         Operand::Literal(l) => l.is_pose,
         Operand::Stream => from.is_pose(),
     }) || max_distance.is_some();
-    let mut outputs = vec![Item::ANGLE, Item::AXIS];
+    // In the plane the turn of A⁻¹B is an angle with its sign, about z.
+    let planar = [&a, &b].iter().all(|op| match op {
+        Operand::Literal(l) => l.form.is_some_and(|f| f.is_planar()),
+        Operand::Stream => from.is_planar(),
+    });
+    let mut outputs = if planar {
+        vec![THETA]
+    } else {
+        vec![Item::ANGLE, Item::AXIS]
+    };
     if poses {
         outputs.push(DISTANCE);
     }
@@ -251,10 +262,17 @@ pub fn run(args: &DiffArgs, diag: &mut Diagnostics) -> Result<(), Error> {
         count += 1;
         over_angle.add(&max_angle, angle, at);
         over_distance.add(&max_distance, distance, at);
-        results[0] = from_radians(angle, options.unit);
-        results[1..4].copy_from_slice(&axis);
+        let at = if planar {
+            let turn = pa.rotation.inverse().compose(&pb.rotation);
+            results[0] = turn.to_angle(options.unit);
+            1
+        } else {
+            results[0] = from_radians(angle, options.unit);
+            results[1..4].copy_from_slice(&axis);
+            4
+        };
         if poses {
-            results[4] = distance;
+            results[at] = distance;
         }
     };
     match input {

@@ -8,6 +8,7 @@ use crate::diag::{Diagnostics, Error, ErrorKind, Location};
 use crate::form::{Form, Output};
 use crate::format::short;
 use crate::io::{Item, Shape};
+use crate::literal::default_form;
 use crate::plan::{Holds, Plan, Source};
 use crate::rotation::{from_radians, Mean, MeanError, Pose};
 use crate::stream;
@@ -82,7 +83,7 @@ pub fn run(args: &MeanArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     };
     let given = args.from.from.map(|n| plan.form(n));
     let weighed = |e: MeanError, at: Location| Error::record(at, ErrorKind::BadValue, e);
-    // The form written where --to names none: the stream's, or a quaternion (tq for poses).
+    // The form written where --to names none: the stream's, or the literals' (`default_form`).
     let form = if args.literals.is_empty() {
         let mut input = plan.open(Source::Stream, Holds::given(given))?;
         plan.write.or_format(input.format);
@@ -130,16 +131,13 @@ pub fn run(args: &MeanArgs, diag: &mut Diagnostics) -> Result<(), Error> {
             diag,
             "rot mean averages literals or, with none, the stream: - is not one",
         )?;
-        for literal in literals {
+        for literal in &literals {
             sums.poses |= literal.is_pose;
             sums.add(literal.pose, 1.0, literal.error)
                 .map_err(|e| weighed(e, Location::Arguments))?;
         }
-        if sums.poses {
-            Form::Tq(crate::form::QuatOrder::ScalarFirst)
-        } else {
-            plan.quat()
-        }
+        let forms: Vec<Option<Form>> = literals.iter().map(|l| l.form).collect();
+        default_form(&forms, sums.poses, plan.quat())
     };
     let average = sums.mean.average().map_err(MeanError::into_error)?;
     if average.gap < 1e-6 {

@@ -46,6 +46,10 @@ pub fn run(args: &RandomArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     if all {
         return Err(Error::usage("--to all is for rot convert"));
     }
+    // Written in a planar form, the rotations are turns about z, uniform in angle.
+    let planar = to
+        .iter()
+        .any(|o| matches!(o, Output::Form(f) if f.is_planar()));
     let mut codec = Codec::new(plan.quat(), to, &plan);
     let items = codec.items();
     let width = codec.width();
@@ -53,7 +57,11 @@ pub fn run(args: &RandomArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     let (mut writer, note) = plan.writer(None, items, false)?;
     let mut run = plan.run(diag, note);
     stream::generate(&mut run, &mut writer, args.count, width, |_, diag, out| {
-        let pose = Pose::from(draw.rotation());
+        let pose = Pose::from(if planar {
+            draw.planar()
+        } else {
+            draw.rotation()
+        });
         codec.write(
             &plan.frames.pose(&pose),
             f64::EPSILON,

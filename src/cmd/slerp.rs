@@ -8,6 +8,7 @@ use crate::diag::{Diagnostics, Error, Location};
 use crate::form::Output;
 use crate::format::shortest;
 use crate::io::{Format, Item};
+use crate::literal::default_form;
 use crate::plan::Plan;
 use crate::stream;
 use crate::value::parse_plain;
@@ -90,12 +91,9 @@ pub fn run(args: &SlerpArgs, diag: &mut Diagnostics) -> Result<(), Error> {
             axis.map(shortest).join(",")
         ))?;
     }
-    // Where --to names none: a quaternion, or tq between poses (as rot mean writes them).
-    let default = if a.is_pose || b.is_pose {
-        crate::form::Form::Tq(crate::form::QuatOrder::ScalarFirst)
-    } else {
-        plan.quat()
-    };
+    // Where --to names none: a quaternion, or tq between poses (as rot mean writes them); in the
+    // plane, the form of A and B.
+    let default = default_form(&[a.form, b.form], a.is_pose || b.is_pose, plan.quat());
     let (to, all) = plan.outputs(&args.to.to, Format::Text, Some(Output::Form(default)))?;
     if all {
         return Err(Error::usage("--to all is for rot convert"));

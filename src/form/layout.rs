@@ -161,7 +161,7 @@ mod tests {
     fn the_keys_of_forms_for_messages() {
         assert_eq!(
             json_keys().join(", "),
-            "matrix, quat, quat_xyzw, axis_angle, rotvec, ypr, rpy, euler_SEQ, pose, pose34, tq, tq_xyzw, t_ypr, t_rpy, t_euler_SEQ, twist"
+            "matrix, quat, quat_xyzw, axis_angle, rotvec, ypr, rpy, euler_SEQ, pose, pose34, tq, tq_xyzw, t_ypr, t_rpy, t_euler_SEQ, twist, angle, complex, matrix2, pose2, pose2_matrix"
         );
     }
 

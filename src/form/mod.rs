@@ -51,6 +51,16 @@ pub enum Form {
     TEuler(EulerSequence, Option<AngleOrder>),
     /// The exponential coordinates rx ry rz vx vy vz: the rotation vector φ, then v = J(φ)⁻¹ t.
     Twist,
+    /// θ: a turn in the plane, about z.
+    Angle,
+    /// c s: the unit complex number cos θ + i sin θ (§3.3.1).
+    Complex,
+    /// m11 m12 m21 m22: the 2×2 rotation matrix, row-major.
+    Matrix2,
+    /// x y θ: a pose in the plane.
+    Pose2,
+    /// The 3×3 homogeneous [R t; 0ᵀ 1] of a pose in the plane, row-major; the last row must be 0 0 1.
+    Pose2Matrix,
 }
 
 impl Form {
@@ -82,6 +92,11 @@ impl Form {
                     Kind::Tq => Box::new(orders.into_iter().map(Form::Tq)),
                     Kind::TEuler => Box::new(EulerSequence::all().map(|s| Form::TEuler(s, None))),
                     Kind::Twist => Box::new(std::iter::once(Form::Twist)),
+                    Kind::Angle => Box::new(std::iter::once(Form::Angle)),
+                    Kind::Complex => Box::new(std::iter::once(Form::Complex)),
+                    Kind::Matrix2 => Box::new(std::iter::once(Form::Matrix2)),
+                    Kind::Pose2 => Box::new(std::iter::once(Form::Pose2)),
+                    Kind::Pose2Matrix => Box::new(std::iter::once(Form::Pose2Matrix)),
                 }
             })
     }
@@ -99,6 +114,11 @@ impl Form {
             Form::Tq(_) => Kind::Tq,
             Form::TEuler(..) => Kind::TEuler,
             Form::Twist => Kind::Twist,
+            Form::Angle => Kind::Angle,
+            Form::Complex => Kind::Complex,
+            Form::Matrix2 => Kind::Matrix2,
+            Form::Pose2 => Kind::Pose2,
+            Form::Pose2Matrix => Kind::Pose2Matrix,
         }
     }
 
@@ -113,7 +133,12 @@ impl Form {
             | Form::Pose
             | Form::Pose34
             | Form::TEuler(..)
-            | Form::Twist => None,
+            | Form::Twist
+            | Form::Angle
+            | Form::Complex
+            | Form::Matrix2
+            | Form::Pose2
+            | Form::Pose2Matrix => None,
         }
     }
 
@@ -128,7 +153,12 @@ impl Form {
             | Form::Pose
             | Form::Pose34
             | Form::Tq(_)
-            | Form::Twist => None,
+            | Form::Twist
+            | Form::Angle
+            | Form::Complex
+            | Form::Matrix2
+            | Form::Pose2
+            | Form::Pose2Matrix => None,
         }
     }
 
@@ -160,6 +190,11 @@ impl Form {
         self.kind().is_pose()
     }
 
+    /// Whether the form is of the plane: a turn about z (and a translation in x y).
+    pub fn is_planar(&self) -> bool {
+        self.kind().is_planar()
+    }
+
     /// The options that read or write this form, for messages: `--from tq --scalar-last`, `--from
     /// rpy`, `--from t-euler --seq ZXZ` (the flag itself left to the caller: `tq --scalar-last`).
     pub fn option(&self) -> String {
@@ -181,7 +216,12 @@ impl Form {
             | Form::Pose
             | Form::Pose34
             | Form::Tq(QuatOrder::ScalarFirst)
-            | Form::Twist => name.to_string(),
+            | Form::Twist
+            | Form::Angle
+            | Form::Complex
+            | Form::Matrix2
+            | Form::Pose2
+            | Form::Pose2Matrix => name.to_string(),
         }
     }
 }
@@ -293,6 +333,11 @@ impl FormName {
             Kind::Tq => Form::Tq(order),
             Kind::TEuler => Form::TEuler(seq, by_axis),
             Kind::Twist => Form::Twist,
+            Kind::Angle => Form::Angle,
+            Kind::Complex => Form::Complex,
+            Kind::Matrix2 => Form::Matrix2,
+            Kind::Pose2 => Form::Pose2,
+            Kind::Pose2Matrix => Form::Pose2Matrix,
         }
     }
 

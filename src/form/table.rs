@@ -31,6 +31,16 @@ pub enum Kind {
     TEuler,
     /// The exponential coordinates of a pose: the rotation vector, then v of log T.
     Twist,
+    /// The angle of a turn in the plane (about z).
+    Angle,
+    /// The unit complex number cos θ + i sin θ of a turn in the plane.
+    Complex,
+    /// The 2×2 rotation matrix of a turn in the plane.
+    Matrix2,
+    /// A pose in the plane: x, y and the angle θ (ROS's Pose2D).
+    Pose2,
+    /// The 3×3 homogeneous transform of a pose in the plane.
+    Pose2Matrix,
 }
 
 /// What one value of a form is.
@@ -42,7 +52,8 @@ pub enum Role {
     Angle,
     /// A component of the translation.
     Translation,
-    /// An entry of the last row of a 4×4 transform, which must be 0 0 0 1.
+    /// An entry of the last row of a homogeneous transform, which must be 0 0 0 1 (0 0 1 in the
+    /// plane).
     LastRow,
 }
 
@@ -114,6 +125,10 @@ pub enum Checks {
     Matrix([usize; 3]),
     /// A quaternion from this value on: its norm.
     Quat(usize),
+    /// A 2×2 matrix block whose rows start at these values: its ‖MᵀM − I‖ and det.
+    Matrix2([usize; 2]),
+    /// A complex number from this value on: its norm.
+    Complex(usize),
     /// Nothing: any values of the form give a rotation.
     None,
 }
@@ -162,7 +177,7 @@ const POSE_VALUES: [ValueSpec; 16] = [
 ];
 
 /// Every kind of form, in the order of [`Kind`].
-pub static TABLE: [Row; 10] = [
+pub static TABLE: [Row; 15] = [
     Row {
         kind: Kind::Matrix,
         names: &[
@@ -386,6 +401,94 @@ pub static TABLE: [Row; 10] = [
         shape: Shape::Array,
         checks: Checks::None,
     },
+    Row {
+        kind: Kind::Angle,
+        names: &[
+            name(
+                "angle",
+                Flags,
+                Line("θ: a turn in the plane, about z (output in (−π, π])"),
+            ),
+            name("theta", Flags, Hidden),
+            name("so2", Flags, Hidden),
+        ],
+        values: &[v("theta", "theta", Angle)],
+        key: "angle",
+        shape: Shape::Number,
+        checks: Checks::None,
+    },
+    Row {
+        kind: Kind::Complex,
+        names: &[
+            name(
+                "complex",
+                Flags,
+                Line("c s: the unit complex number cos θ + i sin θ of a turn in the plane"),
+            ),
+            name("unit-complex", Flags, Hidden),
+        ],
+        values: &[n("c"), n("s")],
+        key: "complex",
+        shape: Shape::Array,
+        checks: Checks::Complex(0),
+    },
+    Row {
+        kind: Kind::Matrix2,
+        names: &[
+            name(
+                "matrix2",
+                Flags,
+                Line("m11 m12 m21 m22: the 2×2 rotation matrix of a turn in the plane"),
+            ),
+            name("mat2", Flags, Alias),
+            name("matrix-2d", Flags, Hidden),
+        ],
+        values: &[n("m11"), n("m12"), n("m21"), n("m22")],
+        key: "matrix2",
+        shape: Shape::Rows(2),
+        checks: Checks::Matrix2([0, 2]),
+    },
+    Row {
+        kind: Kind::Pose2,
+        names: &[
+            name(
+                "pose2",
+                Flags,
+                Line("x y θ: a pose in the plane (ROS's Pose2D)"),
+            ),
+            name("pose2d", Flags, Alias),
+            name("se2", Flags, Hidden),
+        ],
+        values: &[t("x"), t("y"), v("theta", "theta", Angle)],
+        key: "pose2",
+        shape: Shape::Array,
+        checks: Checks::None,
+    },
+    Row {
+        kind: Kind::Pose2Matrix,
+        names: &[
+            name(
+                "pose2-matrix",
+                Flags,
+                Line("the 3×3 [R t; 0 0 1] of a pose in the plane, row-major: m11 m12 x m21 m22 y 0 0 1"),
+            ),
+            name("pose2d-matrix", Flags, Hidden),
+        ],
+        values: &[
+            n("m11"),
+            n("m12"),
+            t("x"),
+            n("m21"),
+            n("m22"),
+            t("y"),
+            v("p31", "p31", LastRow),
+            v("p32", "p32", LastRow),
+            v("p33", "p33", LastRow),
+        ],
+        key: "pose2_matrix",
+        shape: Shape::Rows(3),
+        checks: Checks::Matrix2([0, 3]),
+    },
 ];
 
 /// The entries of q⁺ and q⊕, row by row, named alike in CSV and JSON.
@@ -447,9 +550,30 @@ impl Kind {
     /// Whether some of its values are angles (what its row's roles say; a test checks).
     pub fn has_angles(self) -> bool {
         match self {
-            Kind::AxisAngle | Kind::Rotvec | Kind::Euler | Kind::TEuler | Kind::Twist => true,
-            Kind::Matrix | Kind::Quat | Kind::Pose | Kind::Pose34 | Kind::Tq => false,
+            Kind::AxisAngle
+            | Kind::Rotvec
+            | Kind::Euler
+            | Kind::TEuler
+            | Kind::Twist
+            | Kind::Angle
+            | Kind::Pose2 => true,
+            Kind::Matrix
+            | Kind::Quat
+            | Kind::Pose
+            | Kind::Pose34
+            | Kind::Tq
+            | Kind::Complex
+            | Kind::Matrix2
+            | Kind::Pose2Matrix => false,
         }
+    }
+
+    /// Whether its forms are of the plane (SO(2), SE(2)): a turn about z, and a translation in x y.
+    pub fn is_planar(self) -> bool {
+        matches!(
+            self,
+            Kind::Angle | Kind::Complex | Kind::Matrix2 | Kind::Pose2 | Kind::Pose2Matrix
+        )
     }
 
     /// Its canonical name.

@@ -5,7 +5,8 @@ use super::{Checks, Form, QuatOrder, Role};
 use crate::diag::{ErrorKind, Warning};
 use crate::format::shortest;
 use crate::rotation::{
-    matrix_defects, quat_norm, Angle, AngleUnit, Pose, QuatSign, Reading, Rotation, RotationError,
+    matrix2_defects, matrix_defects, quat_norm, Angle, AngleUnit, Pose, QuatSign, Reading,
+    Rotation, RotationError,
 };
 use crate::value::Value;
 use std::f64::consts::TAU;
@@ -24,6 +25,10 @@ pub struct FormOptions {
     /// Matrices (and the 3×3 blocks of poses) are frame transformations C = Rᵀ, and pose matrices
     /// the transformation of coordinates [C, −C t]: `--passive`.
     pub passive: bool,
+    /// A rotation or pose in space written in a planar form keeps its yaw and drops its tilt and
+    /// height, with a warning, where without it a tilt or height past the tolerance is an error:
+    /// `--project`.
+    pub project: bool,
 }
 
 impl Default for FormOptions {
@@ -34,6 +39,7 @@ impl Default for FormOptions {
             gimbal_tolerance: 1e-6,
             quat_sign: QuatSign::Positive,
             passive: false,
+            project: false,
         }
     }
 }
@@ -58,9 +64,24 @@ pub enum FormError {
     /// The values are not a rotation.
     #[error(transparent)]
     Rotation(#[from] RotationError),
-    /// The last row of a 4×4 pose is not 0 0 0 1.
-    #[error("the last row of a pose must be 0 0 0 1, got {}", .0.join(" "))]
-    LastRow(Vec<String>),
+    /// The last row of a homogeneous pose is not 0 0 0 1 (0 0 1 in the plane).
+    #[error("the last row of a {} must be {want}, got {}", if *want == "0 0 1" { "planar pose" } else { "pose" }, got.join(" "))]
+    LastRow {
+        /// What it must be.
+        want: &'static str,
+        /// What it is.
+        got: Vec<String>,
+    },
+    /// A rotation or pose in space, written in a planar form, that is not in the plane.
+    #[error("{}", out_of_plane(*tilt, *roll_pitch, *height))]
+    OutOfPlane {
+        /// The angle between z and R z, in radians.
+        tilt: f64,
+        /// Its roll and pitch (ZYX), in radians.
+        roll_pitch: [f64; 2],
+        /// Its height tz (0 for a rotation).
+        height: f64,
+    },
     /// `--angle-order` with a sequence that turns about one axis twice.
     #[error(transparent)]
     AngleOrder(#[from] ProperSequence),
@@ -73,7 +94,8 @@ impl FormError {
             FormError::Count { .. } => ErrorKind::WrongCount,
             FormError::Unit { .. } => ErrorKind::BadValue,
             FormError::Rotation(_) => ErrorKind::NotARotation,
-            FormError::LastRow(_) => ErrorKind::NotAPose,
+            FormError::LastRow { .. } => ErrorKind::NotAPose,
+            FormError::OutOfPlane { .. } => ErrorKind::OutOfPlane,
             FormError::AngleOrder(_) => ErrorKind::BadValue,
         }
     }
@@ -89,6 +111,27 @@ pub struct Read {
     pub error: f64,
     /// What was not quite right about the values.
     pub warning: Option<Warning>,
+}
+
+/// The message of [`FormError::OutOfPlane`].
+fn out_of_plane(tilt: f64, [roll, pitch]: [f64; 2], height: f64) -> String {
+    let degrees = |a: f64| shortest(crate::rotation::from_radians(a, AngleUnit::Degrees));
+    let mut what = Vec::new();
+    if tilt > 0.0 {
+        what.push(format!(
+            "tilts z by {}° (roll {}°, pitch {}°, ZYX)",
+            degrees(tilt),
+            degrees(roll),
+            degrees(pitch)
+        ));
+    }
+    if height != 0.0 {
+        what.push(format!("is {} off the plane (tz)", shortest(height)));
+    }
+    format!(
+        "not in the plane: it {}, past the tolerance; a planar form holds a turn about z and x y; add --project to keep the yaw and drop the rest, or write a form in space",
+        what.join(" and ")
+    )
 }
 
 /// What `rot check` measures of a form's values before they are read: how far the matrix is from
@@ -194,6 +237,32 @@ impl Form {
                 what: "translation",
             })),
         };
+        // The 2×2 block whose rows start at `rows`, transposed where passive.
+        let block2 = |[a, b]: [usize; 2], passive: bool| {
+            let m = [[x(a), x(a + 1)], [x(b), x(b + 1)]];
+            if passive {
+                [[m[0][0], m[1][0]], [m[0][1], m[1][1]]]
+            } else {
+                m
+            }
+        };
+        let translation2 = |[a, b]: [usize; 2]| translation([a, b, a]).map(|t| [t[0], t[1], 0.0]);
+        // A homogeneous pose with `--passive` is the transformation of coordinates [C, c], which
+        // maps world coordinates to the body's: the pose is its inverse.
+        let homogeneous = |reading: Reading, t: [f64; 3]| {
+            if options.passive {
+                let pose = Pose::new(reading.rotation, t).inverse();
+                (
+                    Reading {
+                        rotation: pose.rotation,
+                        ..reading
+                    },
+                    pose.translation,
+                )
+            } else {
+                (reading, t)
+            }
+        };
         let none = [0.0; 3];
         let (reading, t) = match self {
             Form::Matrix => (
@@ -213,24 +282,10 @@ impl Form {
             Form::Pose | Form::Pose34 => {
                 let t = translation([3, 7, 11])?;
                 if *self == Form::Pose && [x(12), x(13), x(14), x(15)] != [0.0, 0.0, 0.0, 1.0] {
-                    return Err(FormError::LastRow(
-                        values[12..].iter().map(|v| shortest(v.number)).collect(),
-                    ));
+                    return Err(last_row("0 0 0 1", &values[12..]));
                 }
                 let reading = Rotation::from_matrix(block([0, 4, 8], false), options.tolerance)?;
-                if options.passive {
-                    // [C, c] maps world coordinates to the body's: the pose is its inverse.
-                    let pose = Pose::new(reading.rotation, t).inverse();
-                    (
-                        Reading {
-                            rotation: pose.rotation,
-                            ..reading
-                        },
-                        pose.translation,
-                    )
-                } else {
-                    (reading, t)
-                }
+                homogeneous(reading, t)
             }
             Form::Tq(order) => (quat(3, *order)?, translation([0, 1, 2])?),
             Form::TEuler(seq, order) => (euler(3, *seq, *order)?, translation([0, 1, 2])?),
@@ -246,6 +301,27 @@ impl Form {
                     },
                     pose.translation,
                 )
+            }
+            Form::Angle => (exact(Rotation::from_angle(angle(0)))?, none),
+            Form::Complex => (
+                Rotation::from_complex([x(0), x(1)], options.tolerance)?,
+                none,
+            ),
+            Form::Matrix2 => (
+                Rotation::from_matrix2(block2([0, 2], options.passive), options.tolerance)?,
+                none,
+            ),
+            Form::Pose2 => (
+                exact(Rotation::from_angle(angle(2)))?,
+                translation2([0, 1])?,
+            ),
+            Form::Pose2Matrix => {
+                let t = translation2([2, 5])?;
+                if [x(6), x(7), x(8)] != [0.0, 0.0, 1.0] {
+                    return Err(last_row("0 0 1", &values[6..]));
+                }
+                let reading = Rotation::from_matrix2(block2([0, 3], false), options.tolerance)?;
+                homogeneous(reading, t)
             }
         };
         let warning = match reading.warning {
@@ -300,15 +376,59 @@ impl Form {
         match self.kind().row().checks {
             Checks::Matrix(rows) => matrix(rows),
             Checks::Quat(at) => quat(at),
+            Checks::Matrix2([a, b]) => {
+                let (orthogonality, det) = matrix2_defects([[x(a), x(a + 1)], [x(b), x(b + 1)]]);
+                Defects::Matrix { orthogonality, det }
+            }
+            Checks::Complex(at) => Defects::Quat {
+                norm: quat_norm([x(at), x(at + 1), 0.0, 0.0]),
+            },
             Checks::None => Defects::None,
         }
     }
 
     /// Writes the values of `pose` in this form into `out` (which has [`Form::value_count`] places),
     /// and returns the warning the output deserves, if any: gimbal lock, judged against the input's
-    /// own error `input_error`. A rotation form writes the rotation alone.
+    /// own error `input_error`, or a projection to the plane. A rotation form writes the rotation
+    /// alone. A planar form refuses a pose in space that is not in the plane, unless
+    /// [`FormOptions::project`] says to project it.
     #[inline]
     pub fn write(
+        &self,
+        pose: &Pose,
+        input_error: f64,
+        options: &FormOptions,
+        out: &mut [f64],
+    ) -> Result<Option<crate::rotation::Warning>, FormError> {
+        if self.is_planar() {
+            let projected = in_plane(pose, self.is_pose(), options)?;
+            self.write_planar(pose, options, out);
+            return Ok(projected);
+        }
+        Ok(self.write_space(pose, input_error, options, out))
+    }
+
+    /// Writes a planar form: the turn about z of the rotation (its yaw), and x y.
+    fn write_planar(&self, pose: &Pose, options: &FormOptions, out: &mut [f64]) {
+        let pose = match self {
+            Form::Pose2Matrix if options.passive => pose.inverse(),
+            _ => *pose,
+        };
+        let [c, s] = pose.rotation.to_complex();
+        let [x, y, _] = pose.translation;
+        match self {
+            Form::Angle => out[0] = pose.rotation.to_angle(options.unit),
+            Form::Complex => out.copy_from_slice(&[c, s]),
+            Form::Matrix2 if options.passive => out.copy_from_slice(&[c, s, -s, c]),
+            Form::Matrix2 => out.copy_from_slice(&[c, -s, s, c]),
+            Form::Pose2 => out.copy_from_slice(&[x, y, pose.rotation.to_angle(options.unit)]),
+            Form::Pose2Matrix => out.copy_from_slice(&[c, -s, x, s, c, y, 0.0, 0.0, 1.0]),
+            _ => unreachable!("{self} is not planar"),
+        }
+    }
+
+    /// Writes a form in space.
+    fn write_space(
         &self,
         pose: &Pose,
         input_error: f64,
@@ -370,8 +490,53 @@ impl Form {
                 return euler(*seq, *order, &mut out[3..]);
             }
             Form::Twist => out.copy_from_slice(&pose.to_twist(options.unit)),
+            Form::Angle | Form::Complex | Form::Matrix2 | Form::Pose2 | Form::Pose2Matrix => {
+                unreachable!("{self} is planar")
+            }
         }
         None
+    }
+}
+
+/// The error of a last row that is not `want`.
+fn last_row(want: &'static str, row: &[Value]) -> FormError {
+    FormError::LastRow {
+        want,
+        got: row.iter().map(|v| shortest(v.number)).collect(),
+    }
+}
+
+/// Whether `pose` may be written in a planar form: a rotation about z (within the tolerance, in
+/// radians of tilt) and, where the form holds a translation, at height 0 (within the tolerance
+/// times the larger of 1 and ‖t‖). Past them it is an error, or with `--project` a warning of what
+/// is dropped.
+fn in_plane(
+    pose: &Pose,
+    with_height: bool,
+    options: &FormOptions,
+) -> Result<Option<crate::rotation::Warning>, FormError> {
+    let tilt = pose.rotation.tilt();
+    let t = pose.translation;
+    let height = if with_height { t[2] } else { 0.0 };
+    let scale = crate::rotation::norm(&t).max(1.0);
+    if tilt <= options.tolerance && height.abs() <= options.tolerance * scale {
+        return Ok(None);
+    }
+    let ypr = pose
+        .rotation
+        .to_euler(crate::rotation::EulerSequence::ZYX, AngleUnit::Radians);
+    let roll_pitch = [ypr.angles[2], ypr.angles[1]];
+    if options.project {
+        Ok(Some(crate::rotation::Warning::Projected {
+            roll_pitch,
+            height,
+        }))
+    } else {
+        Err(FormError::OutOfPlane {
+            tilt,
+            roll_pitch,
+            height,
+        })
     }
 }
 
@@ -454,9 +619,10 @@ mod tests {
             [0.8, 0.0, 0.0, 0.6]
         );
         let mut out = [0.0; 4];
-        Form::Quat(QuatOrder::ScalarLast).write(&last.pose, 0.0, &o, &mut out);
+        let write = |form: Form, out: &mut [f64]| form.write(&last.pose, 0.0, &o, out).unwrap();
+        write(Form::Quat(QuatOrder::ScalarLast), &mut out);
         assert_eq!(out, [0.0, 0.0, 0.6, 0.8]);
-        Form::Quat(QuatOrder::ScalarFirst).write(&last.pose, 0.0, &o, &mut out);
+        write(Form::Quat(QuatOrder::ScalarFirst), &mut out);
         assert_eq!(out, [0.8, 0.0, 0.0, 0.6]);
     }
 
@@ -546,7 +712,12 @@ mod tests {
                         continue;
                     }
                     let mut out = [0.0; 16];
-                    to.write(&read.pose, read.error, &options, &mut out[..to.value_count()]);
+                    let written = to.write(&read.pose, read.error, &options, &mut out[..to.value_count()]);
+                    if let Err(e) = written {
+                        // Only a planar form refuses, what is not in the plane.
+                        prop_assert!(to.is_planar() && matches!(e, FormError::OutOfPlane { .. }), "{to}: {e}");
+                        continue;
+                    }
                     prop_assert!(out.iter().all(|x| x.is_finite()), "{to}: {out:?}");
                 }
             }

@@ -148,6 +148,7 @@ impl Plan {
                 gimbal_tolerance: output.gimbal_tolerance,
                 quat_sign: crate::rotation::QuatSign::Positive,
                 passive: rotations.passive,
+                project: output.project,
             },
             angle_order: match rotations.angle_order {
                 Some(order) => {

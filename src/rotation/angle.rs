@@ -68,6 +68,14 @@ impl Angle {
         }
     }
 
+    /// The sine and cosine of this angle (degrees reduced exactly first).
+    pub fn sin_cos(self) -> (f64, f64) {
+        match self.unit {
+            AngleUnit::Radians => self.value.sin_cos(),
+            AngleUnit::Degrees => sin_cos_degrees(self.value),
+        }
+    }
+
     /// The sine and cosine of half this angle, as the quaternion of a turn by it needs (§3.3.2).
     pub fn half_sin_cos(self) -> (f64, f64) {
         let half = self.value * 0.5;

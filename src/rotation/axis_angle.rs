@@ -41,6 +41,14 @@ impl Rotation {
     ///
     /// θ = 2·atan2(‖v‖, w) keeps full relative precision near 0 and near π, where acos does not.
     pub fn to_axis_angle(&self, unit: AngleUnit) -> ([f64; 3], f64) {
+        if self.held_plane().is_some() {
+            let angle = self.to_angle(unit);
+            return match angle {
+                0.0 => ([1.0, 0.0, 0.0], 0.0),
+                a if a < 0.0 => ([0.0, 0.0, -1.0], -a),
+                a => ([0.0, 0.0, 1.0], a),
+            };
+        }
         let [w, x, y, z] = positive(self.wxyz());
         let n = norm(&[x, y, z]);
         if n == 0.0 {

@@ -2,7 +2,7 @@
 
 use super::{norm, normalized, quaternion_matrix, Reading, Rotation, RotationError, Warning};
 
-type Matrix = [[f64; 3]; 3];
+pub(super) type Matrix = [[f64; 3]; 3];
 
 /// Above this ‖MᵀM − I‖, a matrix is first brought near its polar factor by a Newton iteration: the
 /// quaternion refinement below converges quadratically only from a good start.
@@ -73,7 +73,10 @@ impl Rotation {
 
     /// The rotation matrix, row-major.
     pub fn to_matrix(&self) -> Matrix {
-        quaternion_matrix(self.wxyz())
+        match self.held_plane() {
+            Some([c, s]) => [[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]],
+            None => quaternion_matrix(self.wxyz()),
+        }
     }
 }
 

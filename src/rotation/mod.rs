@@ -17,6 +17,7 @@ mod euler;
 mod matrix;
 mod mean;
 mod ops;
+mod planar;
 mod pose;
 mod quat;
 mod random;
@@ -30,6 +31,7 @@ pub use euler::{Axis, EulerAngles, EulerSequence, ParseSequenceError};
 pub use matrix::matrix_defects;
 pub use mean::{Average, Mean, MeanError};
 pub use ops::hat;
+pub use planar::matrix2_defects;
 pub use pose::Pose;
 pub use quat::{quat_norm, QuatSign};
 pub use random::Draw;
@@ -55,7 +57,18 @@ pub struct Reading {
 /// A rotation: one element of SO(3), read actively.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Rotation {
-    q: UnitQuaternion<f64>,
+    held: Held,
+}
+
+/// How a rotation is held: a unit quaternion, or, for a turn about z made in the plane (a planar
+/// form's values, and what planar operations make of them), the unit complex number of §3.3.1, so
+/// that planar values go through the core without a detour through half angles.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Held {
+    /// The unit quaternion, with the sign it was made with.
+    Space(UnitQuaternion<f64>),
+    /// The turn by θ about z as (cos θ, sin θ), unit to rounding.
+    Plane([f64; 2]),
 }
 
 /// Why values do not describe a rotation at all.
@@ -76,6 +89,9 @@ pub enum RotationError {
     /// A quaternion of norm zero.
     #[error("the quaternion is zero, which is no rotation")]
     ZeroQuaternion,
+    /// A complex number of norm zero.
+    #[error("the complex number is zero, which is no rotation")]
+    ZeroComplex,
     /// An axis-angle pair with a zero axis and a non-zero angle.
     #[error("the axis is zero but the angle is not, so the axis of the turn is unknown")]
     ZeroAxis,
@@ -110,6 +126,21 @@ pub enum Warning {
         /// The tolerance it exceeded.
         tolerance: f64,
     },
+    /// A complex number whose norm is off 1 by more than the tolerance; it was normalized.
+    NonUnitComplex {
+        /// The norm |c + i s| as given.
+        norm: f64,
+        /// The tolerance it exceeded.
+        tolerance: f64,
+    },
+    /// A rotation or pose in space written in a planar form with `--project`: its turn about z (the
+    /// yaw) is kept, and what tilts it out of the plane is dropped.
+    Projected {
+        /// The roll and pitch dropped (ZYX), in radians.
+        roll_pitch: [f64; 2],
+        /// The height tz dropped.
+        height: f64,
+    },
     /// Euler output whose first and third angles are uncertain by more than the gimbal tolerance: the
     /// middle angle is at or near the singularity of the sequence (gimbal lock, §3.2, §A.2), which
     /// multiplies the input's own error.
@@ -134,6 +165,8 @@ impl Warning {
         match self {
             Warning::NonOrthogonal { .. } => "non-orthogonal matrix",
             Warning::NonUnitQuaternion { .. } => "non-unit quaternion",
+            Warning::NonUnitComplex { .. } => "non-unit complex number",
+            Warning::Projected { .. } => "projected to the plane",
             Warning::GimbalLock { .. } => "gimbal lock",
         }
     }
@@ -161,6 +194,28 @@ impl fmt::Display for Warning {
                 short((norm - 1.0).abs()),
                 short(tolerance)
             ),
+            Warning::NonUnitComplex { norm, tolerance } => write!(
+                f,
+                "complex number norm is {} (off 1 by {}, tolerance {}); normalized",
+                shortest(norm),
+                short((norm - 1.0).abs()),
+                short(tolerance)
+            ),
+            Warning::Projected {
+                roll_pitch: [roll, pitch],
+                height,
+            } => {
+                write!(
+                    f,
+                    "projected to the plane (--project): the turn about z is kept; dropped roll {} and pitch {} (ZYX)",
+                    fmt_angle(roll),
+                    fmt_angle(pitch)
+                )?;
+                if height != 0.0 {
+                    write!(f, " and the height tz = {}", shortest(height))?;
+                }
+                Ok(())
+            }
             Warning::GimbalLock {
                 sequence,
                 middle,
@@ -234,15 +289,29 @@ impl Rotation {
     /// assert_eq!(r.to_axis_angle(AngleUnit::Degrees), ([1.0, 0.0, 0.0], 0.0));
     /// ```
     pub fn identity() -> Rotation {
-        Rotation {
-            q: UnitQuaternion::identity(),
-        }
+        // The turn by no angle about z: it stays in the plane when composed with planar turns.
+        Rotation::plane([1.0, 0.0])
     }
 
     /// The rotation of a unit quaternion `[w, x, y, z]`; its sign is kept.
     fn from_unit([w, x, y, z]: [f64; 4]) -> Rotation {
         Rotation {
-            q: UnitQuaternion::new_unchecked(Quaternion::new(w, x, y, z)),
+            held: Held::Space(UnitQuaternion::new_unchecked(Quaternion::new(w, x, y, z))),
+        }
+    }
+
+    /// The turn about z of the complex number (c, s), unit to rounding.
+    fn plane(cs: [f64; 2]) -> Rotation {
+        Rotation {
+            held: Held::Plane(cs),
+        }
+    }
+
+    /// The complex number (cos θ, sin θ) of a rotation held in the plane.
+    fn held_plane(&self) -> Option<[f64; 2]> {
+        match self.held {
+            Held::Plane(cs) => Some(cs),
+            Held::Space(_) => None,
         }
     }
 
@@ -254,15 +323,16 @@ impl Rotation {
         Rotation::from_unit(normalized(q))
     }
 
-    /// The unit quaternion, with the sign it was made with.
-    pub fn unit_quaternion(&self) -> &UnitQuaternion<f64> {
-        &self.q
-    }
-
-    /// The quaternion components `[w, x, y, z]` with the sign the rotation was made with.
+    /// The quaternion components `[w, x, y, z]` with the sign the rotation was made with (a turn
+    /// held in the plane: lifted, with w ≥ 0).
     fn wxyz(&self) -> [f64; 4] {
-        let q = self.q.quaternion();
-        [q.w, q.i, q.j, q.k]
+        match self.held {
+            Held::Space(q) => {
+                let q = q.quaternion();
+                [q.w, q.i, q.j, q.k]
+            }
+            Held::Plane(cs) => planar::lift(cs),
+        }
     }
 }
 

@@ -6,7 +6,7 @@
 //! so each result is rounded about once, as if computed exactly.
 
 use super::quat::positive;
-use super::{normalized, quaternion_matrix, Rotation, RotationError};
+use super::{normalized, Rotation, RotationError};
 
 /// Σ aᵢ·bᵢ, rounded about once (Ogita–Rump–Oishi Dot2).
 pub(super) fn dot<const N: usize>(a: [f64; N], b: [f64; N]) -> f64 {
@@ -170,18 +170,23 @@ impl Rotation {
     /// # Ok::<(), rot::rotation::RotationError>(())
     /// ```
     pub fn compose(&self, other: &Rotation) -> Rotation {
-        Rotation::from_unit(normalized(product(self.wxyz(), other.wxyz())))
+        self.planar_compose(other)
+            .unwrap_or_else(|| Rotation::from_unit(normalized(product(self.wxyz(), other.wxyz()))))
     }
 
-    /// The inverse, Rᵀ (§2.2): the conjugate quaternion.
+    /// The inverse, Rᵀ (§2.2): the conjugate quaternion (in the plane, the conjugate complex
+    /// number).
     pub fn inverse(&self) -> Rotation {
+        if let Some([c, s]) = self.held_plane() {
+            return Rotation::plane([c, -s]);
+        }
         let [w, x, y, z] = self.wxyz();
         Rotation::from_unit([w, -x, -y, -z])
     }
 
     /// R v: the vector turned by the rotation (the same as p v p*, §3.3.3).
     pub fn apply(&self, v: [f64; 3]) -> [f64; 3] {
-        let r = quaternion_matrix(self.wxyz());
+        let r = self.to_matrix();
         [dot(r[0], v), dot(r[1], v), dot(r[2], v)]
     }
 
@@ -214,6 +219,9 @@ impl Rotation {
         }
         if t == 1.0 {
             return *other;
+        }
+        if let Some(r) = self.planar_slerp(other, t) {
+            return r;
         }
         let step = self
             .inverse()

@@ -5,7 +5,7 @@
 //! 1 with t₂ and t₁), so each component is rounded about once, as the rotation's own operations are.
 
 use super::ops::dot;
-use super::{quaternion_matrix, Rotation};
+use super::Rotation;
 
 /// A rigid motion: first turn by `rotation`, then move by `translation`.
 ///
@@ -72,7 +72,7 @@ impl Pose {
 
     /// The inverse [Rᵀ, −Rᵀt].
     pub fn inverse(&self) -> Pose {
-        let r = quaternion_matrix(self.rotation.wxyz());
+        let r = self.rotation.to_matrix();
         let t = self.translation;
         let column = |j: usize| -dot([r[0][j], r[1][j], r[2][j]], t);
         Pose::new(self.rotation.inverse(), [column(0), column(1), column(2)])
@@ -80,7 +80,7 @@ impl Pose {
 
     /// R p + t: the point p moved by the pose.
     pub fn apply(&self, p: [f64; 3]) -> [f64; 3] {
-        let r = quaternion_matrix(self.rotation.wxyz());
+        let r = self.rotation.to_matrix();
         let t = self.translation;
         let row = |i: usize| dot([r[i][0], r[i][1], r[i][2], 1.0], [p[0], p[1], p[2], t[i]]);
         [row(0), row(1), row(2)]

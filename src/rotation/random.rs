@@ -5,7 +5,9 @@
 //! only + − × ÷ and √ (exact in IEEE arithmetic everywhere), where Shoemake's formula needs the
 //! platform's sin and cos. Within an angle A of the identity, uniformly among those rotations: the
 //! ball of vector parts drawn with density 1/w for small A, the sphere with w below cos(A/2) rejected
-//! for large.
+//! for large. Turns in the plane are uniform in angle: a point uniform on the circle (of the disc,
+//! scaled to it) is the complex number of one; within A, the half-angle point (w, z) is drawn as the
+//! quaternion's is, on the circle instead of the sphere.
 
 use super::{Angle, Rotation};
 use rand_chacha::ChaCha8Rng;
@@ -87,6 +89,45 @@ impl Draw {
         };
         Rotation::from_quat(q, f64::INFINITY)
             .expect("a point of the sphere")
+            .rotation
+    }
+
+    /// The next turn in the plane, about z.
+    pub fn planar(&mut self) -> Rotation {
+        let circle = |draw: &mut Draw| {
+            let (x, y, s) = draw.disc();
+            let n = s.sqrt();
+            (x / n, y / n)
+        };
+        let cs = match self.cap {
+            None => {
+                let (c, s) = circle(self);
+                [c, s]
+            }
+            Some(cap) => {
+                let (w, z) = match cap {
+                    (_, c) if c <= std::f64::consts::FRAC_1_SQRT_2 => loop {
+                        let (w, z) = circle(self);
+                        if w.abs() >= c {
+                            break (w.abs(), z);
+                        }
+                    },
+                    // z = sin(θ/2) of a uniform θ within A has the density 1/w on |z| ≤ sin(A/2).
+                    (s, c) => loop {
+                        let z = self.signed() * s;
+                        let w = (1.0 - z * z).sqrt();
+                        let u = (self.signed() + 1.0) / 2.0;
+                        if u * w < c {
+                            break (w, z);
+                        }
+                    },
+                };
+                // The double angle: (w² − z², 2wz).
+                [(w - z) * (w + z), 2.0 * w * z]
+            }
+        };
+        Rotation::from_complex(cs, f64::INFINITY)
+            .expect("a point of the circle")
             .rotation
     }
 }

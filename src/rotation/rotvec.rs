@@ -33,6 +33,10 @@ impl Rotation {
 
     /// The rotation vector θ n with θ ∈ [0, π] (in `unit`).
     pub fn to_rotvec(&self, unit: AngleUnit) -> [f64; 3] {
+        if self.held_plane().is_some() {
+            let angle = self.to_angle(unit);
+            return [0.0, 0.0, if angle == 0.0 { 0.0 } else { angle }];
+        }
         let [w, x, y, z] = positive(self.wxyz());
         let n = norm(&[x, y, z]);
         if n == 0.0 {

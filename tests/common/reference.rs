@@ -120,6 +120,28 @@ pub fn exact(form: Form, v: &[f64], scalar_last: bool, degrees: bool) -> Mat {
                 s * (d[2] / theta),
             ])
         }
+        // Turns in the plane, about z.
+        Form::Angle => quat_matrix(axis_quat(2, half_angle(d[0], degrees))),
+        Form::Pose2 => quat_matrix(axis_quat(2, half_angle(d[2], degrees))),
+        Form::Complex => {
+            let n = (d[0] * d[0] + d[1] * d[1]).sqrt();
+            let (c, s) = (d[0] / n, d[1] / n);
+            let (zero, one) = (dd(0.0), dd(1.0));
+            [[c, -s, zero], [s, c, zero], [zero, zero, one]]
+        }
+        Form::Matrix2 | Form::Pose2Matrix => {
+            let (a, b) = if form == Form::Matrix2 {
+                (0, 2)
+            } else {
+                (0, 3)
+            };
+            let (zero, one) = (dd(0.0), dd(1.0));
+            polar([
+                [d[a], d[a + 1], zero],
+                [d[b], d[b + 1], zero],
+                [zero, zero, one],
+            ])
+        }
         Form::Euler(seq, order) => {
             assert!(
                 order.is_none(),

@@ -153,7 +153,9 @@ fn readings(n: usize) -> Vec<Reading> {
         quat_first: false,
     };
     let mut base = Vec::new();
-    for form in Form::all().filter(|f| f.value_count() == n) {
+    // (The planar forms are not conventions of rotations in space: a turn about z in them is
+    // also one of a form in space, which the reading names.)
+    for form in Form::all().filter(|f| f.value_count() == n && !f.is_planar()) {
         for degrees in [false, true] {
             if degrees && !form.kind().has_angles() {
                 continue;

@@ -1,0 +1,330 @@
+//! Rotations in the plane, SO(2) (§3.3.1): the turn by θ about z is the unit complex number
+//! z = cos θ + i sin θ, and the product of two complex numbers composes their turns.
+//!
+//! A turn made in the plane is held as its complex number ([`super::Held::Plane`]), so that planar
+//! values and planar operations (composition, inversion, turning a vector, the angle between two
+//! turns, slerp) never take the detour through the half angles of a quaternion, which would cost an
+//! ulp each way. Where a planar turn meets a rotation in space it is lifted to its quaternion
+//! (cos θ/2, 0, 0, sin θ/2); a rotation in space is projected back to the plane by its yaw.
+
+use super::angle::{from_radians, Angle, AngleUnit};
+use super::atan::{atan2_ddn, two_sum};
+use super::matrix::{matrix_defects, Matrix};
+use super::ops::dot;
+use super::{norm, norm_dd, EulerSequence, Reading, Rotation, RotationError, Warning};
+use std::f64::consts::PI;
+
+/// x/(n + δ) for n ≫ δ, where x = hi + lo: the quotient rounded about once.
+fn quotient((hi, lo): (f64, f64), n: f64, delta: f64) -> f64 {
+    let q = hi / n;
+    let remainder = (-q).mul_add(n, hi);
+    q + (remainder + lo - q * delta) / n
+}
+
+/// The quaternion (cos θ/2, 0, 0, sin θ/2), w ≥ 0, of the complex number (c, s) = r (cos θ, sin θ).
+///
+/// (r + c, s) and (s, r − c) both point along (cos θ/2, sin θ/2) (they are 2r cos θ/2 and 2r sin θ/2
+/// times it), the first without cancellation where c ≥ 0 and the second where c < 0; r ± c is formed
+/// as a double-double and the pair is divided by its norm with the rounding errors of both carried,
+/// so that each component is rounded about once.
+pub(super) fn lift([c, s]: [f64; 2]) -> [f64; 4] {
+    let (r, r_lo) = norm_dd(&[c, s]);
+    let long = |c: f64| {
+        let (a, e) = two_sum(r, c);
+        (a, e + r_lo)
+    };
+    let (w, z) = if c >= 0.0 {
+        (long(c), (s, 0.0))
+    } else if s >= 0.0 {
+        ((s, 0.0), long(-c))
+    } else {
+        // −(s, r − c): the same turn, with w ≥ 0.
+        let (b, b_lo) = long(-c);
+        ((-s, 0.0), (-b, -b_lo))
+    };
+    let (n, n_lo) = norm_dd(&[w.0, z.0]);
+    let delta = n_lo + (w.0 * w.1 + z.0 * z.1) / n;
+    [quotient(w, n, delta), 0.0, 0.0, quotient(z, n, delta)]
+}
+
+/// The complex number of `cs` scaled to unit norm, unless it is unit to rounding already (as every
+/// one `rot` writes), so that it reads back to itself; and its norm.
+fn unit(cs: [f64; 2]) -> ([f64; 2], f64) {
+    let n = norm(&cs);
+    if (n - 1.0).abs() <= 2.0 * f64::EPSILON {
+        (cs, n)
+    } else {
+        (cs.map(|x| x / n), n)
+    }
+}
+
+/// An angle of `radians` as a double-double (hi, lo) in `unit`, rounded once, in (−π, π] (or
+/// (−180°, 180°]).
+fn in_unit((hi, lo): (f64, f64), unit: AngleUnit) -> f64 {
+    let a = match unit {
+        AngleUnit::Radians => hi + lo,
+        AngleUnit::Degrees => {
+            // (hi + lo)·180/π with one rounding: the product's error by fma, the low parts after.
+            const D180_PI: (f64, f64) = (57.29577951308232, -1.9878495670576283e-15);
+            let p = hi * D180_PI.0;
+            let e = hi.mul_add(D180_PI.0, -p) + (hi * D180_PI.1 + lo * D180_PI.0);
+            p + e
+        }
+    };
+    // atan2 gives −π for a negative zero sine; the half turn is +π.
+    if a == -from_radians(PI, unit) {
+        -a
+    } else {
+        a
+    }
+}
+
+impl Rotation {
+    /// The turn by `angle` about z, held in the plane as (cos θ, sin θ) (degrees reduced exactly, so
+    /// that `90deg` is (0, 1)).
+    ///
+    /// ```
+    /// use rot::rotation::{Angle, AngleUnit, Rotation};
+    ///
+    /// let r = Rotation::from_angle(Angle::degrees(90.0))?;
+    /// assert_eq!(r.to_complex(), [0.0, 1.0]);
+    /// assert_eq!(r.apply([1.0, 2.0, 3.0]), [-2.0, 1.0, 3.0]);
+    /// assert_eq!(r.compose(&r).to_angle(AngleUnit::Degrees), 180.0);
+    /// # Ok::<(), rot::rotation::RotationError>(())
+    /// ```
+    pub fn from_angle(angle: Angle) -> Result<Rotation, RotationError> {
+        if !angle.value.is_finite() {
+            return Err(RotationError::NotFinite { what: "angle" });
+        }
+        let (s, c) = angle.sin_cos();
+        Ok(Rotation::plane([c, s]))
+    }
+
+    /// The turn about z of the complex number c + i s, normalized.
+    ///
+    /// Zero or non-finite values are an error; a norm off 1 by more than `tolerance` is accepted with
+    /// a [`Warning::NonUnitComplex`]. |‖z‖ − 1| is the [`Reading::error`].
+    pub fn from_complex(cs: [f64; 2], tolerance: f64) -> Result<Reading, RotationError> {
+        if cs.iter().any(|x| !x.is_finite()) {
+            return Err(RotationError::NotFinite {
+                what: "complex number",
+            });
+        }
+        if cs == [0.0, 0.0] {
+            return Err(RotationError::ZeroComplex);
+        }
+        let (cs, n) = unit(cs);
+        Ok(Reading {
+            rotation: Rotation::plane(cs),
+            error: (n - 1.0).abs().clamp(f64::EPSILON, PI),
+            warning: ((n - 1.0).abs() > tolerance)
+                .then_some(Warning::NonUnitComplex { norm: n, tolerance }),
+        })
+    }
+
+    /// The turn about z nearest the 2×2 matrix `m` (its polar factor): the angle of (m₁₁ + m₂₂,
+    /// m₂₁ − m₁₂), the part of `m` that is a rotation.
+    ///
+    /// A matrix with det ≤ 0 (a reflection, or singular) is an error; one whose ‖MᵀM − I‖_F exceeds
+    /// `tolerance` is accepted with a [`Warning::NonOrthogonal`]. A rotation matrix to rounding
+    /// gives back its own (c, s).
+    pub fn from_matrix2(m: [[f64; 2]; 2], tolerance: f64) -> Result<Reading, RotationError> {
+        if m.iter().flatten().any(|x| !x.is_finite()) {
+            return Err(RotationError::NotFinite { what: "matrix" });
+        }
+        let [[a, b], [c, d]] = m;
+        let (orthogonality, det) = matrix2_defects(m);
+        if det.is_nan() || det <= 0.0 {
+            return Err(RotationError::NotARotation {
+                det: if det.is_nan() { 0.0 } else { det },
+            });
+        }
+        // Halves of the sums, exact (but past the largest doubles, where the halves are taken first).
+        let pair = if a.abs().max(d.abs()).max(b.abs()).max(c.abs()) < 1e300 {
+            [(a + d) * 0.5, (c - b) * 0.5]
+        } else {
+            [a * 0.5 + d * 0.5, c * 0.5 - b * 0.5]
+        };
+        let (cs, _) = unit(pair);
+        Ok(Reading {
+            rotation: Rotation::plane(cs),
+            error: orthogonality.clamp(f64::EPSILON, PI),
+            warning: (orthogonality > tolerance).then_some(Warning::NonOrthogonal {
+                error: orthogonality,
+                det,
+                tolerance,
+            }),
+        })
+    }
+
+    /// The complex number (cos θ, sin θ) of the rotation's turn about z: its own where it is held in
+    /// the plane; for a rotation about z, from its quaternion (w² − z², 2wz); for any other, that of
+    /// its yaw (the first angle of ZYX, the heading a planar robot sees).
+    pub fn to_complex(&self) -> [f64; 2] {
+        if let Some(cs) = self.held_plane() {
+            return cs;
+        }
+        let [_, x, y, _] = self.wxyz();
+        if x == 0.0 && y == 0.0 {
+            // r₁₁ and r₂₁ of its matrix: (w² − z², 2wz) over ‖q‖², exact at the quarter turns.
+            let m = self.to_matrix();
+            return [m[0][0], m[1][0]];
+        }
+        let (s, c) = self.yaw(AngleUnit::Radians).sin_cos();
+        [c, s]
+    }
+
+    /// The angle θ ∈ (−π, π] (in `unit`) of the rotation's turn about z, as [`Rotation::to_complex`]
+    /// takes it: atan2(s, c) of its own complex number, rounded once.
+    pub fn to_angle(&self, unit: AngleUnit) -> f64 {
+        if let Some([c, s]) = self.held_plane() {
+            let [angle] = atan2_ddn([s], [c]);
+            return in_unit(angle, unit);
+        }
+        let [w, x, y, z] = self.wxyz();
+        if x == 0.0 && y == 0.0 {
+            // 2·atan2(z, w), w ≥ 0, with the precision of the axis-angle extraction.
+            let (w, z) = if w < 0.0 || (w == 0.0 && z < 0.0) {
+                (-w, -z)
+            } else {
+                (w, z)
+            };
+            if z == 0.0 {
+                return 0.0;
+            }
+            let (hi, lo) = super::angle::turn_angle(z.abs(), w, AngleUnit::Radians);
+            let angle = if z < 0.0 { (-hi, -lo) } else { (hi, lo) };
+            return in_unit(angle, unit);
+        }
+        let yaw = self.yaw(unit);
+        if yaw == -from_radians(PI, unit) {
+            -yaw
+        } else {
+            yaw
+        }
+    }
+
+    /// The yaw of a rotation in space: the first angle of ZYX, in `unit`.
+    fn yaw(&self, unit: AngleUnit) -> f64 {
+        self.to_euler(EulerSequence::ZYX, unit).angles[0]
+    }
+
+    /// How far the rotation tilts z: the angle in [0, π] between z and R z (0 for a turn about z).
+    pub fn tilt(&self) -> f64 {
+        if self.held_plane().is_some() {
+            return 0.0;
+        }
+        let [w, x, y, z] = self.wxyz();
+        if x == 0.0 && y == 0.0 {
+            return 0.0;
+        }
+        2.0 * norm(&[x, y]).atan2(norm(&[w, z]))
+    }
+
+    /// The composition of two turns held in the plane: the complex product (c₁c₂ − s₁s₂, c₁s₂ +
+    /// s₁c₂), each part rounded about once; none where either is not held in the plane.
+    pub(super) fn planar_compose(&self, other: &Rotation) -> Option<Rotation> {
+        let ([c1, s1], [c2, s2]) = (self.held_plane()?, other.held_plane()?);
+        let product = [dot([c1, -s1], [c2, s2]), dot([c1, s1], [s2, c2])];
+        // A product of unit numbers is unit to a few ulp; rescale only past that, so that turns
+        // such as a composition with the identity keep their bits.
+        let n2 = product[0] * product[0] + product[1] * product[1];
+        Some(Rotation::plane(if (n2 - 1.0).abs() <= 4.0 * f64::EPSILON {
+            product
+        } else {
+            unit(product).0
+        }))
+    }
+
+    /// The slerp of two turns held in the plane: the angle of the turn between them along the shorter
+    /// arc, a fraction `t` of it; none where either is not held in the plane.
+    pub(super) fn planar_slerp(&self, other: &Rotation, t: f64) -> Option<Rotation> {
+        let step = self.inverse().planar_compose(other)?;
+        let angle = step.to_angle(AngleUnit::Radians) * t;
+        let part = Rotation::from_angle(Angle::radians(angle)).expect("a finite angle");
+        self.planar_compose(&part)
+    }
+}
+
+/// ‖MᵀM − I‖_F and det M of a 2×2 matrix, as those of the 3×3 [M 0; 0 1] (which are the same).
+pub fn matrix2_defects([[a, b], [c, d]]: [[f64; 2]; 2]) -> (f64, f64) {
+    let m: Matrix = [[a, b, 0.0], [c, d, 0.0], [0.0, 0.0, 1.0]];
+    matrix_defects(m)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rotation::QuatSign;
+    use std::f64::consts::FRAC_1_SQRT_2;
+
+    #[test]
+    fn lifts_are_exact_at_the_quarter_turns() {
+        assert_eq!(lift([1.0, 0.0]), [1.0, 0.0, 0.0, 0.0]);
+        assert_eq!(lift([-1.0, 0.0]), [0.0, 0.0, 0.0, 1.0]);
+        assert_eq!(lift([0.0, 1.0]), [FRAC_1_SQRT_2, 0.0, 0.0, FRAC_1_SQRT_2]);
+        assert_eq!(lift([0.0, -1.0]), [FRAC_1_SQRT_2, 0.0, 0.0, -FRAC_1_SQRT_2]);
+        let [w, _, _, z] = lift([-FRAC_1_SQRT_2, -FRAC_1_SQRT_2]);
+        assert!(w > 0.0 && z < 0.0);
+    }
+
+    #[test]
+    fn angles_are_in_the_half_open_turn() {
+        let r = |c, s| Rotation::plane([c, s]);
+        assert_eq!(r(-1.0, -0.0).to_angle(AngleUnit::Radians), PI);
+        assert_eq!(r(-1.0, 0.0).to_angle(AngleUnit::Degrees), 180.0);
+        assert_eq!(r(1.0, -0.0).to_angle(AngleUnit::Radians), 0.0);
+        let half = Rotation::from_quat([0.0, 0.0, 0.0, -1.0], 1e-5).unwrap();
+        assert_eq!(half.rotation.to_angle(AngleUnit::Degrees), 180.0);
+        let angle = Rotation::from_angle(Angle::radians(3.5)).unwrap();
+        let a = angle.to_angle(AngleUnit::Radians);
+        assert!((a - (3.5 - 2.0 * PI)).abs() < 1e-15, "{a}");
+    }
+
+    #[test]
+    fn matrices_give_their_polar_factor() {
+        let h = FRAC_1_SQRT_2;
+        let r = Rotation::from_matrix2([[h, -h], [h, h]], 1e-5).unwrap();
+        assert_eq!(r.rotation.to_complex(), [h, h]);
+        assert_eq!(r.warning, None);
+        let skewed = Rotation::from_matrix2([[1.0, -0.1], [0.0, 1.0]], 1e-5).unwrap();
+        assert!(matches!(
+            skewed.warning,
+            Some(Warning::NonOrthogonal { .. })
+        ));
+        let [c, s] = skewed.rotation.to_complex();
+        assert!((s.atan2(c) - 0.05f64.atan()).abs() < 1e-16);
+        assert_eq!(
+            Rotation::from_matrix2([[1.0, 0.0], [0.0, -1.0]], 1e-5),
+            Err(RotationError::NotARotation { det: -1.0 })
+        );
+    }
+
+    #[test]
+    fn complex_numbers_are_normalized() {
+        let r = Rotation::from_complex([0.0, 2.0], 1e-5).unwrap();
+        assert_eq!(r.rotation.to_complex(), [0.0, 1.0]);
+        assert!(matches!(r.warning, Some(Warning::NonUnitComplex { norm, .. }) if norm == 2.0));
+        assert_eq!(
+            Rotation::from_complex([0.0, 0.0], 1e-5),
+            Err(RotationError::ZeroComplex)
+        );
+    }
+
+    #[test]
+    fn planar_turns_meet_turns_in_space() {
+        let z = Rotation::from_angle(Angle::degrees(90.0)).unwrap();
+        let space = Rotation::from_axis_angle([0.0, 0.0, 1.0], Angle::degrees(90.0)).unwrap();
+        assert_eq!(
+            z.to_quat(QuatSign::Positive),
+            space.to_quat(QuatSign::Positive)
+        );
+        assert_eq!(space.to_complex(), [0.0, 1.0]);
+        assert_eq!(space.to_angle(AngleUnit::Degrees), 90.0);
+        let x = Rotation::from_axis_angle([1.0, 0.0, 0.0], Angle::degrees(10.0)).unwrap();
+        let tilted = z.compose(&x);
+        assert!((tilted.tilt().to_degrees() - 10.0).abs() < 1e-12);
+        assert!((tilted.to_angle(AngleUnit::Degrees) - 90.0).abs() < 1e-12);
+        assert_eq!(z.compose(&z.inverse()), Rotation::identity());
+    }
+}
