@@ -204,6 +204,20 @@ impl Codec {
                         .write(pose, input_error, &options, &mut out[..n])
                         .map_err(|e| form_error(e, at))?;
                     diag.warn_if(at, warning)?;
+                    // A planar angle (of angle and pose2) unwraps alone.
+                    let planar = match form {
+                        Form::Angle => Some(0),
+                        Form::Pose2 => Some(2),
+                        _ => None,
+                    };
+                    if let (Some(angles), Some(k)) = (&mut self.angles, planar) {
+                        let now = out[k];
+                        let near = angles[i].map_or(now, |[last, ..]| {
+                            crate::rotation::unwrapped(now, last, self.options.unit)
+                        });
+                        out[k] = near;
+                        angles[i] = Some([near, 0.0, 0.0]);
+                    }
                     if let (Some(angles), Some(seq)) = (&mut self.angles, form.sequence()) {
                         let at = if form.is_pose() { 3 } else { 0 };
                         let slots = &mut out[at..at + 3];

@@ -164,7 +164,8 @@ pub struct OutputArgs {
 
     /// Make each record's Euler angles continuous with the last record's: every angle unwrapped by
     /// whole turns, and of the two equivalent sets of angles the one nearer (the angles then leave
-    /// their ranges, as a plot of a turning vehicle needs)
+    /// their ranges, as a plot of a turning vehicle needs); a planar angle (angle, pose2) is
+    /// unwrapped by whole turns
     #[arg(long, help_heading = "Output")]
     pub euler_continuity: bool,
 

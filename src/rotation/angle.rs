@@ -106,6 +106,18 @@ impl Angle {
     }
 }
 
+/// The angle `now` (in `unit`) moved by whole turns to the nearest to `last`: the unwrapping of a
+/// stream of angles (`--euler-continuity`).
+pub fn unwrapped(now: f64, last: f64, unit: AngleUnit) -> f64 {
+    let turn = from_radians(std::f64::consts::TAU, unit);
+    let turns = ((last - now) / turn).round();
+    if turns == 0.0 {
+        now
+    } else {
+        turns.mul_add(turn, now)
+    }
+}
+
 /// An angle of `radians` expressed in `unit` (rounded once).
 pub fn from_radians(radians: f64, unit: AngleUnit) -> f64 {
     match unit {

@@ -122,19 +122,12 @@ impl EulerSequence {
         middle: usize,
         unit: AngleUnit,
     ) -> [f64; 3] {
-        let (turn, half) = match unit {
-            AngleUnit::Degrees => (360.0, 180.0),
-            AngleUnit::Radians => (std::f64::consts::TAU, std::f64::consts::PI),
+        let half = match unit {
+            AngleUnit::Degrees => 180.0,
+            AngleUnit::Radians => std::f64::consts::PI,
         };
         let unwrapped = |set: [f64; 3]| -> [f64; 3] {
-            std::array::from_fn(|k| {
-                let turns = ((last[k] - set[k]) / turn).round();
-                if turns == 0.0 {
-                    set[k]
-                } else {
-                    turns.mul_add(turn, set[k])
-                }
-            })
+            std::array::from_fn(|k| super::angle::unwrapped(set[k], last[k], unit))
         };
         let other: [f64; 3] = std::array::from_fn(|k| match (k == middle, self.is_proper()) {
             (true, true) => -now[k],

@@ -37,6 +37,8 @@ pub struct Mean {
     /// The first pose of weight above 0, and whether every later one was the same.
     first: Option<Pose>,
     same: bool,
+    /// Σ wᵢ cᵢ and Σ wᵢ sᵢ of turns held in the plane (§3.3.1), while every one is.
+    plane: Option<[Sum; 2]>,
 }
 
 /// The indices (j, k), j ≤ k, of M's upper triangle, in the order `Mean::m` keeps them.
@@ -78,8 +80,17 @@ impl Mean {
             None => {
                 self.first = Some(*pose);
                 self.same = true;
+                self.plane = Some([Sum::default(); 2]);
             }
             Some(first) => self.same &= same(&first, pose),
+        }
+        match (&mut self.plane, pose.rotation.held_plane()) {
+            (Some(sums), Some(cs)) => {
+                for (sum, x) in sums.iter_mut().zip(cs) {
+                    sum.add(w * x);
+                }
+            }
+            (plane, _) => *plane = None,
         }
         self.count += 1;
         self.weight.add(w);
@@ -139,6 +150,9 @@ impl Mean {
                 lo[(a, b)] = rest;
             }
         }
+        if let Some([c, s]) = self.plane {
+            return self.planar(c.value(), s.value(), weight, t);
+        }
         let p = principal(&hi, &lo).ok_or(MeanError::TooLarge)?;
         let gap = (p.first - p.second) / p.first;
         if gap.is_nan() || gap <= 16.0 * f64::EPSILON {
@@ -146,6 +160,27 @@ impl Mean {
         }
         let q = p.vector;
         let rotation = Rotation::from_quat(q, f64::INFINITY)
+            .map_err(|_| MeanError::NotUnique)?
+            .rotation;
+        Ok(Average {
+            pose: Pose::new(rotation, t),
+            gap,
+            count: self.count,
+        })
+    }
+}
+
+impl Mean {
+    /// The mean of turns in the plane: the direction of Σ wᵢ (cᵢ, sᵢ), the circular mean
+    /// atan2(Σ wᵢ sin θᵢ, Σ wᵢ cos θᵢ) (M's eigenvector, in the plane: M's 2×2 block is
+    /// ½[W + C, S; S, W − C], whose eigenvalues are (W ± |(C, S)|)/2).
+    fn planar(&self, c: f64, s: f64, weight: f64, t: [f64; 3]) -> Result<Average, MeanError> {
+        let r = super::norm(&[c, s]);
+        let gap = 2.0 * r / (weight + r);
+        if gap.is_nan() || gap <= 16.0 * f64::EPSILON {
+            return Err(MeanError::NotUnique);
+        }
+        let rotation = Rotation::from_complex([c, s], f64::INFINITY)
             .map_err(|_| MeanError::NotUnique)?
             .rotation;
         Ok(Average {

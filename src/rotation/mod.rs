@@ -25,7 +25,7 @@ mod rotvec;
 mod twist;
 mod umeyama;
 
-pub use angle::{from_radians, Angle, AngleUnit};
+pub use angle::{from_radians, unwrapped, Angle, AngleUnit};
 pub use axes::{AxisMap, Reexpression};
 pub use euler::{Axis, EulerAngles, EulerSequence, ParseSequenceError};
 pub use matrix::matrix_defects;
