@@ -58,8 +58,10 @@ fn unit(cs: [f64; 2]) -> ([f64; 2], f64) {
     }
 }
 
-/// An angle of `radians` as a double-double (hi, lo) in `unit`, rounded once, in (−π, π] (or
-/// (−180°, 180°]).
+/// An angle in radians as a double-double (hi, lo), in `unit`, rounded once. In degrees a result
+/// of −180° is written 180°: the angles it rounds from are as near to 180°, the same turn. (In
+/// radians −fl(π) is a turn just short of a half turn, which fl(π) is not: only an exact half turn
+/// is made +fl(π), by the callers.)
 fn in_unit((hi, lo): (f64, f64), unit: AngleUnit) -> f64 {
     let a = match unit {
         AngleUnit::Radians => hi + lo,
@@ -71,9 +73,8 @@ fn in_unit((hi, lo): (f64, f64), unit: AngleUnit) -> f64 {
             p + e
         }
     };
-    // atan2 gives −π for a negative zero sine; the half turn is +π.
-    if a == -from_radians(PI, unit) {
-        -a
+    if a == -180.0 && unit == AngleUnit::Degrees {
+        180.0
     } else {
         a
     }
@@ -177,7 +178,12 @@ impl Rotation {
     /// The angle θ ∈ (−π, π] (in `unit`) of the rotation's turn about z, as [`Rotation::to_complex`]
     /// takes it: atan2(s, c) of its own complex number, rounded once.
     pub fn to_angle(&self, unit: AngleUnit) -> f64 {
+        let half_turn = from_radians(PI, unit);
         if let Some([c, s]) = self.held_plane() {
+            if s == 0.0 && c < 0.0 {
+                // The half turn, whatever the sign of its zero sine.
+                return half_turn;
+            }
             let [angle] = atan2_ddn([s], [c]);
             return in_unit(angle, unit);
         }
@@ -192,13 +198,17 @@ impl Rotation {
             if z == 0.0 {
                 return 0.0;
             }
+            if w == 0.0 {
+                return half_turn;
+            }
             let (hi, lo) = super::angle::turn_angle(z.abs(), w, AngleUnit::Radians);
             let angle = if z < 0.0 { (-hi, -lo) } else { (hi, lo) };
             return in_unit(angle, unit);
         }
+        // (The yaw of a turn in space is in [−π, π]: at −π it is as near to π.)
         let yaw = self.yaw(unit);
-        if yaw == -from_radians(PI, unit) {
-            -yaw
+        if yaw == -half_turn {
+            half_turn
         } else {
             yaw
         }
@@ -274,6 +284,9 @@ mod tests {
         assert_eq!(r(-1.0, -0.0).to_angle(AngleUnit::Radians), PI);
         assert_eq!(r(-1.0, 0.0).to_angle(AngleUnit::Degrees), 180.0);
         assert_eq!(r(1.0, -0.0).to_angle(AngleUnit::Radians), 0.0);
+        // Just short of a half turn the other way: −fl(π), which is inside (−π, π].
+        assert_eq!(r(-1.0, -1e-300).to_angle(AngleUnit::Radians), -PI);
+        assert_eq!(r(-1.0, -1e-300).to_angle(AngleUnit::Degrees), 180.0);
         let half = Rotation::from_quat([0.0, 0.0, 0.0, -1.0], 1e-5).unwrap();
         assert_eq!(half.rotation.to_angle(AngleUnit::Degrees), 180.0);
         let angle = Rotation::from_angle(Angle::radians(3.5)).unwrap();
