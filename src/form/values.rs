@@ -216,7 +216,6 @@ impl Form {
             };
             Ok(exact(Rotation::from_euler(seq, angles))?)
         };
-        // The rows of a 3×3 block whose rows start at `rows`.
         // A 3×3 block whose rows start at `rows`; a passive matrix's is C = Rᵀ (a pose's is read as
         // it is, and the pose inverted).
         let block = |[a, b, c]: [usize; 3], passive: bool| {
@@ -236,32 +235,6 @@ impl Form {
             _ => Err(FormError::Rotation(RotationError::NotFinite {
                 what: "translation",
             })),
-        };
-        // The 2×2 block whose rows start at `rows`, transposed where passive.
-        let block2 = |[a, b]: [usize; 2], passive: bool| {
-            let m = [[x(a), x(a + 1)], [x(b), x(b + 1)]];
-            if passive {
-                [[m[0][0], m[1][0]], [m[0][1], m[1][1]]]
-            } else {
-                m
-            }
-        };
-        let translation2 = |[a, b]: [usize; 2]| translation([a, b, a]).map(|t| [t[0], t[1], 0.0]);
-        // A homogeneous pose with `--passive` is the transformation of coordinates [C, c], which
-        // maps world coordinates to the body's: the pose is its inverse.
-        let homogeneous = |reading: Reading, t: [f64; 3]| {
-            if options.passive {
-                let pose = Pose::new(reading.rotation, t).inverse();
-                (
-                    Reading {
-                        rotation: pose.rotation,
-                        ..reading
-                    },
-                    pose.translation,
-                )
-            } else {
-                (reading, t)
-            }
         };
         let none = [0.0; 3];
         let (reading, t) = match self {
@@ -285,7 +258,7 @@ impl Form {
                     return Err(last_row("0 0 0 1", &values[12..]));
                 }
                 let reading = Rotation::from_matrix(block([0, 4, 8], false), options.tolerance)?;
-                homogeneous(reading, t)
+                homogeneous(reading, t, options.passive)
             }
             Form::Tq(order) => (quat(3, *order)?, translation([0, 1, 2])?),
             Form::TEuler(seq, order) => (euler(3, *seq, *order)?, translation([0, 1, 2])?),
@@ -302,26 +275,8 @@ impl Form {
                     pose.translation,
                 )
             }
-            Form::Angle => (exact(Rotation::from_angle(angle(0)))?, none),
-            Form::Complex => (
-                Rotation::from_complex([x(0), x(1)], options.tolerance)?,
-                none,
-            ),
-            Form::Matrix2 => (
-                Rotation::from_matrix2(block2([0, 2], options.passive), options.tolerance)?,
-                none,
-            ),
-            Form::Pose2 => (
-                exact(Rotation::from_angle(angle(2)))?,
-                translation2([0, 1])?,
-            ),
-            Form::Pose2Matrix => {
-                let t = translation2([2, 5])?;
-                if [x(6), x(7), x(8)] != [0.0, 0.0, 1.0] {
-                    return Err(last_row("0 0 1", &values[6..]));
-                }
-                let reading = Rotation::from_matrix2(block2([0, 3], false), options.tolerance)?;
-                homogeneous(reading, t)
+            Form::Angle | Form::Complex | Form::Matrix2 | Form::Pose2 | Form::Pose2Matrix => {
+                self.read_planar(values, options)?
             }
         };
         let warning = match reading.warning {
@@ -335,6 +290,58 @@ impl Form {
             pose: Pose::new(reading.rotation, t),
             error: reading.error,
             warning,
+        })
+    }
+
+    /// The turn about z and the translation (x, y, 0) of a planar form's values (apart from the
+    /// forms in space, which the streams of most runs are: their reading stays as short).
+    #[inline(never)]
+    fn read_planar(
+        &self,
+        values: &[Value],
+        options: &FormOptions,
+    ) -> Result<(Reading, [f64; 3]), FormError> {
+        let x = |i: usize| values[i].number;
+        let turn = |i: usize| {
+            Rotation::from_angle(angle_of(values[i], options).0).map(|rotation| Reading {
+                rotation,
+                error: f64::EPSILON,
+                warning: None,
+            })
+        };
+        // The 2×2 block whose rows start at `rows`, transposed where passive.
+        let block = |[a, b]: [usize; 2], passive: bool| {
+            let m = [[x(a), x(a + 1)], [x(b), x(b + 1)]];
+            if passive {
+                [[m[0][0], m[1][0]], [m[0][1], m[1][1]]]
+            } else {
+                m
+            }
+        };
+        let translation = |a: usize, b: usize| match [x(a), x(b)] {
+            [tx, ty] if tx.is_finite() && ty.is_finite() => Ok([tx, ty, 0.0]),
+            _ => Err(FormError::Rotation(RotationError::NotFinite {
+                what: "translation",
+            })),
+        };
+        let tolerance = options.tolerance;
+        Ok(match self {
+            Form::Angle => (turn(0)?, [0.0; 3]),
+            Form::Complex => (Rotation::from_complex([x(0), x(1)], tolerance)?, [0.0; 3]),
+            Form::Matrix2 => (
+                Rotation::from_matrix2(block([0, 2], options.passive), tolerance)?,
+                [0.0; 3],
+            ),
+            Form::Pose2 => (turn(2)?, translation(0, 1)?),
+            Form::Pose2Matrix => {
+                let t = translation(2, 5)?;
+                if [x(6), x(7), x(8)] != [0.0, 0.0, 1.0] {
+                    return Err(last_row("0 0 1", &values[6..]));
+                }
+                let reading = Rotation::from_matrix2(block([0, 3], false), tolerance)?;
+                homogeneous(reading, t, options.passive)
+            }
+            _ => unreachable!("{self} is not planar"),
         })
     }
 
@@ -409,6 +416,7 @@ impl Form {
     }
 
     /// Writes a planar form: the turn about z of the rotation (its yaw), and x y.
+    #[inline]
     fn write_planar(&self, pose: &Pose, options: &FormOptions, out: &mut [f64]) {
         let pose = match self {
             Form::Pose2Matrix if options.passive => pose.inverse(),
@@ -428,6 +436,7 @@ impl Form {
     }
 
     /// Writes a form in space.
+    #[inline(always)]
     fn write_space(
         &self,
         pose: &Pose,
@@ -495,6 +504,24 @@ impl Form {
             }
         }
         None
+    }
+}
+
+/// The rotation and translation of a homogeneous pose read: with `--passive` the values are the
+/// transformation of coordinates [C, c], which maps world coordinates to the body's, and the pose
+/// is its inverse.
+fn homogeneous(reading: Reading, t: [f64; 3], passive: bool) -> (Reading, [f64; 3]) {
+    if passive {
+        let pose = Pose::new(reading.rotation, t).inverse();
+        (
+            Reading {
+                rotation: pose.rotation,
+                ..reading
+            },
+            pose.translation,
+        )
+    } else {
+        (reading, t)
     }
 }
 

@@ -69,7 +69,10 @@ fn two_prod(a: f64, b: f64) -> (f64, f64) {
 
 /// atan2(y, x) ∈ [−π, π] as a double-double: hi = fl(hi + lo), within a hair of atan2 correctly rounded
 /// (and exactly [`f64::atan2`] at signed zeros, infinities and NaN).
-fn atan2_dd(y: f64, x: f64) -> (f64, f64) {
+// (Always inlined: called out of line, in the rare lanes of `atan2_ddn` and for the plane, it
+// costs the Euler extraction its packing into SIMD registers, 25% more instructions.)
+#[inline(always)]
+pub(crate) fn atan2_dd(y: f64, x: f64) -> (f64, f64) {
     let (ax, ay) = (x.abs(), y.abs());
     if !(ax < f64::INFINITY && ay < f64::INFINITY) || (ax == 0.0 && ay == 0.0) {
         // NaN, infinities and (±0, ±0): exactly as std has them.

@@ -8,7 +8,7 @@
 //! (cos θ/2, 0, 0, sin θ/2); a rotation in space is projected back to the plane by its yaw.
 
 use super::angle::{from_radians, Angle, AngleUnit};
-use super::atan::{atan2_ddn, two_sum};
+use super::atan::{atan2_dd, two_sum};
 use super::matrix::{matrix_defects, Matrix};
 use super::ops::dot;
 use super::{norm, norm_dd, EulerSequence, Reading, Rotation, RotationError, Warning};
@@ -184,7 +184,7 @@ impl Rotation {
                 // The half turn, whatever the sign of its zero sine.
                 return half_turn;
             }
-            let [angle] = atan2_ddn([s], [c]);
+            let angle = atan2_dd(s, c);
             return in_unit(angle, unit);
         }
         let [w, x, y, z] = self.wxyz();
