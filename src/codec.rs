@@ -166,8 +166,14 @@ impl Codec {
         let dropped = self.to.iter().find(|o| !o.is_pose());
         match dropped {
             Some(output) if poses && !rotation_only => Err(Error::usage(format!(
-                "{} holds only the rotation of a pose; add --rotation-only to drop the translation, or write a pose form (pose, pose34, tq, t-euler)",
-                output.item().label
+                "{} holds only the rotation of a pose; add --rotation-only to drop the translation, or write a pose form ({})",
+                output.item().label,
+                crate::form::table::TABLE
+                    .iter()
+                    .filter(|row| row.kind.is_pose())
+                    .map(|row| row.kind.name())
+                    .collect::<Vec<_>>()
+                    .join(", ")
             ))),
             _ => Ok(()),
         }

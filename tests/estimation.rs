@@ -162,7 +162,12 @@ fn mean_weights_poses_signs_and_formats() {
         .success(),
     );
     let v = numbers(&out);
-    assert!(v == [29.67829745981751, 0.0, 0.0], "{out}");
+    // The exact mean is 29.678297459817509535…°: within an ulp (the circular mean of the turns'
+    // complex numbers, which hold the angles to half an ulp each).
+    assert!(
+        (v[0] - 29.678297459817509535).abs() <= 29.7 * EPS && v[1..] == [0.0, 0.0],
+        "{out}"
+    );
     // Signs do not matter: q and −q are one rotation.
     let flipped = "qw,qx,qy,qz\n1,0,0,0\n-0.7071067811865476,0,0,-0.7071067811865476\n";
     let plain = "qw,qx,qy,qz\n1,0,0,0\n0.7071067811865476,0,0,0.7071067811865476\n";

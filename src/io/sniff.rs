@@ -159,9 +159,13 @@ fn look(head: &[u8]) -> Sniffed {
                 && matches!(parse_field(field), Err(ValueError::NotANumber(_)))
         })
     });
+    // Or a header of one column: the column of a form of one value (`theta`, of angles).
+    let lone = delimiter.is_none()
+        && crate::form::Form::all()
+            .any(|f| matches!(f.item().columns, [c] if c.as_bytes() == line.trim_ascii()));
     Sniffed {
-        format: names.then_some(Format::Csv),
-        delimiter,
+        format: (names || lone).then_some(Format::Csv),
+        delimiter: delimiter.or(lone.then_some(b',')),
         empty: false,
     }
 }
@@ -183,6 +187,9 @@ mod tests {
         assert_eq!(format("qw,qx,qy,qz\n1,0,0,0\n"), Some(Format::Csv));
         assert_eq!(format("t,\"q w\",x\n"), Some(Format::Csv));
         assert_eq!(format("timestamp\ttx\tty\n"), Some(Format::Csv));
+        // One column, of a form of one value; any other lone word is text.
+        assert_eq!(format("theta\n0.5\n"), Some(Format::Csv));
+        assert_eq!(format("yaw\n0.5\n"), None);
         assert_eq!(
             format("#timestamp [ns],p_RS_R_x [m],p_RS_R_y [m]\n1,2,3\n"),
             Some(Format::Euroc)

@@ -32,6 +32,15 @@ impl Rotation {
         if n == 0.0 {
             return Err(RotationError::ZeroAxis);
         }
+        if axis[0] == 0.0 && axis[1] == 0.0 {
+            // A turn about ±z: held in the plane.
+            let value = if axis[2] < 0.0 {
+                -angle.value
+            } else {
+                angle.value
+            };
+            return Rotation::from_angle(Angle { value, ..angle });
+        }
         let (s, c) = angle.half_sin_cos();
         let [x, y, z] = axis.map(|a| s * (a / n));
         Ok(Rotation::from_product([c, x, y, z]))

@@ -288,6 +288,9 @@ impl Rotation {
                 what: "Euler angles",
             });
         }
+        if let Some(turn) = super::planar::about_z(sequence, angles) {
+            return Rotation::from_angle(turn);
+        }
         let turns = [0, 1, 2].map(|n| {
             let (s, c) = angles[n].half_sin_cos();
             (c, s, sequence.axes[n])
@@ -333,6 +336,15 @@ impl Rotation {
     /// # Ok::<(), rot::rotation::RotationError>(())
     /// ```
     pub fn to_euler(&self, sequence: EulerSequence, unit: AngleUnit) -> EulerAngles {
+        if let Some(angles) = self.planar_euler(sequence, unit) {
+            // Tait–Bryan with the middle angle 0: a quarter turn from the lock.
+            return EulerAngles {
+                sequence,
+                angles,
+                middle: 0.0,
+                lock: (1.0, 0.0),
+            };
+        }
         let [w, x, y, z] = positive(self.wxyz());
         let v = [x, y, z];
         // Intrinsic ABC is extrinsic cba with the angles reversed.

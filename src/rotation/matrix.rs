@@ -35,6 +35,10 @@ impl Rotation {
         if m.iter().flatten().any(|x| !x.is_finite()) {
             return Err(RotationError::NotFinite { what: "matrix" });
         }
+        if [m[0][2], m[1][2], m[2][0], m[2][1], m[2][2]] == [0.0, 0.0, 0.0, 0.0, 1.0] {
+            // A turn about z (if any): held in the plane.
+            return Rotation::from_matrix2([[m[0][0], m[0][1]], [m[1][0], m[1][1]]], tolerance);
+        }
         // Scale by a power of two (exactly) where the entries are far from 1, so that the determinant
         // and the iterations can neither overflow nor underflow. The polar factor does not change.
         let big = m.iter().flatten().fold(0.0f64, |b, x| b.max(x.abs()));
@@ -81,7 +85,7 @@ impl Rotation {
 }
 
 /// x·2^e, exact where the result is normal, in steps that neither overflow nor underflow on the way.
-fn scale(mut x: f64, mut e: i32) -> f64 {
+pub(super) fn scale(mut x: f64, mut e: i32) -> f64 {
     while e != 0 {
         let step = e.clamp(-1000, 1000);
         x *= 2f64.powi(step);

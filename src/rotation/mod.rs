@@ -67,8 +67,8 @@ pub struct Rotation {
 enum Held {
     /// The unit quaternion, with the sign it was made with.
     Space(UnitQuaternion<f64>),
-    /// The turn by θ about z as (cos θ, sin θ), unit to rounding.
-    Plane([f64; 2]),
+    /// The turn by θ about z as (cos θ, sin θ), unit to rounding, with θ where it is known.
+    Plane(planar::Turn),
 }
 
 /// Why values do not describe a rotation at all.
@@ -290,7 +290,7 @@ impl Rotation {
     /// ```
     pub fn identity() -> Rotation {
         // The turn by no angle about z: it stays in the plane when composed with planar turns.
-        Rotation::plane([1.0, 0.0])
+        Rotation::turn(planar::Turn::of(Angle::radians(0.0)))
     }
 
     /// The rotation of a unit quaternion `[w, x, y, z]`; its sign is kept.
@@ -300,19 +300,29 @@ impl Rotation {
         }
     }
 
-    /// The turn about z of the complex number (c, s), unit to rounding.
+    /// The turn about z of the complex number (c, s), unit to rounding (its angle not known).
     fn plane(cs: [f64; 2]) -> Rotation {
+        Rotation::turn(planar::Turn::of_complex(cs))
+    }
+
+    /// The rotation of a turn in the plane.
+    fn turn(turn: planar::Turn) -> Rotation {
         Rotation {
-            held: Held::Plane(cs),
+            held: Held::Plane(turn),
+        }
+    }
+
+    /// The turn of a rotation held in the plane.
+    fn held_turn(&self) -> Option<planar::Turn> {
+        match self.held {
+            Held::Plane(turn) => Some(turn),
+            Held::Space(_) => None,
         }
     }
 
     /// The complex number (cos θ, sin θ) of a rotation held in the plane.
     fn held_plane(&self) -> Option<[f64; 2]> {
-        match self.held {
-            Held::Plane(cs) => Some(cs),
-            Held::Space(_) => None,
-        }
+        self.held_turn().map(|t| t.cs)
     }
 
     /// The rotation of a quaternion that is unit to rounding, normalized.
@@ -331,7 +341,7 @@ impl Rotation {
                 let q = q.quaternion();
                 [q.w, q.i, q.j, q.k]
             }
-            Held::Plane(cs) => planar::lift(cs),
+            Held::Plane(turn) => planar::lift(turn.cs),
         }
     }
 }

@@ -177,8 +177,8 @@ impl Rotation {
     /// The inverse, Rᵀ (§2.2): the conjugate quaternion (in the plane, the conjugate complex
     /// number).
     pub fn inverse(&self) -> Rotation {
-        if let Some([c, s]) = self.held_plane() {
-            return Rotation::plane([c, -s]);
+        if let Some(turn) = self.held_turn() {
+            return Rotation::turn(turn.inverse());
         }
         let [w, x, y, z] = self.wxyz();
         Rotation::from_unit([w, -x, -y, -z])

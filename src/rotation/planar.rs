@@ -9,10 +9,112 @@
 
 use super::angle::{from_radians, Angle, AngleUnit};
 use super::atan::{atan2_dd, two_sum};
-use super::matrix::{matrix_defects, Matrix};
+use super::matrix::{matrix_defects, scale, Matrix};
 use super::ops::dot;
-use super::{norm, norm_dd, EulerSequence, Reading, Rotation, RotationError, Warning};
+use super::{norm, norm_dd, Axis, EulerSequence, Reading, Rotation, RotationError, Warning};
 use std::f64::consts::PI;
+
+/// A turn in the plane: its complex number (cos θ, sin θ), unit to rounding, and θ itself (in
+/// (−π, π], or (−180°, 180°], in the unit it was given in) where it is known: where the turn was
+/// made from an angle, and what inversion, composition and slerp of such turns make. Angles then
+/// come back to the bit, and sums of angles are rounded once (10° + 20° is 30°), where the complex
+/// number alone would give them to an ulp.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Turn {
+    pub(super) cs: [f64; 2],
+    /// θ, or NaN where it is not known (a turn made from a complex number or a matrix).
+    angle: Angle,
+}
+
+impl PartialEq for Turn {
+    /// The same complex number, and the same angle (in radians) or none.
+    fn eq(&self, other: &Turn) -> bool {
+        let radians = |t: &Turn| t.angle().map(|a| a.to_radians());
+        self.cs == other.cs && radians(self) == radians(other)
+    }
+}
+
+impl Turn {
+    /// The turn by `angle` (finite): its angle kept where it is in range (degrees are brought
+    /// into range exactly, radians past ±π are not kept).
+    pub(super) fn of(angle: Angle) -> Turn {
+        let (s, c) = angle.sin_cos();
+        let kept = match angle.unit {
+            AngleUnit::Degrees => {
+                let r = angle.value % 360.0;
+                // Exact (Sterbenz), as the remainder is.
+                let r = if r > 180.0 {
+                    r - 360.0
+                } else if r <= -180.0 {
+                    r + 360.0
+                } else {
+                    r
+                };
+                // (0 for −0: the identity reads back as 0.)
+                Angle::degrees(r + 0.0)
+            }
+            AngleUnit::Radians if angle.value.abs() <= PI => Angle::radians(angle.value + 0.0),
+            AngleUnit::Radians => Angle::radians(f64::NAN),
+        };
+        Turn {
+            cs: [c, s],
+            angle: kept,
+        }
+    }
+
+    /// The turn of the complex number (c, s), unit to rounding; its angle not known.
+    pub(super) fn of_complex(cs: [f64; 2]) -> Turn {
+        Turn {
+            cs,
+            angle: Angle::radians(f64::NAN),
+        }
+    }
+
+    /// The angle, where it is known.
+    fn angle(&self) -> Option<Angle> {
+        (!self.angle.value.is_nan()).then_some(self.angle)
+    }
+
+    /// The inverse: the conjugate, and −θ (a half turn of 180° stays 180°).
+    pub(super) fn inverse(&self) -> Turn {
+        let [c, s] = self.cs;
+        Turn {
+            cs: [c, -s],
+            angle: match self.angle() {
+                Some(a) if a.unit == AngleUnit::Degrees && a.value == 180.0 => a,
+                Some(a) => Angle {
+                    value: -a.value + 0.0,
+                    ..a
+                },
+                None => self.angle,
+            },
+        }
+    }
+
+    /// θ₁ + θ₂ of two turns whose angles are known in one unit, rounded once and brought into
+    /// range; none otherwise.
+    fn sum(&self, other: &Turn) -> Option<Angle> {
+        let (a, b) = (self.angle()?, other.angle()?);
+        // A turn by 0 (the identity) in another unit adds nothing; other mixed units add in
+        // radians.
+        let (a, b) = match (a.value == 0.0, b.value == 0.0) {
+            (true, _) => return Some(b),
+            (_, true) => return Some(a),
+            _ if a.unit != b.unit => (
+                Angle::radians(a.to_radians()),
+                Angle::radians(b.to_radians()),
+            ),
+            _ => (a, b),
+        };
+        Some(match a.unit {
+            // A sum past a half turn is brought back exactly by [`Turn::of`].
+            AngleUnit::Degrees => Angle::degrees(a.value + b.value),
+            AngleUnit::Radians => {
+                Angle::radians(super::angle::wrapped_sum((a.value, 0.0), (b.value, 0.0)))
+            }
+        })
+    }
+}
 
 /// x/(n + δ) for n ≫ δ, where x = hi + lo: the quotient rounded about once.
 fn quotient((hi, lo): (f64, f64), n: f64, delta: f64) -> f64 {
@@ -97,8 +199,7 @@ impl Rotation {
         if !angle.value.is_finite() {
             return Err(RotationError::NotFinite { what: "angle" });
         }
-        let (s, c) = angle.sin_cos();
-        Ok(Rotation::plane([c, s]))
+        Ok(Rotation::turn(Turn::of(angle)))
     }
 
     /// The turn about z of the complex number c + i s, normalized.
@@ -133,23 +234,31 @@ impl Rotation {
         if m.iter().flatten().any(|x| !x.is_finite()) {
             return Err(RotationError::NotFinite { what: "matrix" });
         }
-        let [[a, b], [c, d]] = m;
-        let (orthogonality, det) = matrix2_defects(m);
-        if det.is_nan() || det <= 0.0 {
+        // Scaled by a power of two (exactly) where the entries are far from 1, so that the
+        // determinant neither overflows nor underflows; the polar factor does not change.
+        let big = m.iter().flatten().fold(0.0f64, |b, x| b.max(x.abs()));
+        if big == 0.0 {
+            return Err(RotationError::NotARotation { det: 0.0 });
+        }
+        let exponent = if (0.5..2.0).contains(&big) {
+            0
+        } else {
+            -(big.log2().floor() as i32)
+        };
+        let [[a, b], [c, d]] = m.map(|row| row.map(|x| scale(x, exponent)));
+        let (orthogonality, _) = matrix2_defects(m);
+        let det_scaled = dot([a, -b], [d, c]);
+        if det_scaled <= 0.0 {
             return Err(RotationError::NotARotation {
-                det: if det.is_nan() { 0.0 } else { det },
+                det: scale(det_scaled, -2 * exponent),
             });
         }
-        // Halves of the sums, exact (but past the largest doubles, where the halves are taken first).
-        let pair = if a.abs().max(d.abs()).max(b.abs()).max(c.abs()) < 1e300 {
-            [(a + d) * 0.5, (c - b) * 0.5]
-        } else {
-            [a * 0.5 + d * 0.5, c * 0.5 - b * 0.5]
-        };
-        let (cs, _) = unit(pair);
+        let det = scale(det_scaled, -2 * exponent);
+        // Halves of the sums, exact.
+        let (cs, _) = unit([(a + d) * 0.5, (c - b) * 0.5]);
         Ok(Reading {
             rotation: Rotation::plane(cs),
-            error: orthogonality.clamp(f64::EPSILON, PI),
+            error: (orthogonality / 2.0).clamp(f64::EPSILON, PI),
             warning: (orthogonality > tolerance).then_some(Warning::NonOrthogonal {
                 error: orthogonality,
                 det,
@@ -179,7 +288,17 @@ impl Rotation {
     /// takes it: atan2(s, c) of its own complex number, rounded once.
     pub fn to_angle(&self, unit: AngleUnit) -> f64 {
         let half_turn = from_radians(PI, unit);
-        if let Some([c, s]) = self.held_plane() {
+        if let Some(turn) = self.held_turn() {
+            if let Some(a) = turn.angle() {
+                // Its own angle, or converted with one rounding.
+                return match (a.unit, unit) {
+                    (AngleUnit::Radians, AngleUnit::Radians)
+                    | (AngleUnit::Degrees, AngleUnit::Degrees) => a.value,
+                    (AngleUnit::Degrees, AngleUnit::Radians) => a.to_radians(),
+                    (AngleUnit::Radians, AngleUnit::Degrees) => in_unit((a.value, 0.0), unit),
+                };
+            }
+            let [c, s] = turn.cs;
             if s == 0.0 && c < 0.0 {
                 // The half turn, whatever the sign of its zero sine.
                 return half_turn;
@@ -231,10 +350,15 @@ impl Rotation {
         2.0 * norm(&[x, y]).atan2(norm(&[w, z]))
     }
 
-    /// The composition of two turns held in the plane: the complex product (c₁c₂ − s₁s₂, c₁s₂ +
-    /// s₁c₂), each part rounded about once; none where either is not held in the plane.
+    /// The composition of two turns held in the plane: the turn by θ₁ + θ₂ where both angles are
+    /// known in one unit (rounded once), else the complex product (c₁c₂ − s₁s₂, c₁s₂ + s₁c₂), each
+    /// part rounded about once; none where either is not held in the plane.
     pub(super) fn planar_compose(&self, other: &Rotation) -> Option<Rotation> {
-        let ([c1, s1], [c2, s2]) = (self.held_plane()?, other.held_plane()?);
+        let (a, b) = (self.held_turn()?, other.held_turn()?);
+        if let Some(sum) = a.sum(&b) {
+            return Some(Rotation::turn(Turn::of(sum)));
+        }
+        let ([c1, s1], [c2, s2]) = (a.cs, b.cs);
         let product = [dot([c1, -s1], [c2, s2]), dot([c1, s1], [s2, c2])];
         // A product of unit numbers is unit to a few ulp; rescale only past that, so that turns
         // such as a composition with the identity keep their bits.
@@ -250,9 +374,54 @@ impl Rotation {
     /// arc, a fraction `t` of it; none where either is not held in the plane.
     pub(super) fn planar_slerp(&self, other: &Rotation, t: f64) -> Option<Rotation> {
         let step = self.inverse().planar_compose(other)?;
-        let angle = step.to_angle(AngleUnit::Radians) * t;
-        let part = Rotation::from_angle(Angle::radians(angle)).expect("a finite angle");
+        // In the unit of the angles where they are known (so that 10° to 20° steps by 5°).
+        let unit = step
+            .held_turn()
+            .and_then(|s| s.angle())
+            .map_or(AngleUnit::Radians, |a| a.unit);
+        let angle = step.to_angle(unit) * t;
+        let part = Rotation::from_angle(Angle { value: angle, unit }).expect("a finite angle");
         self.planar_compose(&part)
+    }
+}
+
+/// The angle of Euler angles that turn about z alone (every angle about another axis 0, and one
+/// about z at most), as the turn in the plane they are; none for any others.
+pub(super) fn about_z(sequence: EulerSequence, angles: [Angle; 3]) -> Option<Angle> {
+    let mut turn = Angle::radians(0.0);
+    let mut seen = false;
+    for (axis, angle) in sequence.axes().into_iter().zip(angles) {
+        if angle.value == 0.0 {
+            continue;
+        }
+        if axis != Axis::Z || seen {
+            return None;
+        }
+        (turn, seen) = (angle, true);
+    }
+    Some(turn)
+}
+
+impl Rotation {
+    /// The Euler angles of a turn held in the plane in a Tait–Bryan sequence that starts or ends
+    /// with z: θ there and 0 elsewhere, as the extraction from the quaternion would give them to an
+    /// ulp; none for any other rotation or sequence.
+    pub(super) fn planar_euler(
+        &self,
+        sequence: EulerSequence,
+        unit: AngleUnit,
+    ) -> Option<[f64; 3]> {
+        self.held_plane()?;
+        let axes = sequence.axes();
+        if sequence.is_proper() || axes[1] == Axis::Z || !axes.contains(&Axis::Z) {
+            return None;
+        }
+        let theta = self.to_angle(unit);
+        Some(if axes[0] == Axis::Z {
+            [theta, 0.0, 0.0]
+        } else {
+            [0.0, 0.0, theta]
+        })
     }
 }
 

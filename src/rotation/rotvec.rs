@@ -21,6 +21,10 @@ impl Rotation {
                 what: "rotation vector",
             });
         }
+        if r[0] == 0.0 && r[1] == 0.0 {
+            // A turn about z: held in the plane.
+            return Rotation::from_angle(Angle { value: r[2], unit });
+        }
         let (angle, tail) = norm_dd(&r);
         if angle == 0.0 {
             return Ok(Rotation::identity());
