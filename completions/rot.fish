@@ -180,7 +180,7 @@ zxz\t''
 zyx\t''
 zyz\t''"
 complete -c rot -n "__fish_rot_using_subcommand convert" -l angle-order -d 'The values of the forms euler and t-euler by axis rather than in --seq\'s order: x, y, z once each, in the order the values come, - before an angle counted the other way (xyz)' -r
-complete -c rot -n "__fish_rot_using_subcommand convert" -l tolerance -d 'Largest ‖RᵀR − I‖ of a matrix, and |‖q‖ − 1| of a quaternion, accepted without a warning' -r
+complete -c rot -n "__fish_rot_using_subcommand convert" -l tolerance -d 'Largest ‖RᵀR − I‖ of a matrix, and |‖q‖ − 1| of a quaternion (or complex number), accepted without a warning; and the largest tilt (radians) and height |tz| of a rotation or pose in space written in a planar form' -r
 complete -c rot -n "__fish_rot_using_subcommand convert" -l world -d 'Re-express the reference frame: from one axis convention to another (enu:ned)' -r
 complete -c rot -n "__fish_rot_using_subcommand convert" -l body -d 'Re-express the moving frame: from one axis convention to another (flu:frd, opencv:opengl)' -r
 complete -c rot -n "__fish_rot_using_subcommand convert" -l axes -d 'Re-express both frames at once: the same as --world FROM:TO --body FROM:TO (unity:ros)' -r
@@ -366,7 +366,7 @@ zxz\t''
 zyx\t''
 zyz\t''"
 complete -c rot -n "__fish_rot_using_subcommand compose" -l angle-order -d 'The values of the forms euler and t-euler by axis rather than in --seq\'s order: x, y, z once each, in the order the values come, - before an angle counted the other way (xyz)' -r
-complete -c rot -n "__fish_rot_using_subcommand compose" -l tolerance -d 'Largest ‖RᵀR − I‖ of a matrix, and |‖q‖ − 1| of a quaternion, accepted without a warning' -r
+complete -c rot -n "__fish_rot_using_subcommand compose" -l tolerance -d 'Largest ‖RᵀR − I‖ of a matrix, and |‖q‖ − 1| of a quaternion (or complex number), accepted without a warning; and the largest tilt (radians) and height |tz| of a rotation or pose in space written in a planar form' -r
 complete -c rot -n "__fish_rot_using_subcommand compose" -l world -d 'Re-express the reference frame: from one axis convention to another (enu:ned)' -r
 complete -c rot -n "__fish_rot_using_subcommand compose" -l body -d 'Re-express the moving frame: from one axis convention to another (flu:frd, opencv:opengl)' -r
 complete -c rot -n "__fish_rot_using_subcommand compose" -l axes -d 'Re-express both frames at once: the same as --world FROM:TO --body FROM:TO (unity:ros)' -r
@@ -552,7 +552,7 @@ zxz\t''
 zyx\t''
 zyz\t''"
 complete -c rot -n "__fish_rot_using_subcommand invert" -l angle-order -d 'The values of the forms euler and t-euler by axis rather than in --seq\'s order: x, y, z once each, in the order the values come, - before an angle counted the other way (xyz)' -r
-complete -c rot -n "__fish_rot_using_subcommand invert" -l tolerance -d 'Largest ‖RᵀR − I‖ of a matrix, and |‖q‖ − 1| of a quaternion, accepted without a warning' -r
+complete -c rot -n "__fish_rot_using_subcommand invert" -l tolerance -d 'Largest ‖RᵀR − I‖ of a matrix, and |‖q‖ − 1| of a quaternion (or complex number), accepted without a warning; and the largest tilt (radians) and height |tz| of a rotation or pose in space written in a planar form' -r
 complete -c rot -n "__fish_rot_using_subcommand invert" -l world -d 'Re-express the reference frame: from one axis convention to another (enu:ned)' -r
 complete -c rot -n "__fish_rot_using_subcommand invert" -l body -d 'Re-express the moving frame: from one axis convention to another (flu:frd, opencv:opengl)' -r
 complete -c rot -n "__fish_rot_using_subcommand invert" -l axes -d 'Re-express both frames at once: the same as --world FROM:TO --body FROM:TO (unity:ros)' -r
@@ -625,7 +625,7 @@ zxz\t''
 zyx\t''
 zyz\t''"
 complete -c rot -n "__fish_rot_using_subcommand apply" -l angle-order -d 'The values of the forms euler and t-euler by axis rather than in --seq\'s order: x, y, z once each, in the order the values come, - before an angle counted the other way (xyz)' -r
-complete -c rot -n "__fish_rot_using_subcommand apply" -l tolerance -d 'Largest ‖RᵀR − I‖ of a matrix, and |‖q‖ − 1| of a quaternion, accepted without a warning' -r
+complete -c rot -n "__fish_rot_using_subcommand apply" -l tolerance -d 'Largest ‖RᵀR − I‖ of a matrix, and |‖q‖ − 1| of a quaternion (or complex number), accepted without a warning; and the largest tilt (radians) and height |tz| of a rotation or pose in space written in a planar form' -r
 complete -c rot -n "__fish_rot_using_subcommand apply" -l world -d 'Re-express the reference frame: from one axis convention to another (enu:ned)' -r
 complete -c rot -n "__fish_rot_using_subcommand apply" -l body -d 'Re-express the moving frame: from one axis convention to another (flu:frd, opencv:opengl)' -r
 complete -c rot -n "__fish_rot_using_subcommand apply" -l axes -d 'Re-express both frames at once: the same as --world FROM:TO --body FROM:TO (unity:ros)' -r
@@ -747,7 +747,7 @@ zxz\t''
 zyx\t''
 zyz\t''"
 complete -c rot -n "__fish_rot_using_subcommand check" -l angle-order -d 'The values of the forms euler and t-euler by axis rather than in --seq\'s order: x, y, z once each, in the order the values come, - before an angle counted the other way (xyz)' -r
-complete -c rot -n "__fish_rot_using_subcommand check" -l tolerance -d 'Largest ‖RᵀR − I‖ of a matrix, and |‖q‖ − 1| of a quaternion, accepted without a warning' -r
+complete -c rot -n "__fish_rot_using_subcommand check" -l tolerance -d 'Largest ‖RᵀR − I‖ of a matrix, and |‖q‖ − 1| of a quaternion (or complex number), accepted without a warning; and the largest tilt (radians) and height |tz| of a rotation or pose in space written in a planar form' -r
 complete -c rot -n "__fish_rot_using_subcommand check" -l world -d 'Re-express the reference frame: from one axis convention to another (enu:ned)' -r
 complete -c rot -n "__fish_rot_using_subcommand check" -l body -d 'Re-express the moving frame: from one axis convention to another (flu:frd, opencv:opengl)' -r
 complete -c rot -n "__fish_rot_using_subcommand check" -l axes -d 'Re-express both frames at once: the same as --world FROM:TO --body FROM:TO (unity:ros)' -r
@@ -873,7 +873,7 @@ zxz\t''
 zyx\t''
 zyz\t''"
 complete -c rot -n "__fish_rot_using_subcommand diff" -l angle-order -d 'The values of the forms euler and t-euler by axis rather than in --seq\'s order: x, y, z once each, in the order the values come, - before an angle counted the other way (xyz)' -r
-complete -c rot -n "__fish_rot_using_subcommand diff" -l tolerance -d 'Largest ‖RᵀR − I‖ of a matrix, and |‖q‖ − 1| of a quaternion, accepted without a warning' -r
+complete -c rot -n "__fish_rot_using_subcommand diff" -l tolerance -d 'Largest ‖RᵀR − I‖ of a matrix, and |‖q‖ − 1| of a quaternion (or complex number), accepted without a warning; and the largest tilt (radians) and height |tz| of a rotation or pose in space written in a planar form' -r
 complete -c rot -n "__fish_rot_using_subcommand diff" -l world -d 'Re-express the reference frame: from one axis convention to another (enu:ned)' -r
 complete -c rot -n "__fish_rot_using_subcommand diff" -l body -d 'Re-express the moving frame: from one axis convention to another (flu:frd, opencv:opengl)' -r
 complete -c rot -n "__fish_rot_using_subcommand diff" -l axes -d 'Re-express both frames at once: the same as --world FROM:TO --body FROM:TO (unity:ros)' -r
@@ -1033,7 +1033,7 @@ zxz\t''
 zyx\t''
 zyz\t''"
 complete -c rot -n "__fish_rot_using_subcommand slerp" -l angle-order -d 'The values of the forms euler and t-euler by axis rather than in --seq\'s order: x, y, z once each, in the order the values come, - before an angle counted the other way (xyz)' -r
-complete -c rot -n "__fish_rot_using_subcommand slerp" -l tolerance -d 'Largest ‖RᵀR − I‖ of a matrix, and |‖q‖ − 1| of a quaternion, accepted without a warning' -r
+complete -c rot -n "__fish_rot_using_subcommand slerp" -l tolerance -d 'Largest ‖RᵀR − I‖ of a matrix, and |‖q‖ − 1| of a quaternion (or complex number), accepted without a warning; and the largest tilt (radians) and height |tz| of a rotation or pose in space written in a planar form' -r
 complete -c rot -n "__fish_rot_using_subcommand slerp" -l world -d 'Re-express the reference frame: from one axis convention to another (enu:ned)' -r
 complete -c rot -n "__fish_rot_using_subcommand slerp" -l body -d 'Re-express the moving frame: from one axis convention to another (flu:frd, opencv:opengl)' -r
 complete -c rot -n "__fish_rot_using_subcommand slerp" -l axes -d 'Re-express both frames at once: the same as --world FROM:TO --body FROM:TO (unity:ros)' -r
@@ -1218,7 +1218,7 @@ zxz\t''
 zyx\t''
 zyz\t''"
 complete -c rot -n "__fish_rot_using_subcommand mean" -l angle-order -d 'The values of the forms euler and t-euler by axis rather than in --seq\'s order: x, y, z once each, in the order the values come, - before an angle counted the other way (xyz)' -r
-complete -c rot -n "__fish_rot_using_subcommand mean" -l tolerance -d 'Largest ‖RᵀR − I‖ of a matrix, and |‖q‖ − 1| of a quaternion, accepted without a warning' -r
+complete -c rot -n "__fish_rot_using_subcommand mean" -l tolerance -d 'Largest ‖RᵀR − I‖ of a matrix, and |‖q‖ − 1| of a quaternion (or complex number), accepted without a warning; and the largest tilt (radians) and height |tz| of a rotation or pose in space written in a planar form' -r
 complete -c rot -n "__fish_rot_using_subcommand mean" -l world -d 'Re-express the reference frame: from one axis convention to another (enu:ned)' -r
 complete -c rot -n "__fish_rot_using_subcommand mean" -l body -d 'Re-express the moving frame: from one axis convention to another (flu:frd, opencv:opengl)' -r
 complete -c rot -n "__fish_rot_using_subcommand mean" -l axes -d 'Re-express both frames at once: the same as --world FROM:TO --body FROM:TO (unity:ros)' -r
@@ -1352,7 +1352,7 @@ zxz\t''
 zyx\t''
 zyz\t''"
 complete -c rot -n "__fish_rot_using_subcommand random" -l angle-order -d 'The values of the forms euler and t-euler by axis rather than in --seq\'s order: x, y, z once each, in the order the values come, - before an angle counted the other way (xyz)' -r
-complete -c rot -n "__fish_rot_using_subcommand random" -l tolerance -d 'Largest ‖RᵀR − I‖ of a matrix, and |‖q‖ − 1| of a quaternion, accepted without a warning' -r
+complete -c rot -n "__fish_rot_using_subcommand random" -l tolerance -d 'Largest ‖RᵀR − I‖ of a matrix, and |‖q‖ − 1| of a quaternion (or complex number), accepted without a warning; and the largest tilt (radians) and height |tz| of a rotation or pose in space written in a planar form' -r
 complete -c rot -n "__fish_rot_using_subcommand random" -l world -d 'Re-express the reference frame: from one axis convention to another (enu:ned)' -r
 complete -c rot -n "__fish_rot_using_subcommand random" -l body -d 'Re-express the moving frame: from one axis convention to another (flu:frd, opencv:opengl)' -r
 complete -c rot -n "__fish_rot_using_subcommand random" -l axes -d 'Re-express both frames at once: the same as --world FROM:TO --body FROM:TO (unity:ros)' -r
@@ -1483,7 +1483,7 @@ zxz\t''
 zyx\t''
 zyz\t''"
 complete -c rot -n "__fish_rot_using_subcommand align-vectors" -l angle-order -d 'The values of the forms euler and t-euler by axis rather than in --seq\'s order: x, y, z once each, in the order the values come, - before an angle counted the other way (xyz)' -r
-complete -c rot -n "__fish_rot_using_subcommand align-vectors" -l tolerance -d 'Largest ‖RᵀR − I‖ of a matrix, and |‖q‖ − 1| of a quaternion, accepted without a warning' -r
+complete -c rot -n "__fish_rot_using_subcommand align-vectors" -l tolerance -d 'Largest ‖RᵀR − I‖ of a matrix, and |‖q‖ − 1| of a quaternion (or complex number), accepted without a warning; and the largest tilt (radians) and height |tz| of a rotation or pose in space written in a planar form' -r
 complete -c rot -n "__fish_rot_using_subcommand align-vectors" -l world -d 'Re-express the reference frame: from one axis convention to another (enu:ned)' -r
 complete -c rot -n "__fish_rot_using_subcommand align-vectors" -l body -d 'Re-express the moving frame: from one axis convention to another (flu:frd, opencv:opengl)' -r
 complete -c rot -n "__fish_rot_using_subcommand align-vectors" -l axes -d 'Re-express both frames at once: the same as --world FROM:TO --body FROM:TO (unity:ros)' -r

@@ -165,7 +165,7 @@ fn mean_weights_poses_signs_and_formats() {
     // The exact mean is 29.678297459817509535…°: within an ulp (the circular mean of the turns'
     // complex numbers, which hold the angles to half an ulp each).
     assert!(
-        (v[0] - 29.678297459817509535).abs() <= 29.7 * EPS && v[1..] == [0.0, 0.0],
+        (v[0] - 29.678_297_459_817_51).abs() <= 29.7 * EPS && v[1..] == [0.0, 0.0],
         "{out}"
     );
     // Signs do not matter: q and −q are one rotation.

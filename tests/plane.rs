@@ -101,7 +101,7 @@ proptest! {
         let back = through(Form::Complex, t);
         prop_assert!(apart(back, t) <= bar(t), "{t} -> {back}");
         // (−fl(π) is a turn just inside (−π, π].)
-        prop_assert!(back >= -std::f64::consts::PI && back <= std::f64::consts::PI);
+        prop_assert!((-std::f64::consts::PI..=std::f64::consts::PI).contains(&back));
     }
 
     /// θ → matrix2 → θ, and the matrix is [c −s; s c] of the complex number.
@@ -759,5 +759,113 @@ fn help_man_pages_and_completions_list_the_planar_forms() {
     assert!(
         bash.contains("pose2-matrix") && bash.contains("complex"),
         "completions"
+    );
+}
+
+#[test]
+fn angles_come_back_to_the_bit() {
+    // Through angle and pose2, inverted and composed: the angle given, negated, summed once.
+    for t in [
+        "0.03810703212573863",
+        "0.05",
+        "-3.141592653589793",
+        "1e-300",
+        "5e-324",
+    ] {
+        assert_eq!(
+            ok(&["convert", "--from", "angle", "--to", "angle", t]).trim(),
+            t
+        );
+        assert_eq!(
+            ok(&["convert", "--from", "pose2", "--to", "pose2", "1", "2", t]).trim(),
+            format!("1 2 {t}")
+        );
+    }
+    assert_eq!(
+        ok(&["convert", "--from", "angle", "--to", "angle", "-d", "1"]),
+        "1\n"
+    );
+    assert_eq!(ok(&["invert", "--from", "angle", "0.05"]), "-0.05\n");
+    assert_eq!(ok(&["compose", "angle:0.05", "angle:0.05"]), "0.1\n");
+    assert_eq!(ok(&["compose", "angle:10deg", "angle:20deg", "-d"]), "30\n");
+    assert_eq!(ok(&["diff", "angle:10deg", "angle:350deg", "-d"]), "-20\n");
+    assert_eq!(
+        ok(&["slerp", "angle:10deg", "angle:350deg", "0.25", "-d"]),
+        "5\n"
+    );
+    // A turn about z given in space is held in the plane too.
+    assert_eq!(
+        ok(&["convert", "--from", "angle", "-d", "--to", "ypr", "30"]),
+        "30 0 0\n"
+    );
+}
+
+#[test]
+fn extreme_values_in_the_plane() {
+    // Complex numbers past 1e300 and below 1e-300 are scaled first: no overflow, no lost digits.
+    for v in [
+        ["1.5e308", "1.5e308"],
+        ["1e300", "1e300"],
+        ["1e-310", "1e-310"],
+    ] {
+        let a = run(&[
+            "convert", "--from", "complex", "--to", "complex", v[0], v[1],
+        ])
+        .success();
+        assert_eq!(
+            stdout(&a),
+            "0.7071067811865476 0.7071067811865476\n",
+            "{v:?}"
+        );
+    }
+    let a = run(&[
+        "convert", "--from", "complex", "--to", "angle", "--", "-1.7e308", "1e308",
+    ]);
+    assert!((numbers(&stdout(&a.success()))[0] - 1e308f64.atan2(-1.7e308)).abs() < 1e-15);
+    // A matrix too large for ‖MᵀM − I‖ to be a number is not orthogonal.
+    run(&[
+        "convert", "--strict", "--from", "matrix2", "--to", "angle", "1e200", "-1e200", "1e200",
+        "1e200",
+    ])
+    .code(1);
+    // The height is bounded absolutely: 40 m is dropped at no scale.
+    let e = stderr(
+        &run(&[
+            "convert", "--from", "tq", "--to", "pose2", "500000", "5000000", "40", "1", "0", "0",
+            "0",
+        ])
+        .code(1),
+    );
+    assert!(e.contains("is 40 off the plane (tz)"), "{e}");
+    // A CSV of x, y, z and theta is not read as pose2, which would drop z.
+    let e = stderr(&piped(&["convert", "--to", "tq"], "x,y,z,theta\n1,2,3,0.5\n").code(1));
+    assert!(e.contains("the header has a column z too"), "{e}");
+    // Text compared with a planar literal is read in its form.
+    assert_eq!(
+        stdout(&piped(&["diff", "angle:0", "-"], "0.5\n").success()),
+        "0.5\n"
+    );
+    // A height alone dropped with --project is named alone.
+    let e = stderr(
+        &run(&[
+            "convert",
+            "--from",
+            "tq",
+            "--to",
+            "pose2",
+            "--project",
+            "1",
+            "2",
+            "3",
+            "1",
+            "0",
+            "0",
+            "0",
+        ])
+        .success(),
+    );
+    assert!(
+        e.contains("dropped the height tz = 3") && !e.contains("roll"),
+        "{e}"
     );
 }

@@ -77,7 +77,9 @@ names are also forms of their own (--from ZYX --to xyz).")]
     #[arg(long)]
     pub passive: bool,
 
-    /// Largest ‖RᵀR − I‖ of a matrix, and |‖q‖ − 1| of a quaternion, accepted without a warning
+    /// Largest ‖RᵀR − I‖ of a matrix, and |‖q‖ − 1| of a quaternion (or complex number), accepted
+    /// without a warning; and the largest tilt (radians) and height |tz| of a rotation or pose in
+    /// space written in a planar form
     #[arg(long, value_name = "TOL", default_value = "1e-5", value_parser = parse_tolerance, help_heading = "Validation")]
     pub tolerance: f64,
 

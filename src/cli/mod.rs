@@ -18,15 +18,17 @@ use crate::form::FormName;
 use clap::{Args, Parser, Subcommand};
 use std::ffi::OsString;
 
-const ABOUT: &str = "Convert and compose 3D rotations, exactly";
+const ABOUT: &str = "Convert and compose 3D rotations, exactly (and rotations in the plane)";
 
 const LONG_ABOUT: &str = "\
-Convert and compose 3D rotations, exactly.
+Convert and compose 3D rotations, exactly (and rotations in the plane).
 
 A rotation is read actively: it turns a vector, v = R v′, and its matrix has the body axes as columns. \
 Quaternions are w x y z (Hamilton, scalar first) unless --scalar-last; output quaternions have w ≥ 0. \
 Euler sequences are spelt as in scipy: uppercase intrinsic (ZYX = yaw pitch roll, the default), \
-lowercase extrinsic. Angles are radians unless --degrees or a suffix (90deg, 90°, 1.5rad).
+lowercase extrinsic. Angles are radians unless --degrees or a suffix (90deg, 90°, 1.5rad). The \
+plane has its own forms (angle, complex, matrix2, pose2, pose2-matrix): turns about z, which lift to \
+every form in space, and back where a rotation in space is about z (or with --project).
 
 Streams say what they are where they can: JSON starts with { or [, a CSV header names its columns, \
 a TUM or EuRoC file has its header; the form read is then found from the column names, the JSON keys or \
@@ -61,6 +63,8 @@ Rotation literals (angles in radians unless --degrees or a suffix):
   inv:LITERAL (the inverse)
 Pose literals (a rotation literal is a pose with no translation):
   tq:tx,ty,tz,w,x,y,z  t-euler:tx,ty,tz,a1,a2,a3  pose:(16 values)  pose34:(12 values)  t:x,y,z
+In the plane (turns about z; written in the plane where every operand is):
+  angle:θ  complex:c,s  matrix2:m11,m12,m21,m22  pose2:x,y,θ  pose2-matrix:(9 values)
   -  each rotation or pose of the input stream";
 
 const COMPOSE_EXAMPLES: &str = "\
@@ -213,6 +217,8 @@ pub enum Command {
     ///
     /// The vectors are given as VALUES (x y z), or read from the input stream: text lines of three
     /// values, CSV columns x,y,z (or --columns), or JSON "vector" (or --key); other fields pass through.
+    /// A planar literal (angle:, complex:, matrix2:, pose2:, pose2-matrix:) moves points of the
+    /// plane, x y.
     #[command(after_help = format!("{LITERALS_HELP}\n\n{APPLY_EXAMPLES}"))]
     Apply(ApplyArgs),
 
@@ -231,7 +237,8 @@ pub enum Command {
     ///
     /// The angle is the geodesic distance 2·atan2(‖v‖, |w|) of A⁻¹B, in [0, π]. A and B are rotation
     /// literals; one of them may be - for each rotation of the stream. --max makes it a check:
-    /// exit status 1 when an angle exceeds it.
+    /// exit status 1 when an angle exceeds it. Where A and B are both in the plane (planar forms),
+    /// the turn of A⁻¹B is the signed angle theta in (−π, π] instead of the angle and axis.
     #[command(after_help = format!("{LITERALS_HELP}\n\n{DIFF_EXAMPLES}"))]
     Diff(DiffArgs),
 
@@ -253,7 +260,8 @@ pub enum Command {
     /// eigenvector of Σ wᵢ qᵢ qᵢᵀ (Markley et al. 2007; scipy's Rotation.mean). q and −q count alike:
     /// the signs of the quaternions do not matter. For poses, the translations' weighted mean goes with
     /// it. The rotations are LITERALs, or, with none, the records of standard input or --file; one
-    /// rotation is its own mean. The output is in the form read unless --to says otherwise.
+    /// rotation is its own mean. The output is in the form read unless --to says otherwise. Of turns
+    /// in the plane this is the circular mean, atan2(Σ wᵢ sin θᵢ, Σ wᵢ cos θᵢ).
     #[command(after_help = format!("{LITERALS_HELP}\n\n{MEAN_EXAMPLES}"))]
     Mean(MeanArgs),
 
@@ -263,6 +271,8 @@ pub enum Command {
     /// by Marsaglia's method from a ChaCha8 generator seeded by --seed, with nothing but + − × ÷ √ —
     /// the same rotations on every platform. Without --seed, a seed from the clock. --max-angle A
     /// draws uniformly among the rotations within A of the identity (perturbations for tests).
+    /// Written in a planar form (--to angle, complex, ...), the rotations are turns about z, uniform
+    /// in angle.
     #[command(after_help = RANDOM_EXAMPLES)]
     Random(RandomArgs),
 

@@ -213,13 +213,24 @@ pub fn run(args: &DiffArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     }
     let from = args.from.from.map(|n| plan.form(n));
     let input = if stream {
-        Some(plan.open(
-            Source::Stream,
-            Holds::Form {
-                given: from,
-                fallback: Some(plan.quat()),
-            },
-        )?)
+        Some(
+            plan.open(
+                Source::Stream,
+                Holds::Form {
+                    given: from,
+                    // Text names no form: a planar literal compares with planar values.
+                    fallback: Some(
+                        [&a, &b]
+                            .iter()
+                            .find_map(|op| match op {
+                                Operand::Literal(l) => l.form.filter(|f| f.is_planar()),
+                                Operand::Stream => None,
+                            })
+                            .unwrap_or(plan.quat()),
+                    ),
+                },
+            )?,
+        )
     } else {
         if from.is_some() {
             return Err(Error::usage(

@@ -67,7 +67,18 @@ pub fn from_columns(names: &[String], at: Location) -> Result<Form, Error> {
                 let at: Vec<Option<usize>> = f.item().columns.iter().map(|c| position(c)).collect();
                 at.windows(2).all(|w| w[0] < w[1])
             });
-            Ok(in_order.unwrap_or(&largest[0]).0)
+            let form = in_order.unwrap_or(&largest[0]).0;
+            if form.is_planar() && form.is_pose() && names.iter().any(|n| n == "z") {
+                // x, y and a z: most likely a pose in space, whose height pose2 would not read.
+                return Err(Error::input(
+                    at,
+                    format!(
+                        "the columns {} name a pose in the plane ({form}), but the header has a column z too, which {form} does not hold; a pose in space is read with --from and --columns (as --from t-euler --columns x,y,z,...), and with --from {form} z passes through",
+                        form.item().columns.join(","),
+                    ),
+                ));
+            }
+            Ok(form)
         }
         0 => Err(Error::input(
             at,

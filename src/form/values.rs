@@ -48,7 +48,7 @@ impl Default for FormOptions {
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum FormError {
     /// The wrong number of values.
-    #[error("{form} takes {} values ({}), got {got}", form.value_count(), form.item().names.join(" "))]
+    #[error("{form} takes {} value{} ({}), got {got}", form.value_count(), if form.value_count() == 1 { "" } else { "s" }, form.item().names.join(" "))]
     Count {
         form: Form,
         /// How many values there were.
@@ -534,9 +534,9 @@ fn last_row(want: &'static str, row: &[Value]) -> FormError {
 }
 
 /// Whether `pose` may be written in a planar form: a rotation about z (within the tolerance, in
-/// radians of tilt) and, where the form holds a translation, at height 0 (within the tolerance
-/// times the larger of 1 and ‖t‖). Past them it is an error, or with `--project` a warning of what
-/// is dropped.
+/// radians of tilt) and, where the form holds a translation, at height 0 (within the tolerance, in
+/// the translation's unit: a height is dropped only where it is below what is noise at any scale).
+/// Past them it is an error, or with `--project` a warning of what is dropped.
 fn in_plane(
     pose: &Pose,
     with_height: bool,
@@ -545,8 +545,7 @@ fn in_plane(
     let tilt = pose.rotation.tilt();
     let t = pose.translation;
     let height = if with_height { t[2] } else { 0.0 };
-    let scale = crate::rotation::norm(&t).max(1.0);
-    if tilt <= options.tolerance && height.abs() <= options.tolerance * scale {
+    if tilt <= options.tolerance && height.abs() <= options.tolerance {
         return Ok(None);
     }
     let ypr = pose

@@ -205,16 +205,22 @@ impl fmt::Display for Warning {
                 roll_pitch: [roll, pitch],
                 height,
             } => {
+                let mut dropped = Vec::new();
+                if roll != 0.0 || pitch != 0.0 {
+                    dropped.push(format!(
+                        "roll {} and pitch {} (ZYX)",
+                        fmt_angle(roll),
+                        fmt_angle(pitch)
+                    ));
+                }
+                if height != 0.0 {
+                    dropped.push(format!("the height tz = {}", shortest(height)));
+                }
                 write!(
                     f,
-                    "projected to the plane (--project): the turn about z is kept; dropped roll {} and pitch {} (ZYX)",
-                    fmt_angle(roll),
-                    fmt_angle(pitch)
-                )?;
-                if height != 0.0 {
-                    write!(f, " and the height tz = {}", shortest(height))?;
-                }
-                Ok(())
+                    "projected to the plane (--project): the turn about z is kept; dropped {}",
+                    dropped.join(" and ")
+                )
             }
             Warning::GimbalLock {
                 sequence,

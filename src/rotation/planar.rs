@@ -152,11 +152,12 @@ pub(super) fn lift([c, s]: [f64; 2]) -> [f64; 4] {
 /// The complex number of `cs` scaled to unit norm, unless it is unit to rounding already (as every
 /// one `rot` writes), so that it reads back to itself; and its norm.
 fn unit(cs: [f64; 2]) -> ([f64; 2], f64) {
-    let n = norm(&cs);
+    let (n, n_lo) = norm_dd(&cs);
     if (n - 1.0).abs() <= 2.0 * f64::EPSILON {
         (cs, n)
     } else {
-        (cs.map(|x| x / n), n)
+        // Each part divided by the norm with its rounding error carried: rounded about once.
+        (cs.map(|x| quotient((x, 0.0), n, n_lo)), n)
     }
 }
 
@@ -215,7 +216,18 @@ impl Rotation {
         if cs == [0.0, 0.0] {
             return Err(RotationError::ZeroComplex);
         }
-        let (cs, n) = unit(cs);
+        // Past 1e300 (or all below 1e-300) scaled by 2∓⁶⁰⁰ first, exactly, so that the norm and
+        // the quotients neither overflow nor lose digits below the normal numbers.
+        let big = cs[0].abs().max(cs[1].abs());
+        let k = if big > 1e300 {
+            2f64.powi(-600)
+        } else if big < 1e-300 {
+            2f64.powi(600)
+        } else {
+            1.0
+        };
+        let (cs, n) = unit(cs.map(|x| x * k));
+        let n = n / k;
         Ok(Reading {
             rotation: Rotation::plane(cs),
             error: (n - 1.0).abs().clamp(f64::EPSILON, PI),
@@ -246,7 +258,13 @@ impl Rotation {
             -(big.log2().floor() as i32)
         };
         let [[a, b], [c, d]] = m.map(|row| row.map(|x| scale(x, exponent)));
+        // (A matrix too large for ‖MᵀM − I‖ to be a number is as far from a rotation as any.)
         let (orthogonality, _) = matrix2_defects(m);
+        let orthogonality = if orthogonality.is_nan() {
+            f64::INFINITY
+        } else {
+            orthogonality
+        };
         let det_scaled = dot([a, -b], [d, c]);
         if det_scaled <= 0.0 {
             return Err(RotationError::NotARotation {
