@@ -331,7 +331,7 @@ fn what_is_not_in_the_plane_is_refused_or_projected() {
     let e = stderr(&a);
     assert!(e.contains("projected to the plane (--project)"), "{e}");
     assert!(
-        e.contains("roll 0.05235987755982") && e.contains("tz = 0.5"),
+        e.contains("roll 0.05236 rad (3°) and pitch 0.08727 rad (5°)") && e.contains("tz = 0.5"),
         "{e}"
     );
     // Within --tolerance, no word: a tilt of 1e-9 rad.

@@ -115,7 +115,8 @@ pub struct Read {
 
 /// The message of [`FormError::OutOfPlane`].
 fn out_of_plane(tilt: f64, [roll, pitch]: [f64; 2], height: f64) -> String {
-    let degrees = |a: f64| shortest(crate::rotation::from_radians(a, AngleUnit::Degrees));
+    let degrees =
+        |a: f64| crate::format::short(crate::rotation::from_radians(a, AngleUnit::Degrees));
     let mut what = Vec::new();
     if tilt > 0.0 {
         what.push(format!(

@@ -207,10 +207,18 @@ impl fmt::Display for Warning {
             } => {
                 let mut dropped = Vec::new();
                 if roll != 0.0 || pitch != 0.0 {
+                    // (Sizes: to 4 digits, as the tilt they make.)
+                    let size = |a: f64| {
+                        format!(
+                            "{} rad ({}°)",
+                            short(a),
+                            short(from_radians(a, AngleUnit::Degrees))
+                        )
+                    };
                     dropped.push(format!(
                         "roll {} and pitch {} (ZYX)",
-                        fmt_angle(roll),
-                        fmt_angle(pitch)
+                        size(roll),
+                        size(pitch)
                     ));
                 }
                 if height != 0.0 {
