@@ -869,3 +869,63 @@ fn extreme_values_in_the_plane() {
         "{e}"
     );
 }
+
+#[test]
+fn planar_trajectories_are_streams_as_any_other() {
+    let dir = common::cli::tempdir();
+    let (mut gt, mut est) = (
+        String::from("timestamp,x,y,theta\n"),
+        String::from("timestamp,x,y,theta\n"),
+    );
+    let (mut gt_tum, mut est_tum) = (String::new(), String::new());
+    for i in 0..40 {
+        let t = f64::from(i) * 0.1;
+        let (x, y, th) = (t.cos(), t.sin(), (t * 0.5).sin());
+        let (ex, ey, eth) = (x + 0.01 * (7.0 * t).sin(), y + 0.01, th + 0.001);
+        gt.push_str(&format!("{t},{x},{y},{th}\n"));
+        est.push_str(&format!("{t},{ex},{ey},{eth}\n"));
+        let q = |a: f64| format!("0 0 {} {}", (a / 2.0).sin(), (a / 2.0).cos());
+        gt_tum.push_str(&format!("{t} {x} {y} 0 {}\n", q(th)));
+        est_tum.push_str(&format!("{t} {ex} {ey} 0 {}\n", q(eth)));
+    }
+    let write = |name: &str, text: &str| {
+        let path = dir.join(name);
+        std::fs::write(&path, text).unwrap();
+        path.to_str().unwrap().to_string()
+    };
+    let (g, e) = (write("gt.csv", &gt), write("est.csv", &est));
+    let (gt_t, est_t) = (write("gt.tum", &gt_tum), write("est.tum", &est_tum));
+    // The same errors as the trajectories lifted to TUM files (within their quaternions' rounding).
+    for metric in ["ape", "rpe"] {
+        let planar = ok(&[metric, &g, &e, "--precision", "9"]);
+        let space = ok(&[metric, &gt_t, &est_t, "-i", "tum", "--precision", "9"]);
+        assert_eq!(planar, space, "{metric}");
+    }
+    // Aligned in the plane, and written back as pose2.
+    let aligned = ok(&["align", &g, &e, "--apply", "--precision", "6"]);
+    assert!(aligned.starts_with("timestamp,x,y,theta\n0,"), "{aligned}");
+    assert_eq!(aligned.lines().count(), 41);
+    assert!(ok(&["check", "--trajectory", "--file", &g]).starts_with("poses=40 duration=3.9"));
+}
+
+#[test]
+fn convert_to_all_shows_a_turn_about_z_in_the_plane_too() {
+    let out = ok(&[
+        "convert", "--from", "pose2", "--to", "all", "-d", "1", "2", "30",
+    ]);
+    assert!(out.starts_with("translation           1 2 0\n"), "{out}");
+    assert!(
+        out.contains("theta (rad, deg)      0.5235987755982989 30\n"),
+        "{out}"
+    );
+    assert!(
+        out.contains("complex (c s)         0.8660254037844386 0.5\n"),
+        "{out}"
+    );
+    assert!(out.contains("euler ZYX (deg)       30 0 0\n"), "{out}");
+    // A rotation in space that is not about z has no planar lines.
+    let out = ok(&[
+        "convert", "--from", "ypr", "--to", "all", "-d", "30", "10", "0",
+    ]);
+    assert!(!out.contains("theta") && !out.contains("complex"), "{out}");
+}

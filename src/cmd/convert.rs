@@ -91,6 +91,17 @@ fn everything(
         "rotvec (rad)",
         &rotation.to_rotvec(AngleUnit::Radians),
     ));
+    if rotation.tilt() == 0.0 {
+        // A turn about z: in the plane too.
+        out.push(line(
+            "theta (rad, deg)",
+            &[
+                rotation.to_angle(AngleUnit::Radians),
+                rotation.to_angle(AngleUnit::Degrees),
+            ],
+        ));
+        out.push(line("complex (c s)", &rotation.to_complex()));
+    }
     for seq in std::iter::once(EulerSequence::ZYX)
         .chain((plan.seq != EulerSequence::ZYX).then_some(plan.seq))
     {
