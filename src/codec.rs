@@ -71,15 +71,21 @@ fn no_translation(from: Form, to: &[Output], input: &Input) -> Option<String> {
             match unread.len() {
                 0 => String::new(),
                 _ => format!(
-                    "; the columns {} are not read as it: a translation's columns are tx,ty,tz",
-                    unread.join(",")
+                    "; the columns {} are not read as it: a translation's columns are {}",
+                    unread.join(","),
+                    if from.is_planar() {
+                        "x,y with theta (pose2), or with a pose2-matrix's last row p31,p32,p33"
+                    } else {
+                        "tx,ty,tz"
+                    }
                 ),
             }
         }
         Source::Json(Some(object)) => match object.keys().find(|k| position(k)) {
             Some(key) => format!(
-                "; the member \"{}\" is not read as it: a pose is read from the key of a pose form (tq, t_ypr, pose, pose34)",
-                String::from_utf8_lossy(key)
+                "; the member \"{}\" is not read as it: a pose is read from the key of a pose form ({})",
+                String::from_utf8_lossy(key),
+                crate::form::layout::pose_keys()
             ),
             None => String::new(),
         },
@@ -168,12 +174,7 @@ impl Codec {
             Some(output) if poses && !rotation_only => Err(Error::usage(format!(
                 "{} holds only the rotation of a pose; add --rotation-only to drop the translation, or write a pose form ({})",
                 output.item().label,
-                crate::form::table::TABLE
-                    .iter()
-                    .filter(|row| row.kind.is_pose())
-                    .map(|row| row.kind.name())
-                    .collect::<Vec<_>>()
-                    .join(", ")
+                crate::form::layout::pose_forms()
             ))),
             _ => Ok(()),
         }

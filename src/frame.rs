@@ -256,6 +256,14 @@ impl Frames {
         }
     }
 
+    /// Whether turns about z stay turns about z once re-expressed (no change of frames, or changes
+    /// that keep the plane): planar values are compared and reported in the plane only then.
+    pub fn keep_the_plane(&self) -> bool {
+        let quarter = crate::rotation::Rotation::from_angle(crate::rotation::Angle::degrees(90.0))
+            .expect("a finite angle");
+        self.pose(&Pose::from(quarter)).rotation.tilt() == 0.0
+    }
+
     /// A point or vector given in the body frame's old axes, in the world frame's new axes once the
     /// pose has moved it: S_w applied to the result.
     pub fn world_point(&self, v: [f64; 3]) -> [f64; 3] {

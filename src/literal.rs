@@ -56,7 +56,8 @@ pub const LITERAL_HELP: &str =
 axis-angle:0,0,1,90deg, rotvec:0,0,1.57, euler:90deg,0,0 (in --seq), ZYX:90deg,0,0 (any sequence), \
 rx:30deg, ry:30deg, rz:30deg; poses: pose:(16 values), pose34:(12 values), tq:tx,ty,tz,w,x,y,z, \
 t-euler:tx,ty,tz,a1,a2,a3, t:x,y,z (a translation); from-to:ux,uy,uz,vx,vy,vz (the smallest \
-rotation taking u to v), look-at:fx,fy,fz,ux,uy,uz (the frame looking along f, u up); or inv:LITERAL";
+rotation taking u to v), look-at:fx,fy,fz,ux,uy,uz (the frame looking along f, u up); in the plane: \
+angle:θ, complex:c,s, matrix2:(4 values), pose2:x,y,θ, pose2-matrix:(9 values); or inv:LITERAL";
 
 /// How the names of literals resolve: the sequence of `euler:` and `t-euler:`, and whether `quat:`
 /// and `tq:` are x y z w.

@@ -929,3 +929,109 @@ fn convert_to_all_shows_a_turn_about_z_in_the_plane_too() {
     ]);
     assert!(!out.contains("theta") && !out.contains("complex"), "{out}");
 }
+
+#[test]
+fn what_the_review_found() {
+    // A passive pose2-matrix is the transformation of coordinates of the pose projected to the
+    // plane: the pose projected first, then inverted.
+    let projected = numbers(&ok(&[
+        "convert",
+        "--from",
+        "t-euler",
+        "--to",
+        "pose2",
+        "--project",
+        "-q",
+        "1",
+        "2",
+        "5",
+        "0.5",
+        "0.2",
+        "0.1",
+    ]));
+    let passive = numbers(&ok(&[
+        "convert",
+        "--from",
+        "t-euler",
+        "--to",
+        "pose2-matrix",
+        "--project",
+        "--passive",
+        "-q",
+        "1",
+        "2",
+        "5",
+        "0.5",
+        "0.2",
+        "0.1",
+    ]));
+    let (c, s) = (projected[2].cos(), projected[2].sin());
+    let want = [
+        c,
+        s,
+        -(c * 1.0 + s * 2.0),
+        -s,
+        c,
+        -(-s * 1.0 + c * 2.0),
+        0.0,
+        0.0,
+        1.0,
+    ];
+    assert!(
+        passive
+            .iter()
+            .zip(want)
+            .all(|(a, b)| (a - b).abs() < 4.0 * EPS * 3.0),
+        "{passive:?}"
+    );
+    // Frames that take z elsewhere make planar turns turns in space: diff and check say so.
+    assert_eq!(
+        ok(&[
+            "diff",
+            "angle:10deg",
+            "angle:30deg",
+            "-d",
+            "--precision",
+            "9",
+            "--world",
+            "flu:luf",
+            "--body",
+            "flu:luf"
+        ]),
+        "20 0 1 0\n"
+    );
+    assert!(
+        ok(&["check", "--from", "angle", "0.5", "--world", "flu:luf", "--body", "flu:luf"])
+            .contains("axis=0,1,0")
+    );
+    // The planar forms' names are common words: where a form in space fits as well, it is read.
+    assert_eq!(
+        stdout(
+            &piped(
+                &["convert", "--to", "ypr"],
+                "t,qw,qx,qy,qz,theta\n0,1,0,0,0,0.5\n"
+            )
+            .success()
+        ),
+        "t,yaw,pitch,roll,theta\n0,0,0,0,0.5\n"
+    );
+    assert_eq!(
+        stdout(
+            &piped(
+                &["convert", "--to", "ypr"],
+                "{\"quat\":[1,0,0,0],\"angle\":0.5}\n"
+            )
+            .success()
+        ),
+        "{\"ypr\":[0,0,0],\"angle\":0.5}\n"
+    );
+    // rot diff's own report (angle and axis) is not a turn in the plane.
+    let e = stderr(
+        &piped(
+            &["convert", "--to", "ypr"],
+            "{\"angle\":0.5,\"axis\":[0,0,1]}\n",
+        )
+        .code(1),
+    );
+    assert!(e.contains("the object names no form"), "{e}");
+}

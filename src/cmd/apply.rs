@@ -2,6 +2,14 @@
 //! vectors, R v (equal to p v p* of §3.3.3), given as values or read from a stream; a planar literal
 //! moves points of the plane, x y.
 
+use crate::cli::{ApplyArgs, OutputArgs};
+use crate::diag::{Diagnostics, Error, Location};
+use crate::io::Item;
+use crate::literal::{parse_operand, Operand};
+use crate::plan::{Holds, Plan, Source};
+use crate::stream;
+use crate::value::Value;
+
 /// A vector of the plane, x y.
 const PLANE_VECTOR: Item = Item {
     label: "a vector of the plane",
@@ -11,15 +19,7 @@ const PLANE_VECTOR: Item = Item {
     shape: crate::io::Shape::Array,
 };
 
-use crate::cli::{ApplyArgs, OutputArgs};
-use crate::diag::{Diagnostics, Error, Location};
-use crate::io::Item;
-use crate::literal::{parse_operand, Operand};
-use crate::plan::{Holds, Plan, Source};
-use crate::stream;
-use crate::value::Value;
-
-/// The vector of a record's values (x y z, which take no unit).
+/// The vector of a record's values (x y z, or x y of the plane with z = 0; they take no unit).
 pub(super) fn vector(values: &[Value], at: Location) -> Result<[f64; 3], Error> {
     if values.iter().any(|v| v.unit.is_some()) {
         return Err(Error::record(

@@ -55,7 +55,9 @@ pub fn run(args: &CheckArgs, diag: &mut Diagnostics) -> Result<(), Error> {
         Checks::None => {}
     }
     let first_report = items.len();
-    if from.is_planar() {
+    // (Frames that take z elsewhere make the turns ones in space: reported as such.)
+    let planar = from.is_planar() && plan.frames.keep_the_plane();
+    if planar {
         items.push(THETA);
     } else {
         items.extend([
@@ -118,7 +120,7 @@ pub fn run(args: &CheckArgs, diag: &mut Diagnostics) -> Result<(), Error> {
             match from.read(values, &quiet) {
                 Ok(read) => report(
                     &plan.frames.pose(&read.pose).rotation,
-                    from.is_planar(),
+                    planar,
                     seq,
                     plan.options.unit,
                     &mut results[first_report..],

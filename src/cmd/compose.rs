@@ -151,7 +151,7 @@ pub fn run(args: &ComposeArgs, diag: &mut Diagnostics) -> Result<(), Error> {
             given: from,
             // Text names no form: planar literals compose with planar values.
             fallback: Some(match default(None) {
-                Some(Output::Form(f)) if f.is_planar() && !ops.forms.is_empty() => f,
+                Some(Output::Form(f)) if f.is_planar() => f,
                 _ => plan.quat(),
             }),
         },

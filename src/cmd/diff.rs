@@ -249,10 +249,11 @@ pub fn run(args: &DiffArgs, diag: &mut Diagnostics) -> Result<(), Error> {
         Operand::Stream => from.is_pose(),
     }) || max_distance.is_some();
     // In the plane the turn of A⁻¹B is an angle with its sign, about z.
-    let planar = [&a, &b].iter().all(|op| match op {
-        Operand::Literal(l) => l.form.is_some_and(|f| f.is_planar()),
-        Operand::Stream => from.is_planar(),
-    });
+    let planar = plan.frames.keep_the_plane()
+        && [&a, &b].iter().all(|op| match op {
+            Operand::Literal(l) => l.form.is_some_and(|f| f.is_planar()),
+            Operand::Stream => from.is_planar(),
+        });
     let mut outputs = if planar {
         vec![THETA]
     } else {

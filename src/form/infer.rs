@@ -20,6 +20,17 @@ fn fitting(names: &[String]) -> Vec<(Form, BTreeSet<&'static str>)> {
         .collect()
 }
 
+/// Of forms that fit a header or an object, those in space where there are any: the names of the
+/// planar forms (`theta`, `c`, `s`, `x`, `y`, `angle`) are common words, which a stream of
+/// rotations in space may hold as well.
+fn in_space_first<T>(fits: Vec<T>, form: impl Fn(&T) -> Form) -> Vec<T> {
+    if fits.iter().any(|t| !form(t).is_planar()) {
+        fits.into_iter().filter(|t| !form(t).is_planar()).collect()
+    } else {
+        fits
+    }
+}
+
 /// What each form's columns are, for messages: each kind's with its default parameters, and the
 /// Euler forms' by their sequence.
 fn expected() -> String {
@@ -48,7 +59,7 @@ fn expected() -> String {
 /// rotation's, so the pose wins). Where two forms have the same columns in another order (`quat` w
 /// first or last, `ypr` and `rpy`), they are one rotation, and the order of the header picks one.
 pub fn from_columns(names: &[String], at: Location) -> Result<Form, Error> {
-    let fits = fitting(names);
+    let fits = in_space_first(fitting(names), |(f, _)| *f);
     // Drop a form whose columns are a part of another's.
     let largest: Vec<&(Form, BTreeSet<&str>)> = fits
         .iter()
@@ -112,9 +123,13 @@ pub fn from_columns(names: &[String], at: Location) -> Result<Form, Error> {
 /// that is an object with the keys w, x, y, z (a quaternion, as ROS messages hold one).
 pub fn from_keys(object: Object, at: Location) -> Result<(Form, String), Error> {
     let keys: Vec<&[u8]> = object.keys().collect();
+    // ("angle" next to "axis" is the report of rot diff or check, not a turn in the plane.)
+    let report = keys.contains(&&b"axis"[..]);
     let named: Vec<Form> = Form::all()
         .filter(|f| keys.contains(&f.item().key.as_bytes()))
+        .filter(|f| !(report && *f == Form::Angle))
         .collect();
+    let named = in_space_first(named, |f| *f);
     let text = |k: &[u8]| String::from_utf8_lossy(k).into_owned();
     match named[..] {
         [form] => return Ok((form, form.item().key.to_string())),

@@ -102,6 +102,26 @@ pub fn forms_help() -> String {
     text
 }
 
+/// The names of the pose forms, for messages: "pose, pose34, tq, ...".
+pub fn pose_forms() -> String {
+    let names: Vec<&str> = TABLE
+        .iter()
+        .filter(|row| row.kind.is_pose())
+        .map(|row| row.kind.name())
+        .collect();
+    names.join(", ")
+}
+
+/// The JSON keys of the pose forms (with their default parameters), for messages.
+pub fn pose_keys() -> String {
+    let keys: Vec<&str> = TABLE
+        .iter()
+        .filter(|row| row.kind.is_pose())
+        .map(|row| row.key)
+        .collect();
+    keys.join(", ")
+}
+
 /// Every name of a form that the help lists (aliases included), for completions.
 pub fn listed_names() -> impl Iterator<Item = &'static str> {
     TABLE

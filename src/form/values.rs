@@ -5,7 +5,7 @@ use super::{Checks, Form, QuatOrder, Role};
 use crate::diag::{ErrorKind, Warning};
 use crate::format::shortest;
 use crate::rotation::{
-    matrix2_defects, matrix_defects, quat_norm, Angle, AngleUnit, Pose, QuatSign, Reading,
+    dot, matrix2_defects, matrix_defects, quat_norm, Angle, AngleUnit, Pose, QuatSign, Reading,
     Rotation, RotationError,
 };
 use crate::value::Value;
@@ -419,18 +419,24 @@ impl Form {
     /// Writes a planar form: the turn about z of the rotation (its yaw), and x y.
     #[inline]
     fn write_planar(&self, pose: &Pose, options: &FormOptions, out: &mut [f64]) {
-        let pose = match self {
-            Form::Pose2Matrix if options.passive => pose.inverse(),
-            _ => *pose,
-        };
-        let [c, s] = pose.rotation.to_complex();
         let [x, y, _] = pose.translation;
+        let angle = || pose.rotation.to_angle(options.unit);
+        let [c, s] = match self {
+            Form::Angle | Form::Pose2 => [0.0; 2],
+            _ => pose.rotation.to_complex(),
+        };
         match self {
-            Form::Angle => out[0] = pose.rotation.to_angle(options.unit),
+            Form::Angle => out[0] = angle(),
             Form::Complex => out.copy_from_slice(&[c, s]),
             Form::Matrix2 if options.passive => out.copy_from_slice(&[c, s, -s, c]),
             Form::Matrix2 => out.copy_from_slice(&[c, -s, s, c]),
-            Form::Pose2 => out.copy_from_slice(&[x, y, pose.rotation.to_angle(options.unit)]),
+            Form::Pose2 => out.copy_from_slice(&[x, y, angle()]),
+            Form::Pose2Matrix if options.passive => {
+                // The transformation of coordinates [C, −C t] of the pose in the plane (projected
+                // first, then inverted).
+                let [px, py] = [dot([c, s], [x, y]), dot([-s, c], [x, y])];
+                out.copy_from_slice(&[c, s, -px, -s, c, -py, 0.0, 0.0, 1.0]);
+            }
             Form::Pose2Matrix => out.copy_from_slice(&[c, -s, x, s, c, y, 0.0, 0.0, 1.0]),
             _ => unreachable!("{self} is not planar"),
         }

@@ -87,7 +87,10 @@ impl Mean {
         match (&mut self.plane, pose.rotation.held_plane()) {
             (Some(sums), Some(cs)) => {
                 for (sum, x) in sums.iter_mut().zip(cs) {
-                    sum.add(w * x);
+                    // w·x with its rounding error.
+                    let p = w * x;
+                    sum.add(p);
+                    sum.add(w.mul_add(x, -p));
                 }
             }
             (plane, _) => *plane = None,
@@ -139,6 +142,9 @@ impl Mean {
                 count: self.count,
             });
         }
+        if let Some([c, s]) = self.plane {
+            return self.planar(c.value(), s.value(), weight, t);
+        }
         // M in two parts, the rounded sum and what rounding left (not divided by Σw, which would
         // round it again: the eigenvector does not depend on M's scale).
         let (mut hi, mut lo) = (Matrix4::zeros(), Matrix4::zeros());
@@ -149,9 +155,6 @@ impl Mean {
                 hi[(a, b)] = v;
                 lo[(a, b)] = rest;
             }
-        }
-        if let Some([c, s]) = self.plane {
-            return self.planar(c.value(), s.value(), weight, t);
         }
         let p = principal(&hi, &lo).ok_or(MeanError::TooLarge)?;
         let gap = (p.first - p.second) / p.first;

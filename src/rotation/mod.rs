@@ -30,6 +30,7 @@ pub use axes::{AxisMap, Reexpression};
 pub use euler::{Axis, EulerAngles, EulerSequence, ParseSequenceError};
 pub use matrix::matrix_defects;
 pub use mean::{Average, Mean, MeanError};
+pub(crate) use ops::dot;
 pub use ops::hat;
 pub use planar::matrix2_defects;
 pub use pose::Pose;
@@ -55,15 +56,26 @@ pub struct Reading {
 }
 
 /// A rotation: one element of SO(3), read actively.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug)]
 pub struct Rotation {
     held: Held,
+}
+
+impl PartialEq for Rotation {
+    /// The same rotation, with the same quaternion sign (a turn in the plane: the same complex
+    /// number, whatever angle it keeps; held in the plane and in space: the same quaternion).
+    fn eq(&self, other: &Rotation) -> bool {
+        match (self.held, other.held) {
+            (Held::Plane(a), Held::Plane(b)) => a.cs == b.cs,
+            _ => self.wxyz() == other.wxyz(),
+        }
+    }
 }
 
 /// How a rotation is held: a unit quaternion, or, for a turn about z made in the plane (a planar
 /// form's values, and what planar operations make of them), the unit complex number of §3.3.1, so
 /// that planar values go through the core without a detour through half angles.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug)]
 enum Held {
     /// The unit quaternion, with the sign it was made with.
     Space(UnitQuaternion<f64>),

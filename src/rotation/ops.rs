@@ -9,7 +9,7 @@ use super::quat::positive;
 use super::{normalized, Rotation, RotationError};
 
 /// Σ aᵢ·bᵢ, rounded about once (Ogita–Rump–Oishi Dot2).
-pub(super) fn dot<const N: usize>(a: [f64; N], b: [f64; N]) -> f64 {
+pub(crate) fn dot<const N: usize>(a: [f64; N], b: [f64; N]) -> f64 {
     let (mut sum, mut err) = (0.0f64, 0.0f64);
     for i in 0..N {
         let p = a[i] * b[i];

@@ -1,10 +1,11 @@
 //! Rotations in the plane, SO(2) (§3.3.1): the turn by θ about z is the unit complex number
 //! z = cos θ + i sin θ, and the product of two complex numbers composes their turns.
 //!
-//! A turn made in the plane is held as its complex number ([`super::Held::Plane`]), so that planar
-//! values and planar operations (composition, inversion, turning a vector, the angle between two
-//! turns, slerp) never take the detour through the half angles of a quaternion, which would cost an
-//! ulp each way. Where a planar turn meets a rotation in space it is lifted to its quaternion
+//! A turn made in the plane is held as its complex number and, where it was made from one, its
+//! angle ([`Turn`], in [`super::Held::Plane`]), so that planar values and planar operations
+//! (composition, inversion, turning a vector, the angle between two turns, slerp) never take the
+//! detour through the half angles of a quaternion, which would cost an ulp each way, and angles
+//! come back to the bit. Where a planar turn meets a rotation in space it is lifted to its quaternion
 //! (cos θ/2, 0, 0, sin θ/2); a rotation in space is projected back to the plane by its yaw.
 
 use super::angle::{from_radians, Angle, AngleUnit};
@@ -24,14 +25,6 @@ pub(super) struct Turn {
     pub(super) cs: [f64; 2],
     /// θ, or NaN where it is not known (a turn made from a complex number or a matrix).
     angle: Angle,
-}
-
-impl PartialEq for Turn {
-    /// The same complex number, and the same angle (in radians) or none.
-    fn eq(&self, other: &Turn) -> bool {
-        let radians = |t: &Turn| t.angle().map(|a| a.to_radians());
-        self.cs == other.cs && radians(self) == radians(other)
-    }
 }
 
 impl Turn {
@@ -303,7 +296,9 @@ impl Rotation {
     }
 
     /// The angle θ ∈ (−π, π] (in `unit`) of the rotation's turn about z, as [`Rotation::to_complex`]
-    /// takes it: atan2(s, c) of its own complex number, rounded once.
+    /// takes it: the angle a turn in the plane was made with (converted with one rounding to
+    /// another unit), else atan2(s, c) of its complex number, rounded once; for a rotation in space
+    /// the angle of its quaternion about z, or its yaw.
     pub fn to_angle(&self, unit: AngleUnit) -> f64 {
         let half_turn = from_radians(PI, unit);
         if let Some(turn) = self.held_turn() {
@@ -526,5 +521,17 @@ mod tests {
         assert!((tilted.tilt().to_degrees() - 10.0).abs() < 1e-12);
         assert!((tilted.to_angle(AngleUnit::Degrees) - 90.0).abs() < 1e-12);
         assert_eq!(z.compose(&z.inverse()), Rotation::identity());
+        // One rotation, however it is held: in the plane, in space, with or without its angle.
+        assert_eq!(z, space);
+        assert_eq!(
+            z,
+            Rotation::from_complex([0.0, 1.0], 1e-5).unwrap().rotation
+        );
+        assert_eq!(
+            Rotation::identity(),
+            Rotation::from_quat([1.0, 0.0, 0.0, 0.0], 1e-5)
+                .unwrap()
+                .rotation
+        );
     }
 }

@@ -270,9 +270,9 @@ impl Poses {
         if !form.is_pose() {
             return Err(Error::usage(format!(
                 "{} holds rotations ({form}), not poses: trajectories are compared as poses (a \
-                 TUM, KITTI or EuRoC file, or CSV or JSON of a pose form: tq, pose34, pose, \
-                 t-euler)",
-                spec.what()
+                 TUM, KITTI or EuRoC file, or CSV or JSON of a pose form: {})",
+                spec.what(),
+                crate::form::layout::pose_forms()
             )));
         }
         let poses = Poses {
