@@ -41,14 +41,8 @@ impl Rotation {
         }
         // Scale by a power of two (exactly) where the entries are far from 1, so that the determinant
         // and the iterations can neither overflow nor underflow. The polar factor does not change.
-        let big = m.iter().flatten().fold(0.0f64, |b, x| b.max(x.abs()));
-        if big == 0.0 {
+        let Some(exponent) = unit_exponent(m.iter().flatten()) else {
             return Err(RotationError::NotARotation { det: 0.0 });
-        }
-        let exponent = if (0.5..2.0).contains(&big) {
-            0
-        } else {
-            -(big.log2().floor() as i32)
         };
         let scaled = m.map(|row| row.map(|x| scale(x, exponent)));
         let det_scaled = det(&scaled);
@@ -81,6 +75,17 @@ impl Rotation {
             Some([c, s]) => [[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]],
             None => quaternion_matrix(self.wxyz()),
         }
+    }
+}
+
+/// The power of two e that brings the largest of `values` into [1, 2) (0 where it is within
+/// [0.5, 2) already); none where all are 0.
+pub(super) fn unit_exponent<'a>(values: impl IntoIterator<Item = &'a f64>) -> Option<i32> {
+    let big = values.into_iter().fold(0.0f64, |b, x| b.max(x.abs()));
+    match big {
+        0.0 => None,
+        b if (0.5..2.0).contains(&b) => Some(0),
+        b => Some(-(b.log2().floor() as i32)),
     }
 }
 

@@ -10,7 +10,7 @@
 
 use super::angle::{from_radians, Angle, AngleUnit};
 use super::atan::{atan2_dd, two_sum};
-use super::matrix::{matrix_defects, scale, Matrix};
+use super::matrix::{matrix_defects, scale, unit_exponent, Matrix};
 use super::ops::dot;
 use super::{norm, norm_dd, Axis, EulerSequence, Reading, Rotation, RotationError, Warning};
 use std::f64::consts::PI;
@@ -209,18 +209,11 @@ impl Rotation {
         if cs == [0.0, 0.0] {
             return Err(RotationError::ZeroComplex);
         }
-        // Past 1e300 (or all below 1e-300) scaled by 2∓⁶⁰⁰ first, exactly, so that the norm and
-        // the quotients neither overflow nor lose digits below the normal numbers.
-        let big = cs[0].abs().max(cs[1].abs());
-        let k = if big > 1e300 {
-            2f64.powi(-600)
-        } else if big < 1e-300 {
-            2f64.powi(600)
-        } else {
-            1.0
-        };
-        let (cs, n) = unit(cs.map(|x| x * k));
-        let n = n / k;
+        // Scaled by a power of two first (exactly), so that the norm and the quotients neither
+        // overflow nor lose digits below the normal numbers.
+        let e = unit_exponent(&cs).expect("not zero");
+        let (cs, n) = unit(cs.map(|x| scale(x, e)));
+        let n = scale(n, -e);
         Ok(Reading {
             rotation: Rotation::plane(cs),
             error: (n - 1.0).abs().clamp(f64::EPSILON, PI),
@@ -241,14 +234,8 @@ impl Rotation {
         }
         // Scaled by a power of two (exactly) where the entries are far from 1, so that the
         // determinant neither overflows nor underflows; the polar factor does not change.
-        let big = m.iter().flatten().fold(0.0f64, |b, x| b.max(x.abs()));
-        if big == 0.0 {
+        let Some(exponent) = unit_exponent(m.iter().flatten()) else {
             return Err(RotationError::NotARotation { det: 0.0 });
-        }
-        let exponent = if (0.5..2.0).contains(&big) {
-            0
-        } else {
-            -(big.log2().floor() as i32)
         };
         let [[a, b], [c, d]] = m.map(|row| row.map(|x| scale(x, exponent)));
         // (A matrix too large for ‖MᵀM − I‖ to be a number is as far from a rotation as any.)
