@@ -212,11 +212,7 @@ impl Codec {
                         .map_err(|e| form_error(e, at))?;
                     diag.warn_if(at, warning)?;
                     // A planar angle (of angle and pose2) unwraps alone.
-                    let planar = match form {
-                        Form::Angle => Some(0),
-                        Form::Pose2 => Some(2),
-                        _ => None,
-                    };
+                    let planar = self.angles.as_ref().and_then(|_| form.planar_angle());
                     if let (Some(angles), Some(k)) = (&mut self.angles, planar) {
                         let now = out[k];
                         let near = angles[i].map_or(now, |[last, ..]| {

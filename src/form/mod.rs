@@ -195,6 +195,15 @@ impl Form {
         self.kind().is_planar()
     }
 
+    /// Where a planar form holds its angle θ among its values (none for the others, and for the
+    /// planar forms without one).
+    pub fn planar_angle(&self) -> Option<usize> {
+        let values = self.kind().row().values;
+        self.is_planar()
+            .then(|| values.iter().position(|v| v.role == Role::Angle))
+            .flatten()
+    }
+
     /// The options that read or write this form, for messages: `--from tq --scalar-last`, `--from
     /// rpy`, `--from t-euler --seq ZXZ` (the flag itself left to the caller: `tq --scalar-last`).
     pub fn option(&self) -> String {
