@@ -597,7 +597,7 @@ _rot() {
             return 0
             ;;
         rot__subcmd__compose)
-            opts="-f -t -d -q -i -o -h --max-dt --offset --by-index --interpolate --from --to --rotation-only --seq --scalar-last --degrees --angle-order --passive --tolerance --world --body --axes --gimbal-tolerance --quat-sign --euler-continuity --project --precision --strict --quiet --input --output --format --file --out --columns --key --no-header --delimiter --stamp-unit --keep-input --on-error --help"
+            opts="-f -t -d -q -i -o -j -h --max-dt --offset --by-index --interpolate --from --to --rotation-only --seq --scalar-last --degrees --angle-order --passive --tolerance --world --body --axes --gimbal-tolerance --quat-sign --euler-continuity --project --precision --strict --quiet --input --output --format --file --out --columns --key --no-header --delimiter --stamp-unit --keep-input --on-error --threads --piece-bytes --help"
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
                 return 0
@@ -711,6 +711,18 @@ _rot() {
                     COMPREPLY=($(compgen -W "fail skip pass" -- "${cur}"))
                     return 0
                     ;;
+                --threads)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                -j)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --piece-bytes)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
                 *)
                     COMPREPLY=()
                     ;;
@@ -719,7 +731,7 @@ _rot() {
             return 0
             ;;
         rot__subcmd__convert)
-            opts="-f -t -d -q -i -o -h --from --to --rotation-only --seq --scalar-last --degrees --angle-order --passive --tolerance --world --body --axes --gimbal-tolerance --quat-sign --euler-continuity --project --precision --strict --quiet --input --output --format --file --out --columns --key --no-header --delimiter --stamp-unit --keep-input --on-error --help"
+            opts="-f -t -d -q -i -o -j -h --from --to --rotation-only --seq --scalar-last --degrees --angle-order --passive --tolerance --world --body --axes --gimbal-tolerance --quat-sign --euler-continuity --project --precision --strict --quiet --input --output --format --file --out --columns --key --no-header --delimiter --stamp-unit --keep-input --on-error --threads --piece-bytes --help"
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
                 return 0
@@ -823,6 +835,18 @@ _rot() {
                     ;;
                 --on-error)
                     COMPREPLY=($(compgen -W "fail skip pass" -- "${cur}"))
+                    return 0
+                    ;;
+                --threads)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                -j)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --piece-bytes)
+                    COMPREPLY=($(compgen -f "${cur}"))
                     return 0
                     ;;
                 *)
@@ -1363,7 +1387,7 @@ _rot() {
             return 0
             ;;
         rot__subcmd__invert)
-            opts="-f -t -d -q -i -o -h --from --to --rotation-only --seq --scalar-last --degrees --angle-order --passive --tolerance --world --body --axes --gimbal-tolerance --quat-sign --euler-continuity --project --precision --strict --quiet --input --output --format --file --out --columns --key --no-header --delimiter --stamp-unit --keep-input --on-error --help"
+            opts="-f -t -d -q -i -o -j -h --from --to --rotation-only --seq --scalar-last --degrees --angle-order --passive --tolerance --world --body --axes --gimbal-tolerance --quat-sign --euler-continuity --project --precision --strict --quiet --input --output --format --file --out --columns --key --no-header --delimiter --stamp-unit --keep-input --on-error --threads --piece-bytes --help"
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
                 return 0
@@ -1467,6 +1491,18 @@ _rot() {
                     ;;
                 --on-error)
                     COMPREPLY=($(compgen -W "fail skip pass" -- "${cur}"))
+                    return 0
+                    ;;
+                --threads)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                -j)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --piece-bytes)
+                    COMPREPLY=($(compgen -f "${cur}"))
                     return 0
                     ;;
                 *)

@@ -217,6 +217,8 @@ ns\t'Nanoseconds, an integer (EuRoC)'"
 complete -c rot -n "__fish_rot_using_subcommand convert" -l on-error -d 'What to do with a bad record' -r -f -a "fail\t'Stop with status 1, after writing every earlier record'
 skip\t'Drop the record (with a message), and go on'
 pass\t'Write the record with empty (CSV, text) or null (JSON) results, so no row is lost'"
+complete -c rot -n "__fish_rot_using_subcommand convert" -s j -l threads -d 'Convert a stream on N threads [default: the machine\'s cores]; -j1 reads, converts and writes on one. The output, the messages and the exit status are those of one thread, byte for byte. A run whose records carry state from one to the next (--quat-sign continuous, --euler-continuity) is on one thread, and so is what follows a record longer than several pieces, or input that most cuts fall within (pretty-printed JSON)' -r
+complete -c rot -n "__fish_rot_using_subcommand convert" -l piece-bytes -d 'About how many bytes of input each thread is given at a time (for tests) [default: 4 MiB shared out, 64 KiB to 1 MiB a piece]' -r
 complete -c rot -n "__fish_rot_using_subcommand convert" -l rotation-only -d 'Write a pose in a rotation form, dropping its translation'
 complete -c rot -n "__fish_rot_using_subcommand convert" -l scalar-last -d 'Quaternions of the forms quat and tq are x y z w (ROS, TUM, scipy) rather than w x y z, on input and output alike (wxyz and xyzw are quaternions in one order, whatever this says)'
 complete -c rot -n "__fish_rot_using_subcommand convert" -s d -l degrees -d 'Angles in degrees, for input and output (a value\'s own suffix still wins)'
@@ -403,6 +405,8 @@ ns\t'Nanoseconds, an integer (EuRoC)'"
 complete -c rot -n "__fish_rot_using_subcommand compose" -l on-error -d 'What to do with a bad record' -r -f -a "fail\t'Stop with status 1, after writing every earlier record'
 skip\t'Drop the record (with a message), and go on'
 pass\t'Write the record with empty (CSV, text) or null (JSON) results, so no row is lost'"
+complete -c rot -n "__fish_rot_using_subcommand compose" -s j -l threads -d 'Convert a stream on N threads [default: the machine\'s cores]; -j1 reads, converts and writes on one. The output, the messages and the exit status are those of one thread, byte for byte. A run whose records carry state from one to the next (--quat-sign continuous, --euler-continuity) is on one thread, and so is what follows a record longer than several pieces, or input that most cuts fall within (pretty-printed JSON)' -r
+complete -c rot -n "__fish_rot_using_subcommand compose" -l piece-bytes -d 'About how many bytes of input each thread is given at a time (for tests) [default: 4 MiB shared out, 64 KiB to 1 MiB a piece]' -r
 complete -c rot -n "__fish_rot_using_subcommand compose" -l by-index -d 'Pair the poses by their place in the files rather than by time (as files without timestamps are: KITTI)'
 complete -c rot -n "__fish_rot_using_subcommand compose" -l interpolate -d 'Pair each pose of the shorter trajectory with the longer\'s interpolated at its time (slerp and linear, between the two poses around it) rather than with its nearest pose (evo\'s interpolation sync)'
 complete -c rot -n "__fish_rot_using_subcommand compose" -l rotation-only -d 'Write a pose in a rotation form, dropping its translation'
@@ -589,6 +593,8 @@ ns\t'Nanoseconds, an integer (EuRoC)'"
 complete -c rot -n "__fish_rot_using_subcommand invert" -l on-error -d 'What to do with a bad record' -r -f -a "fail\t'Stop with status 1, after writing every earlier record'
 skip\t'Drop the record (with a message), and go on'
 pass\t'Write the record with empty (CSV, text) or null (JSON) results, so no row is lost'"
+complete -c rot -n "__fish_rot_using_subcommand invert" -s j -l threads -d 'Convert a stream on N threads [default: the machine\'s cores]; -j1 reads, converts and writes on one. The output, the messages and the exit status are those of one thread, byte for byte. A run whose records carry state from one to the next (--quat-sign continuous, --euler-continuity) is on one thread, and so is what follows a record longer than several pieces, or input that most cuts fall within (pretty-printed JSON)' -r
+complete -c rot -n "__fish_rot_using_subcommand invert" -l piece-bytes -d 'About how many bytes of input each thread is given at a time (for tests) [default: 4 MiB shared out, 64 KiB to 1 MiB a piece]' -r
 complete -c rot -n "__fish_rot_using_subcommand invert" -l rotation-only -d 'Write a pose in a rotation form, dropping its translation'
 complete -c rot -n "__fish_rot_using_subcommand invert" -l scalar-last -d 'Quaternions of the forms quat and tq are x y z w (ROS, TUM, scipy) rather than w x y z, on input and output alike (wxyz and xyzw are quaternions in one order, whatever this says)'
 complete -c rot -n "__fish_rot_using_subcommand invert" -s d -l degrees -d 'Angles in degrees, for input and output (a value\'s own suffix still wins)'

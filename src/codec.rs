@@ -6,35 +6,44 @@ use crate::cli::SignPolicy;
 use crate::diag::{Diagnostics, Error, Location};
 use crate::form::{Form, FormError, FormOptions, Kind, Output, Read};
 use crate::io::{Item, Reader, Source};
+use crate::parallel::{self, Threads};
 use crate::plan::{Input, Plan};
 use crate::rotation::{Pose, QuatSign};
-use crate::stream;
 use crate::value::Value;
 
 /// Reads the poses of `input` and writes `op` of each in the outputs of `codec`, with the error of
 /// the input and of `op` itself (`op_error`, in radians): the loop of `convert`, `invert` and
-/// `compose`.
+/// `compose`, on the plan's threads unless the codec carries state from record to record.
 pub fn map_poses(
     plan: &Plan,
     input: &mut Input,
-    mut codec: Codec,
+    codec: Codec,
     diag: &mut Diagnostics,
     op_error: f64,
-    op: impl Fn(Pose) -> Pose,
+    op: impl Fn(Pose) -> Pose + Sync,
 ) -> Result<(), Error> {
     let (mut writer, note) = plan.writer(Some(input), codec.items(), false)?;
     let mut run = plan.run(diag, note);
     run.notes
         .extend(no_translation(codec.from, &codec.to, input));
     let width = codec.width();
-    stream::map(
+    let threads = match codec.carries_state() {
+        true => Threads::new(1, None),
+        false => plan.threads,
+    };
+    let (codec, op) = (&codec, &op);
+    parallel::map(
         &mut run,
         &mut input.reader,
         &mut writer,
         width,
-        |values, at, diag, results| {
-            let (pose, error) = codec.read(values, at, diag)?;
-            codec.write(&op(pose), error + op_error, at, diag, results)
+        threads,
+        || {
+            let mut codec = codec.clone();
+            move |values: &[Value], at, diag: &mut Diagnostics, results: &mut [f64]| {
+                let (pose, error) = codec.read(values, at, diag)?;
+                codec.write(&op(pose), error + op_error, at, diag, results)
+            }
         },
     )
 }
@@ -97,6 +106,7 @@ fn no_translation(from: Form, to: &[Output], input: &Input) -> Option<String> {
 }
 
 /// Reads one form and writes others.
+#[derive(Clone)]
 pub struct Codec {
     from: Form,
     to: Vec<Output>,
@@ -124,6 +134,12 @@ impl Codec {
             previous: None,
             angles,
         }
+    }
+
+    /// Whether what a record gives depends on the records before it: the sign of a quaternion
+    /// near the last (`--quat-sign continuous`), Euler angles near the last (`--euler-continuity`).
+    pub fn carries_state(&self) -> bool {
+        self.sign == SignPolicy::Continuous || self.angles.is_some()
     }
 
     /// Refuses an `--angle-order` that neither the form read nor those written take.

@@ -367,6 +367,18 @@ pub struct Diagnostics {
     silent: bool,
     warnings: Vec<Tally>,
     errors: Vec<(ErrorKind, usize)>,
+    /// Where the diagnostics are recorded to be given later, in order (by a parallel run's
+    /// worker): what was reported.
+    recorded: Option<Vec<Event>>,
+}
+
+/// A warning or a bad record, as recorded by [`Diagnostics::recording`].
+#[derive(Debug)]
+pub enum Event {
+    /// A warning of the record at a location.
+    Warn(Location, Warning),
+    /// A bad record gone past: its kind and its message.
+    RecordError(ErrorKind, String),
 }
 
 impl Diagnostics {
@@ -388,11 +400,45 @@ impl Diagnostics {
         }
     }
 
+    /// Diagnostics that record warnings and bad records, to be given in order by
+    /// [`Diagnostics::replay`] (those of a parallel run's worker); warnings are errors when `strict`,
+    /// as they are of the run.
+    pub fn recording(strict: bool) -> Diagnostics {
+        Diagnostics {
+            strict,
+            recorded: Some(Vec::new()),
+            ..Diagnostics::default()
+        }
+    }
+
+    /// What was recorded since the last call, in order.
+    pub fn take_recorded(&mut self) -> Vec<Event> {
+        self.recorded
+            .as_mut()
+            .map(std::mem::take)
+            .unwrap_or_default()
+    }
+
+    /// Gives the recorded `events`, in order, as if reported here.
+    pub fn replay(&mut self, events: Vec<Event>) {
+        for event in events {
+            match event {
+                // (Under --strict, a warning was recorded as the error it is.)
+                Event::Warn(at, warning) => drop(self.warn(at, warning)),
+                Event::RecordError(kind, text) => self.bad_record(kind, &text),
+            }
+        }
+    }
+
     /// Reports `warning` for the record at `at`; under `--strict` it is returned as an error.
     pub fn warn(&mut self, at: Location, warning: impl Into<Warning>) -> Result<(), Error> {
         let warning = warning.into();
         if self.strict {
             return Err(Error::Strict { at, warning });
+        }
+        if let Some(recorded) = &mut self.recorded {
+            recorded.push(Event::Warn(at, warning));
+            return Ok(());
         }
         let kind = warning.kind();
         match self.warnings.iter_mut().find(|t| t.kind == kind) {
@@ -454,7 +500,15 @@ impl Diagnostics {
 
     /// Reports a bad record that the run goes on past (`--on-error skip|pass`).
     pub fn record_error(&mut self, error: &Error) {
-        let kind = error.kind();
+        match &mut self.recorded {
+            Some(recorded) => recorded.push(Event::RecordError(error.kind(), error.to_string())),
+            None => self.bad_record(error.kind(), error),
+        }
+    }
+
+    /// Counts a bad record of `kind`, whose message is `text`, showing it where fewer of its kind
+    /// were.
+    fn bad_record(&mut self, kind: ErrorKind, text: &dyn fmt::Display) {
         let n = match self.errors.iter_mut().find(|(k, _)| *k == kind) {
             Some((_, n)) => n,
             None => {
@@ -464,7 +518,7 @@ impl Diagnostics {
         };
         *n += 1;
         if *n <= SHOWN_PER_KIND && !self.silent {
-            message(&format!("error: {error}"));
+            message(&format!("error: {text}"));
         }
     }
 

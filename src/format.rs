@@ -18,6 +18,11 @@ impl NumberFormat {
         }
     }
 
+    /// The precision numbers are written with (none: the shortest exact).
+    pub fn precision(&self) -> Option<usize> {
+        self.precision
+    }
+
     /// Appends `x` (finite) to `out`.
     pub fn write(&mut self, out: &mut Vec<u8>, x: f64) {
         match self.precision {

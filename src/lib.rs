@@ -57,8 +57,9 @@ pub mod io;
 #[doc(hidden)]
 pub mod literal;
 #[doc(hidden)]
-pub mod plan;
+pub mod parallel;
 #[doc(hidden)]
+pub mod plan;
 pub mod stream;
 #[doc(hidden)]
 pub mod suggest;

@@ -156,21 +156,36 @@ pub fn map(
     let mut results = vec![0.0; width];
     let mut values = Vec::with_capacity(16);
     let mut each = || -> Result<(), Error> {
-        loop {
-            // The output is flushed before any read that may wait, so results stream as input arrives.
-            let Some(at) = run.advance(input, false, output)? else {
-                return Ok(());
-            };
-            let read = run.read(input, &mut values, at);
-            let record = input.record();
-            let outcome = read
-                .and_then(|()| output.accept(&record, at))
-                .and_then(|()| compute(&values, at, run.diag, &mut results));
-            run.settle(&record, output, at, outcome.map(|()| &results[..]))?;
-        }
+        while step(run, input, output, &mut values, &mut results, &mut compute)? {}
+        Ok(())
     };
     let result = each();
     run.end(Some(output), result)
+}
+
+/// What one record in gives in [`map`] (and in each thread of a parallel map): the next record of
+/// `input` read, computed and written, or treated as `--on-error` says; false at the end of the
+/// input.
+#[inline(always)]
+pub(crate) fn step(
+    run: &mut Run,
+    input: &mut Reader,
+    output: &mut Writer,
+    values: &mut Vec<Value>,
+    results: &mut [f64],
+    compute: &mut impl FnMut(&[Value], Location, &mut Diagnostics, &mut [f64]) -> Result<(), Error>,
+) -> Result<bool, Error> {
+    // The output is flushed before any read that may wait, so results stream as input arrives.
+    let Some(at) = run.advance(input, false, output)? else {
+        return Ok(false);
+    };
+    let read = run.read(input, values, at);
+    let record = input.record();
+    let outcome = read
+        .and_then(|()| output.accept(&record, at))
+        .and_then(|()| compute(values, at, run.diag, results));
+    run.settle(&record, output, at, outcome.map(|()| &results[..]))?;
+    Ok(true)
 }
 
 /// Many records in, one result: `fold` takes each record's values (and the record, for its

@@ -206,7 +206,7 @@ mod fuzz_like {
     use rot::io::trajectory::TrajectoryReader;
     use rot::io::{Format, Reader};
 
-    fn cursor(data: &[u8]) -> Box<dyn std::io::Read> {
+    fn cursor(data: &[u8]) -> rot::io::RawInput {
         Box::new(std::io::Cursor::new(data.to_vec()))
     }
 

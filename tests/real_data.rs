@@ -787,15 +787,25 @@ fn a_terminal_is_told_what_rot_waits_for() {
         .stdout(std::process::Stdio::piped())
         .spawn()
         .and_then(|mut child| {
-            use std::io::Write;
+            // The input is typed once the message is out (the terminal's echo of what is typed
+            // would otherwise fall anywhere in it).
+            use std::io::{Read, Write};
+            let mut stdout = child.stdout.take().unwrap();
+            let mut seen = Vec::new();
+            let mut byte = [0u8];
+            while !seen.ends_with(b"Ctrl-D") && stdout.read(&mut byte)? == 1 {
+                seen.push(byte[0]);
+            }
             child.stdin.take().unwrap().write_all(b"1 0 0 0\n")?;
-            child.wait_with_output()
+            stdout.read_to_end(&mut seen)?;
+            child.wait()?;
+            Ok(seen)
         })
     else {
         eprintln!("script(1) is not installed: the terminal test is skipped");
         return;
     };
-    let text = String::from_utf8_lossy(&out.stdout);
+    let text = String::from_utf8_lossy(&out);
     assert!(
         text.contains("rot: reading quat values (w x y z), one rotation a line, from the terminal; end with Ctrl-D"),
         "{text}"

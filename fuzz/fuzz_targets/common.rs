@@ -9,9 +9,8 @@ use rot::io::sink::Sink;
 use rot::io::{Format, Layout, Reader, Writer};
 use rot::rotation::AngleUnit;
 use rot::stream::{map, Run};
-use std::cell::RefCell;
 use std::io::Write;
-use std::rc::Rc;
+use std::sync::{Arc, Mutex};
 
 /// Every form: both quaternion orders, the 24 Euler sequences (the Tait-Bryan ones also by axis, as
 /// Unreal's pitch, yaw, roll) and the pose forms included.
@@ -127,11 +126,11 @@ pub fn check_records(mut reader: Reader, from: Form, options: &FormOptions) -> u
 
 /// A writer into a shared buffer, to read what a run wrote.
 #[derive(Clone, Default)]
-pub struct Shared(pub Rc<RefCell<Vec<u8>>>);
+pub struct Shared(pub Arc<Mutex<Vec<u8>>>);
 
 impl Write for Shared {
     fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
-        self.0.borrow_mut().extend_from_slice(buf);
+        self.0.lock().expect("not poisoned").extend_from_slice(buf);
         Ok(buf.len())
     }
     fn flush(&mut self) -> std::io::Result<()> {
@@ -175,6 +174,6 @@ pub fn convert(
             Ok(())
         },
     );
-    let text = out.0.borrow().clone();
+    let text = out.0.lock().expect("not poisoned").clone();
     result.ok().map(|()| text)
 }

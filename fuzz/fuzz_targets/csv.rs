@@ -20,7 +20,7 @@ fuzz_target!(|data: &[u8]| {
     let renamed: Vec<&str> = renamed.iter().map(String::as_str).collect();
     let columns = d / 4 % 3;
     let make = || {
-        let input = Box::new(std::io::Cursor::new(rest.to_vec())) as Box<dyn std::io::Read>;
+        let input = Box::new(std::io::Cursor::new(rest.to_vec())) as rot::io::RawInput;
         let mut r = CsvReader::open(input, "fuzz", delimiter, columns != 2).ok()?;
         match columns {
             0 => r.read_columns(item.columns).ok()?,

@@ -285,6 +285,35 @@ pub struct StreamArgs {
     pub on_error: OnError,
 }
 
+/// How many threads convert a stream.
+#[derive(Args, Clone, Debug, Default)]
+#[command(next_help_heading = "Streams")]
+pub struct ThreadArgs {
+    /// Convert a stream on N threads [default: the machine's cores]; -j1 reads, converts and
+    /// writes on one. The output, the messages and the exit status are those of one thread, byte
+    /// for byte. A run whose records carry state from one to the next (--quat-sign continuous,
+    /// --euler-continuity) is on one thread, and so is what follows a record longer than several
+    /// pieces, or input that most cuts fall within (pretty-printed JSON)
+    #[arg(long, short = 'j', value_name = "N", value_parser = clap::value_parser!(u16).range(1..))]
+    pub threads: Option<u16>,
+
+    /// About how many bytes of input each thread is given at a time (for tests) [default: 4 MiB
+    /// shared out, 64 KiB to 1 MiB a piece]
+    #[arg(long, value_name = "BYTES", hide = true, value_parser = clap::value_parser!(u32).range(1..))]
+    pub piece_bytes: Option<u32>,
+}
+
+impl ThreadArgs {
+    /// The threads asked for, by default the machine's.
+    pub fn threads(&self) -> crate::parallel::Threads {
+        let count = match self.threads {
+            Some(n) => usize::from(n),
+            None => std::thread::available_parallelism().map_or(1, |n| n.get()),
+        };
+        crate::parallel::Threads::new(count, self.piece_bytes.map(|b| b as usize))
+    }
+}
+
 impl Default for RotationArgs {
     fn default() -> RotationArgs {
         defaults()

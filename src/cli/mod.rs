@@ -6,7 +6,7 @@ mod compare;
 
 pub use args::{
     FrameArgs, FromArg, OnError, OutputArgs, ReportArgs, RotationArgs, SignPolicy, StreamArgs,
-    ToArgs,
+    ThreadArgs, ToArgs,
 };
 pub use compare::{
     Align, AlignArgs, ApeArgs, CompareArgs, DeltaUnit, EvalArgs, PairArgs, Relation, ResampleArgs,
@@ -383,6 +383,8 @@ pub struct ConvertArgs {
     pub report: ReportArgs,
     #[command(flatten)]
     pub stream: StreamArgs,
+    #[command(flatten)]
+    pub threads: ThreadArgs,
 }
 
 /// `rot compose`.
@@ -406,6 +408,8 @@ pub struct ComposeArgs {
     pub report: ReportArgs,
     #[command(flatten)]
     pub stream: StreamArgs,
+    #[command(flatten)]
+    pub threads: ThreadArgs,
 }
 
 /// `rot invert`.
@@ -426,6 +430,8 @@ pub struct InvertArgs {
     pub report: ReportArgs,
     #[command(flatten)]
     pub stream: StreamArgs,
+    #[command(flatten)]
+    pub threads: ThreadArgs,
 }
 
 /// `rot apply`.

@@ -103,7 +103,8 @@ pub fn run(args: &ComposeArgs, diag: &mut Diagnostics) -> Result<(), Error> {
     if let Some(two) = two_files(&args.operands, &args.stream, &args.pair, "composed")? {
         return trajectories(args, two, diag);
     }
-    let plan = Plan::new(&args.rotations, &args.output, &args.report, &args.stream)?;
+    let plan = Plan::new(&args.rotations, &args.output, &args.report, &args.stream)?
+        .with_threads(&args.threads);
     let ops = operands(&args.operands, &plan, diag)?;
     // Where --to names none: a quaternion (tq for poses), or in the plane the literals' form.
     let default = |more: Option<crate::form::Form>| {

@@ -11,7 +11,8 @@ use crate::rotation::{AngleUnit, EulerSequence, QuatSign};
 
 /// Runs `rot convert`.
 pub fn run(args: &ConvertArgs, diag: &mut Diagnostics) -> Result<(), Error> {
-    let plan = Plan::new(&args.rotations, &args.output, &args.report, &args.stream)?;
+    let plan = Plan::new(&args.rotations, &args.output, &args.report, &args.stream)?
+        .with_threads(&args.threads);
     let from = args.from.from.map(|n| plan.form(n));
     if args.to.to.contains(&OutputName::All) {
         return everything(args, &plan, from, diag);

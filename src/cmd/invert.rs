@@ -9,7 +9,8 @@ use crate::plan::{Holds, Plan, Source};
 
 /// Runs `rot invert`.
 pub fn run(args: &InvertArgs, diag: &mut Diagnostics) -> Result<(), Error> {
-    let plan = Plan::new(&args.rotations, &args.output, &args.report, &args.stream)?;
+    let plan = Plan::new(&args.rotations, &args.output, &args.report, &args.stream)?
+        .with_threads(&args.threads);
     let from = args.from.from.map(|n| plan.form(n));
     let mut input = plan.open(Source::values_or_stream(&args.values), Holds::given(from))?;
     let Some(from) = input.form else {

@@ -2,7 +2,7 @@
 //! (CSV, JSON). The buffer grows to hold the longest record; a byte order mark before the first byte
 //! is dropped.
 
-use super::BeforeRead;
+use super::{BeforeRead, RawInput};
 use crate::diag::Error;
 use std::io::{self, Read};
 
@@ -13,7 +13,7 @@ const CHUNK: usize = 1 << 16;
 
 /// A stream's bytes: `buf[start..end]` is read and not consumed yet.
 pub struct Buffer {
-    input: Box<dyn Read>,
+    input: RawInput,
     what: String,
     /// The bytes read.
     pub buf: Vec<u8>,
@@ -29,7 +29,7 @@ pub struct Buffer {
 
 impl Buffer {
     /// The bytes of `input`, called `what` in messages ("standard input", a file name).
-    pub fn new(input: Box<dyn Read>, what: &str) -> Buffer {
+    pub fn new(input: RawInput, what: &str) -> Buffer {
         Buffer {
             input,
             what: what.to_string(),
@@ -39,6 +39,29 @@ impl Buffer {
             eof: false,
             begun: false,
         }
+    }
+
+    /// The bytes of `input` that follow a stream already begun (by another buffer, whose byte order
+    /// mark, if any, is behind): none is looked for.
+    pub fn resumed(input: RawInput, what: &str) -> Buffer {
+        Buffer {
+            begun: true,
+            ..Buffer::new(input, what)
+        }
+    }
+
+    /// The bytes read and not consumed, and the input they came from: what is left of the stream.
+    /// The buffer is at the end of an empty input afterwards.
+    pub fn detach(&mut self) -> (Vec<u8>, RawInput) {
+        let held = self.unread().to_vec();
+        self.start = self.end;
+        let input = std::mem::replace(&mut self.input, Box::new(io::empty()));
+        (held, input)
+    }
+
+    /// What the input is called in messages.
+    pub fn what(&self) -> &str {
+        &self.what
     }
 
     /// The bytes read and not consumed.
@@ -122,7 +145,7 @@ mod tests {
         }
     }
 
-    fn all(input: Box<dyn Read>) -> Vec<u8> {
+    fn all(input: RawInput) -> Vec<u8> {
         let mut b = Buffer::new(input, "t");
         let mut out = Vec::new();
         while b.fill(&mut ()).unwrap() {

@@ -3,13 +3,13 @@
 //! read through it.
 
 use super::buffer::BOM;
-use super::BeforeRead;
+use super::{BeforeRead, RawInput};
 use crate::diag::{Error, Location};
-use std::io::{BufRead, BufReader, Read};
+use std::io::{BufRead, BufReader};
 
 /// A stream read line by line.
 pub struct Lines {
-    input: BufReader<Box<dyn Read>>,
+    input: BufReader<RawInput>,
     what: String,
     /// The current record's text, as read (line breaks included).
     pub line: Vec<u8>,
@@ -18,13 +18,47 @@ pub struct Lines {
 
 impl Lines {
     /// The lines of `input`, called `what` in messages ("standard input", a file name).
-    pub fn new(input: Box<dyn Read>, what: &str) -> Lines {
+    pub fn new(input: RawInput, what: &str) -> Lines {
         Lines {
             input: BufReader::with_capacity(1 << 16, input),
             what: what.to_string(),
             line: Vec::with_capacity(256),
             number: 0,
         }
+    }
+
+    /// The lines of `input` that follow `number` lines of a stream already begun (whose byte order
+    /// mark, if any, is behind).
+    pub fn resumed(input: RawInput, what: &str, number: u64) -> Lines {
+        debug_assert!(number > 0, "a stream is resumed after its first line");
+        Lines {
+            number,
+            ..Lines::new(input, what)
+        }
+    }
+
+    /// The bytes read and not consumed, and the input they came from: what is left of the stream
+    /// after the current line. The lines are at the end of an empty input afterwards.
+    pub fn detach(&mut self) -> (Vec<u8>, RawInput) {
+        let held = self.input.buffer().to_vec();
+        let empty: RawInput = Box::new(std::io::empty());
+        let input = std::mem::replace(&mut self.input, BufReader::new(empty)).into_inner();
+        (held, input)
+    }
+
+    /// How many bytes were read from the input and not consumed.
+    pub fn held(&self) -> usize {
+        self.input.buffer().len()
+    }
+
+    /// Whether no byte read from the input is left, nor any line begun (after a read that failed).
+    pub fn drained(&self) -> bool {
+        self.input.buffer().is_empty() && self.line.is_empty()
+    }
+
+    /// What the input is called in messages.
+    pub fn what(&self) -> &str {
+        &self.what
     }
 
     /// Appends the next line to [`Lines::line`], `before` called where it is not read whole yet;

@@ -21,8 +21,12 @@ pub mod values;
 use crate::diag::{Error, ErrorKind, Location, Warning};
 use crate::value::Value;
 use stamp::StampUnit;
-use std::io;
+use std::io::{self, Read};
 use std::path::Path;
+
+/// The bytes of an input: a file, standard input, or the bytes looked at first and the rest. `Send`,
+/// so that a parallel run can hand a reader of some of them to another thread.
+pub type RawInput = Box<dyn Read + Send>;
 
 /// A stream format.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -279,6 +283,20 @@ pub enum Source<'a> {
     Json(Option<json::Object<'a>>),
 }
 
+/// Where a reader stands between two records, as far as a reader resumed there must be told: how
+/// many lines are behind, and (JSON) whether it is within the top-level array. (A trajectory's last
+/// timestamp is told apart: see [`Reader::previous`].)
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Boundary {
+    /// The lines read past.
+    pub lines: u64,
+    /// Within a top-level JSON array.
+    pub array: bool,
+}
+
+/// A trajectory's last valid timestamp: its decimal and its text as written.
+pub type Previous = Option<(stamp::Decimal, Vec<u8>)>;
+
 /// Where records come from.
 pub enum Reader {
     /// Values given on the command line: one record.
@@ -389,6 +407,86 @@ impl Reader {
             Reader::Values(_) | Reader::Text(_) | Reader::Csv(_) | Reader::Json(_) => None,
         }
     }
+
+    /// Where the reader stands (between two records); none for values on the command line.
+    #[inline]
+    pub fn boundary(&self) -> Option<Boundary> {
+        let (lines, array) = match self {
+            Reader::Values(_) => return None,
+            Reader::Text(r) => (r.lines().number(), false),
+            Reader::Csv(r) => (r.lines(), false),
+            Reader::Json(r) => r.lines(),
+            Reader::Trajectory(r) => (r.lines().number(), false),
+        };
+        Some(Boundary { lines, array })
+    }
+
+    /// How many bytes were read from the input and not consumed (between two records: the bytes
+    /// of the next ones).
+    #[inline]
+    pub fn held(&self) -> usize {
+        match self {
+            Reader::Values(_) => 0,
+            Reader::Text(r) => r.lines().held(),
+            Reader::Csv(r) => r.held(),
+            Reader::Json(r) => r.held(),
+            Reader::Trajectory(r) => r.lines().held(),
+        }
+    }
+
+    /// Whether the reader holds no byte of its input unconsumed, nor a record begun: where a read
+    /// failed, that it failed between two records.
+    pub fn drained(&self) -> bool {
+        match self {
+            Reader::Values(_) => true,
+            Reader::Text(r) => r.lines().drained(),
+            Reader::Csv(r) => r.held() == 0,
+            Reader::Json(r) => r.held() == 0,
+            Reader::Trajectory(r) => r.lines().drained(),
+        }
+    }
+
+    /// A reader of `input`, the rest of this reader's stream from the boundary `at` on (after the
+    /// timestamp `previous`, of a trajectory): its header, the columns or member it reads and its
+    /// options are this one's. None for values on the command line, which have no rest.
+    pub fn resume(&self, input: RawInput, at: Boundary, previous: Previous) -> Option<Reader> {
+        Some(match self {
+            Reader::Values(_) => return None,
+            Reader::Text(r) => Reader::Text(r.resume(input, at.lines)),
+            Reader::Csv(r) => Reader::Csv(r.resume(input, at.lines)),
+            Reader::Json(r) => Reader::Json(r.resume(input, at.lines, at.array)),
+            Reader::Trajectory(r) => Reader::Trajectory(r.resume(input, at.lines, previous)),
+        })
+    }
+
+    /// The bytes read and not consumed, and the input they came from: the rest of the stream,
+    /// after the current record. The reader is at the end of an empty input afterwards.
+    pub fn detach(&mut self) -> Option<(Vec<u8>, RawInput)> {
+        Some(match self {
+            Reader::Values(_) => return None,
+            Reader::Text(r) => r.lines_mut().detach(),
+            Reader::Csv(r) => r.detach(),
+            Reader::Json(r) => r.detach(),
+            Reader::Trajectory(r) => r.lines_mut().detach(),
+        })
+    }
+
+    /// A trajectory's last valid timestamp, which the next must follow.
+    pub fn previous(&self) -> Previous {
+        match self {
+            Reader::Trajectory(r) => r.previous(),
+            _ => None,
+        }
+    }
+
+    /// A trajectory's first valid timestamp read where none was before it (of a reader resumed
+    /// with none: the first, which the last before it must precede).
+    pub fn first_stamp(&self) -> Option<stamp::Decimal> {
+        match self {
+            Reader::Trajectory(r) => r.first_stamp(),
+            _ => None,
+        }
+    }
 }
 
 /// How a writer lays its records out, beyond what its format says.
@@ -462,6 +560,53 @@ impl Writer {
             Writer::Json(w) => w.record(record, results),
             Writer::Trajectory(w) => w.record(record, results),
         }
+    }
+
+    /// A writer like this one into a sink in memory, past its header, after `index` records (the
+    /// timestamp of the next, in a trajectory, where it has none): a worker's, in a parallel run.
+    pub fn fork(&self, index: u64) -> Writer {
+        match self {
+            Writer::Text(w) => Writer::Text(w.fork()),
+            Writer::Csv(w) => Writer::Csv(w.fork()),
+            Writer::Json(w) => Writer::Json(w.fork()),
+            Writer::Trajectory(w) => Writer::Trajectory(w.fork(index)),
+        }
+    }
+
+    /// Whether what comes before the first record (a header) is written.
+    pub fn started(&self) -> bool {
+        match self {
+            Writer::Csv(w) => w.started(),
+            Writer::Trajectory(w) => w.index().0 > 0,
+            Writer::Text(_) | Writer::Json(_) => true,
+        }
+    }
+
+    /// How many records a trajectory writer wrote, and whether it wrote that number for a
+    /// record's timestamp since it was forked ((0, false) for other writers).
+    pub fn index(&self) -> (u64, bool) {
+        match self {
+            Writer::Trajectory(w) => w.index(),
+            Writer::Text(_) | Writer::Csv(_) | Writer::Json(_) => (0, false),
+        }
+    }
+
+    /// Says `index` records were written, where a trajectory writer numbers them.
+    pub fn set_index(&mut self, index: u64) {
+        if let Writer::Trajectory(w) = self {
+            w.set_index(index);
+        }
+    }
+
+    /// Swaps the bytes written (into a sink in memory) with `bytes`, emptied first.
+    pub fn swap(&mut self, bytes: &mut Vec<u8>) {
+        self.sink().swap(bytes);
+    }
+
+    /// Writes `bytes` (a worker's records) after everything written, and hands it all to the
+    /// operating system.
+    pub fn put(&mut self, bytes: &[u8]) -> io::Result<()> {
+        self.sink().put(bytes)
     }
 
     /// Ends the record just written: a full buffer goes to the operating system.

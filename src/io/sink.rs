@@ -8,9 +8,10 @@ use std::io::{self, Write};
 /// Past this many bytes of output, the buffer is handed to the operating system.
 const CHUNK: usize = 1 << 16;
 
-/// Where a writer's bytes go.
+/// Where a writer's bytes go: to the operating system, or (a sink of a parallel run's worker) kept
+/// in memory for the run to write in order.
 pub struct Sink {
-    out: Box<dyn Write>,
+    out: Option<Box<dyn Write + Send>>,
     /// Output not yet handed to `out`.
     pub buf: Vec<u8>,
     /// The end of the last whole record in `buf`.
@@ -20,12 +21,22 @@ pub struct Sink {
 
 impl Sink {
     /// A sink into `out`, writing numbers with `precision` decimals (none: the shortest exact).
-    pub fn new(out: Box<dyn Write>, precision: Option<usize>) -> Sink {
+    pub fn new(out: Box<dyn Write + Send>, precision: Option<usize>) -> Sink {
         Sink {
-            out,
+            out: Some(out),
             buf: Vec::with_capacity(CHUNK + 4096),
             mark: 0,
             numbers: NumberFormat::new(precision),
+        }
+    }
+
+    /// A sink that keeps everything written in memory, writing numbers as this one does.
+    pub fn memory(&self) -> Sink {
+        Sink {
+            out: None,
+            buf: Vec::new(),
+            mark: 0,
+            numbers: NumberFormat::new(self.numbers.precision()),
         }
     }
 
@@ -33,11 +44,36 @@ impl Sink {
     #[inline]
     pub fn end_record(&mut self) -> io::Result<()> {
         if self.buf.len() >= CHUNK {
-            self.out.write_all(&self.buf)?;
-            self.buf.clear();
+            if let Some(out) = &mut self.out {
+                out.write_all(&self.buf)?;
+                self.buf.clear();
+            }
         }
         self.mark = self.buf.len();
         Ok(())
+    }
+
+    /// Swaps the bytes kept (of a sink in memory) with `bytes`, which is emptied first.
+    pub fn swap(&mut self, bytes: &mut Vec<u8>) {
+        bytes.clear();
+        std::mem::swap(&mut self.buf, bytes);
+        self.mark = 0;
+    }
+
+    /// Writes `bytes` after everything written so far, and hands it all to the operating system.
+    pub fn put(&mut self, bytes: &[u8]) -> io::Result<()> {
+        self.flush()?;
+        match &mut self.out {
+            Some(out) => {
+                out.write_all(bytes)?;
+                out.flush()
+            }
+            None => {
+                self.buf.extend_from_slice(bytes);
+                self.mark = self.buf.len();
+                Ok(())
+            }
+        }
     }
 
     /// Keeps what was written since the last record (a header) even where the next is discarded.
@@ -52,10 +88,13 @@ impl Sink {
 
     /// Hands everything written so far to the operating system.
     pub fn flush(&mut self) -> io::Result<()> {
-        self.out.write_all(&self.buf)?;
+        let Some(out) = &mut self.out else {
+            return Ok(()); // in memory, until the run writes it
+        };
+        out.write_all(&self.buf)?;
         self.buf.clear();
         self.mark = 0;
-        self.out.flush()
+        out.flush()
     }
 
     /// Appends one number (finite).
@@ -112,17 +151,16 @@ impl Sink {
 #[cfg(test)]
 pub(crate) mod testing {
     use super::Sink;
-    use std::cell::RefCell;
     use std::io::Write;
-    use std::rc::Rc;
+    use std::sync::{Arc, Mutex};
 
     /// What a sink wrote, kept to be read.
     #[derive(Clone, Default)]
-    pub struct Written(Rc<RefCell<Vec<u8>>>);
+    pub struct Written(Arc<Mutex<Vec<u8>>>);
 
     impl Write for Written {
         fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
-            self.0.borrow_mut().extend_from_slice(buf);
+            self.0.lock().expect("not poisoned").extend_from_slice(buf);
             Ok(buf.len())
         }
         fn flush(&mut self) -> std::io::Result<()> {
@@ -133,7 +171,7 @@ pub(crate) mod testing {
     impl Written {
         /// The text written so far.
         pub fn text(&self) -> String {
-            String::from_utf8(self.0.borrow().clone()).expect("UTF-8")
+            String::from_utf8(self.0.lock().expect("not poisoned").clone()).expect("UTF-8")
         }
     }
 

@@ -4,7 +4,7 @@
 
 use super::buffer::BOM;
 use super::trajectory::{is_euroc_header, TUM_HEADER};
-use super::Format;
+use super::{Format, RawInput};
 use crate::diag::Error;
 use crate::value::{parse_field, ValueError};
 use std::io::{Cursor, Read};
@@ -26,7 +26,7 @@ const LIMIT: usize = 1 << 16;
 
 /// Looks at the start of `input` (the first line that is not blank or a `#` comment, and those
 /// comments), and gives back what it says and the whole stream to read.
-pub fn sniff(mut input: Box<dyn Read>, what: &str) -> Result<(Sniffed, Box<dyn Read>), Error> {
+pub fn sniff(mut input: RawInput, what: &str) -> Result<(Sniffed, RawInput), Error> {
     let mut head = Vec::new();
     let mut chunk = [0u8; 4096];
     let mut ended = false;
@@ -51,7 +51,7 @@ pub fn sniff(mut input: Box<dyn Read>, what: &str) -> Result<(Sniffed, Box<dyn R
     }
     let sniffed = look(&head);
     // Where the input has ended, it is not read again: a terminal would wait for a second Ctrl-D.
-    let whole: Box<dyn Read> = if ended {
+    let whole: RawInput = if ended {
         Box::new(Cursor::new(head))
     } else {
         Box::new(Cursor::new(head).chain(input))

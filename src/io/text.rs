@@ -6,10 +6,10 @@
 use super::lines::Lines;
 use super::sink::Sink;
 use super::BeforeRead;
-use super::{Item, Layout, RecordError};
+use super::{Item, Layout, RawInput, RecordError};
 use crate::diag::{Error, ErrorKind, Location};
 use crate::value::{parse_value, tokens, Value};
-use std::io::{self, Read};
+use std::io;
 
 /// Reads the records of a text stream, reusing its buffers.
 pub struct TextReader {
@@ -22,12 +22,31 @@ pub struct TextReader {
 impl TextReader {
     /// Reads `input`, called `what` in messages ("standard input", a file name), whose records
     /// hold `item`.
-    pub fn new(input: Box<dyn Read>, what: &str, item: Item) -> TextReader {
+    pub fn new(input: RawInput, what: &str, item: Item) -> TextReader {
         TextReader {
             lines: Lines::new(input, what),
             item,
             also: Vec::new(),
         }
+    }
+
+    /// A reader of `input`, the rest of this reader's stream after `lines` lines.
+    pub fn resume(&self, input: RawInput, lines: u64) -> TextReader {
+        TextReader {
+            lines: Lines::resumed(input, self.lines.what(), lines),
+            item: self.item,
+            also: self.also.clone(),
+        }
+    }
+
+    /// The lines read.
+    pub fn lines(&self) -> &Lines {
+        &self.lines
+    }
+
+    /// The lines read, to detach.
+    pub fn lines_mut(&mut self) -> &mut Lines {
+        &mut self.lines
     }
 
     /// Reads `also` too, the values after the item's on each line.
@@ -87,6 +106,16 @@ fn open_brackets(line: &[u8]) -> bool {
 pub struct TextWriter {
     pub(super) sink: Sink,
     layout: Layout,
+}
+
+impl TextWriter {
+    /// A writer like this one into a sink in memory.
+    pub fn fork(&self) -> TextWriter {
+        TextWriter {
+            sink: self.sink.memory(),
+            layout: self.layout.clone(),
+        }
+    }
 }
 
 impl TextWriter {

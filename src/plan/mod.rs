@@ -35,6 +35,8 @@ pub struct Plan {
     pub euler_continuity: bool,
     /// What a bad record does.
     pub on_error: OnError,
+    /// The threads a stream is converted on (one, but for the commands that take `-j`).
+    pub threads: crate::parallel::Threads,
     /// The changes of axes of the rotations read.
     pub frames: Frames,
     /// The axes of the world and body frames that values are read in (what look-at: builds in).
@@ -166,9 +168,18 @@ impl Plan {
             sign: output.quat_sign,
             euler_continuity: output.euler_continuity,
             on_error: stream.on_error,
+            threads: crate::parallel::Threads::new(1, None),
             read: ReadSpec::new(stream, rotations.scalar_last)?,
             write: WriteSpec::new(stream, report.precision.map(usize::from)),
         })
+    }
+
+    /// The plan, its streams converted on the threads `threads` asks for.
+    pub fn with_threads(self, threads: &crate::cli::ThreadArgs) -> Plan {
+        Plan {
+            threads: threads.threads(),
+            ..self
+        }
     }
 
     /// The form a name stands for, with the run's `--seq` and `--scalar-last`.

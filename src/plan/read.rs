@@ -14,7 +14,7 @@ use crate::io::trajectory::TrajectoryReader;
 use crate::io::values::ValuesReader;
 use crate::io::{Format, Item, Reader};
 use std::fs::File;
-use std::io::{self, IsTerminal, Read};
+use std::io::{self, IsTerminal};
 use std::path::PathBuf;
 
 /// Why text needs `--from`, and what a trajectory file with no header needs instead.
@@ -255,7 +255,7 @@ impl ReadSpec {
         }
         let what = self.what();
         let stdin_terminal = named(&self.file).is_none() && io::stdin().is_terminal();
-        let raw: Box<dyn Read> = match named(&self.file) {
+        let raw: crate::io::RawInput = match named(&self.file) {
             None => Box::new(io::stdin()),
             Some(path) => Box::new(File::open(path).map_err(|source| Error::Read {
                 what: what.clone(),

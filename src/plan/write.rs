@@ -161,13 +161,14 @@ impl WriteSpec {
     }
 
     /// The file of `--out`, or standard output.
-    fn sink(&self) -> Result<Box<dyn Write>, Error> {
+    fn sink(&self) -> Result<Box<dyn Write + Send>, Error> {
         Ok(match named(&self.out) {
             Some(path) => Box::new(File::create(path).map_err(|source| Error::Create {
                 what: path.display().to_string(),
                 source,
             })?),
-            None => Box::new(io::stdout().lock()),
+            // Not locked: a parallel run writes from the thread that has the next results.
+            None => Box::new(io::stdout()),
         })
     }
 

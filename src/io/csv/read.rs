@@ -4,11 +4,11 @@ use super::{RawRecord, Span};
 use crate::diag::{Error, ErrorKind, Location};
 use crate::io::buffer::Buffer;
 use crate::io::stamp::StampUnit;
-use crate::io::{BeforeRead, Fields, Item, Record, RecordError, Source};
+use crate::io::{BeforeRead, Fields, Item, RawInput, Record, RecordError, Source};
 use crate::value::{parse_field, Value};
-use std::io::Read;
 
 /// The header, kept for the whole run.
+#[derive(Clone)]
 struct Header {
     bytes: Vec<u8>,
     spans: Vec<Span>,
@@ -42,7 +42,7 @@ impl CsvReader {
     /// one: an empty input has none, and no records. Which fields are read is set next, by
     /// [`CsvReader::read_columns`] or [`CsvReader::read_first`].
     pub fn open(
-        input: Box<dyn Read>,
+        input: RawInput,
         what: &str,
         delimiter: u8,
         header: bool,
@@ -94,6 +94,42 @@ impl CsvReader {
             });
         }
         Ok(reader)
+    }
+
+    /// A reader of `input`, the rest of this reader's stream after `lines` lines: the same header,
+    /// columns read and delimiter.
+    pub fn resume(&self, input: RawInput, lines: u64) -> CsvReader {
+        CsvReader {
+            input: Buffer::resumed(input, self.input.what()),
+            delimiter: self.delimiter,
+            record: (0, 0),
+            spans: Vec::new(),
+            header: self.header.clone(),
+            names: self.names.clone(),
+            read: self.read.clone(),
+            stamp: self.stamp,
+            scratch: Vec::new(),
+            line: lines,
+            header_line: self.header_line,
+            next_line: lines,
+            crlf: self.crlf,
+            problem: None,
+        }
+    }
+
+    /// The input's bytes read and not consumed, and the rest of it; see [`Buffer::detach`].
+    pub fn detach(&mut self) -> (Vec<u8>, RawInput) {
+        self.input.detach()
+    }
+
+    /// How many lines have been read (those of the current record included).
+    pub fn lines(&self) -> u64 {
+        self.next_line
+    }
+
+    /// How many bytes were read from the input and not consumed.
+    pub fn held(&self) -> usize {
+        self.input.unread().len()
     }
 
     /// Reads the columns of these names, in this order (the order of the form's values).

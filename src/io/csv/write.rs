@@ -10,6 +10,7 @@ use crate::io::{Fields, Layout, Record, Source};
 use std::io;
 
 /// What a CSV writer passes through, as the input lays it out.
+#[derive(Clone)]
 enum Input {
     /// Nothing: the command line, text.
     Plain,
@@ -92,6 +93,25 @@ impl CsvWriter {
             cache: SlotCache::default(),
             scratch: Vec::new(),
         }
+    }
+
+    /// A writer like this one into a sink in memory, its header written.
+    pub fn fork(&self) -> CsvWriter {
+        CsvWriter {
+            sink: self.sink.memory(),
+            layout: self.layout.clone(),
+            input: self.input.clone(),
+            newline: self.newline,
+            header_due: false,
+            header_always: self.header_always,
+            cache: SlotCache::default(),
+            scratch: Vec::new(),
+        }
+    }
+
+    /// Whether the header is written (or none is due).
+    pub fn started(&self) -> bool {
+        !self.header_due
     }
 
     /// Appends the output columns' names, separated by the delimiter.

@@ -7,9 +7,8 @@ use super::{Member, Object};
 use crate::diag::{Error, ErrorKind, Location};
 use crate::io::buffer::Buffer;
 use crate::io::stamp::StampUnit;
-use crate::io::{BeforeRead, Fields, Item, Record, RecordError};
+use crate::io::{BeforeRead, Fields, Item, RawInput, Record, RecordError};
 use crate::value::Value;
-use std::io::Read;
 
 #[derive(Clone, Copy, PartialEq, Eq)]
 enum Mode {
@@ -49,7 +48,7 @@ impl JsonReader {
     /// Opens a stream (called `what` in messages) and reads its first object, so that its keys can
     /// say what the stream holds ([`JsonReader::first`]) before [`JsonReader::read_member`] says which
     /// member to read. An empty input has no objects.
-    pub fn open(input: Box<dyn Read>, what: &str) -> Result<JsonReader, Error> {
+    pub fn open(input: RawInput, what: &str) -> Result<JsonReader, Error> {
         let mut reader = JsonReader {
             input: Buffer::new(input, what),
             item: Item::VECTOR,
@@ -67,6 +66,41 @@ impl JsonReader {
         };
         reader.pending = reader.advance(&mut ())?;
         Ok(reader)
+    }
+
+    /// A reader of `input`, the rest of this reader's stream after `lines` lines, between two
+    /// elements of its top-level array where `array` says so: the same member read.
+    pub fn resume(&self, input: RawInput, lines: u64, array: bool) -> JsonReader {
+        JsonReader {
+            input: Buffer::resumed(input, self.input.what()),
+            item: self.item,
+            key: self.key.clone(),
+            line: lines + 1,
+            mode: if array { Mode::Array } else { Mode::Values },
+            object: (0, 0),
+            members: Vec::new(),
+            read: None,
+            problem: None,
+            stack: Vec::new(),
+            pending: None,
+            also: self.also.clone(),
+            scratch: Vec::new(),
+        }
+    }
+
+    /// The input's bytes read and not consumed, and the rest of it; see [`Buffer::detach`].
+    pub fn detach(&mut self) -> (Vec<u8>, RawInput) {
+        self.input.detach()
+    }
+
+    /// How many lines have been read past, and whether the reader is within the top-level array.
+    pub fn lines(&self) -> (u64, bool) {
+        (self.line - 1, self.mode == Mode::Array)
+    }
+
+    /// How many bytes were read from the input and not consumed.
+    pub fn held(&self) -> usize {
+        self.input.unread().len()
     }
 
     /// Reads the values of `item` from the member `key` of every object.

@@ -45,6 +45,18 @@ impl JsonWriter {
         }
     }
 
+    /// A writer like this one into a sink in memory.
+    pub fn fork(&self) -> JsonWriter {
+        JsonWriter {
+            sink: self.sink.memory(),
+            layout: self.layout.clone(),
+            csv_keys: self.csv_keys.clone(),
+            stamps: self.stamps,
+            cache: SlotCache::default(),
+            scratch: Vec::new(),
+        }
+    }
+
     /// Writes one record.
     #[inline]
     pub fn record(&mut self, record: &Record, results: Option<&[f64]>) -> io::Result<()> {

@@ -16,10 +16,10 @@ pub use header::is_euroc_header;
 use super::lines::Lines;
 use super::sink::Sink;
 use super::stamp::{push_stamp, Converted, Decimal, StampUnit};
-use super::{BeforeRead, Fields, Format, Layout, Record, RecordError};
+use super::{BeforeRead, Fields, Format, Layout, RawInput, Record, RecordError};
 use crate::diag::{Error, ErrorKind, Location, Warning};
 use crate::value::{parse_field, Value};
-use std::io::{self, Read, Write};
+use std::io::{self, Write};
 
 /// The header a EuRoC file starts with.
 pub const EUROC_HEADER: &str = "#timestamp [ns],p_RS_R_x [m],p_RS_R_y [m],p_RS_R_z [m],\
@@ -38,6 +38,8 @@ pub struct TrajectoryReader {
     /// The last valid timestamp, to tell the order, and its text as written.
     previous: Option<Decimal>,
     previous_text: Vec<u8>,
+    /// The first valid timestamp read where none was before it.
+    first: Option<Decimal>,
     warnings: Vec<Warning>,
     /// Whether a pose has been read: the lines before the first are checked as a header.
     begun: bool,
@@ -45,7 +47,7 @@ pub struct TrajectoryReader {
 
 impl TrajectoryReader {
     /// Reads `input` (called `what` in messages) in `format`: tum, kitti or euroc.
-    pub fn new(input: Box<dyn Read>, what: &str, format: Format) -> TrajectoryReader {
+    pub fn new(input: RawInput, what: &str, format: Format) -> TrajectoryReader {
         TrajectoryReader {
             lines: Lines::new(input, what),
             format,
@@ -53,9 +55,53 @@ impl TrajectoryReader {
             unit: format.stamp_unit(),
             previous: None,
             previous_text: Vec::new(),
+            first: None,
             warnings: Vec::new(),
             begun: false,
         }
+    }
+
+    /// A reader of `input`, the rest of this reader's stream after `lines` lines, whose last valid
+    /// timestamp before was `previous` (its decimal and text), where one is known.
+    pub fn resume(
+        &self,
+        input: RawInput,
+        lines: u64,
+        previous: Option<(Decimal, Vec<u8>)>,
+    ) -> TrajectoryReader {
+        let (previous, previous_text) = previous.unzip();
+        TrajectoryReader {
+            lines: Lines::resumed(input, self.lines.what(), lines),
+            format: self.format,
+            fields: Vec::with_capacity(16),
+            unit: self.unit,
+            previous,
+            previous_text: previous_text.unwrap_or_default(),
+            first: None,
+            warnings: Vec::new(),
+            begun: true,
+        }
+    }
+
+    /// The lines read.
+    pub fn lines(&self) -> &Lines {
+        &self.lines
+    }
+
+    /// The lines read, to detach.
+    pub fn lines_mut(&mut self) -> &mut Lines {
+        &mut self.lines
+    }
+
+    /// The first valid timestamp read where none was before it (of a reader resumed with none
+    /// known: its first).
+    pub fn first_stamp(&self) -> Option<Decimal> {
+        self.first
+    }
+
+    /// The last valid timestamp read, its decimal and text, which the next must follow.
+    pub fn previous(&self) -> Option<(Decimal, Vec<u8>)> {
+        self.previous.map(|p| (p, self.previous_text.clone()))
     }
 
     /// Reads the timestamps in `unit` rather than the format's (a TUM file of nanoseconds).
@@ -237,11 +283,13 @@ impl TrajectoryReader {
                     });
                 }
             }
-            if self.previous.is_some_and(|p| decimal <= p) {
-                self.warnings.push(Warning::StampOrder {
+            match self.previous {
+                Some(p) if out_of_order(decimal, p) => self.warnings.push(Warning::StampOrder {
                     stamp: text(),
                     previous: String::from_utf8_lossy(&self.previous_text).into(),
-                });
+                }),
+                Some(_) => {}
+                None => self.first = Some(decimal),
             }
             self.previous = Some(decimal);
             self.previous_text.clear();
@@ -263,6 +311,11 @@ impl TrajectoryReader {
     }
 }
 
+/// Whether the timestamp `stamp` is out of order after `previous` (not after it).
+pub fn out_of_order(stamp: Decimal, previous: Decimal) -> bool {
+    stamp <= previous
+}
+
 /// Writes trajectory lines: a timestamp (the record's, converted to the format's unit, or its index
 /// where it has none) and the pose's values.
 pub struct TrajectoryWriter {
@@ -271,6 +324,8 @@ pub struct TrajectoryWriter {
     layout: Layout,
     /// Records written so far: the timestamp of a record that has none.
     index: u64,
+    /// Whether a record was written with its index for a timestamp.
+    index_used: bool,
     warning: Option<Warning>,
 }
 
@@ -282,8 +337,33 @@ impl TrajectoryWriter {
             format,
             layout,
             index: 0,
+            index_used: false,
             warning: None,
         }
+    }
+
+    /// A writer like this one into a sink in memory, after `index` records.
+    pub fn fork(&self, index: u64) -> TrajectoryWriter {
+        TrajectoryWriter {
+            sink: self.sink.memory(),
+            format: self.format,
+            layout: self.layout.clone(),
+            index,
+            index_used: false,
+            warning: None,
+        }
+    }
+
+    /// How many records were written, and whether one was written with that number for its
+    /// timestamp since [`TrajectoryWriter::fork`] (or the writer's start).
+    pub fn index(&self) -> (u64, bool) {
+        (self.index, self.index_used)
+    }
+
+    /// Says `index` records were written (by the writers of a parallel run).
+    pub fn set_index(&mut self, index: u64) {
+        self.index = index;
+        self.index_used = false;
     }
 
     /// A warning about the last record written.
@@ -318,7 +398,10 @@ impl TrajectoryWriter {
                         });
                     }
                 }
-                None => write!(buf, "{}", self.index).expect("writing to a Vec cannot fail"),
+                None => {
+                    self.index_used = true;
+                    write!(buf, "{}", self.index).expect("writing to a Vec cannot fail")
+                }
             }
             if results.is_some() {
                 buf.push(separator);
