@@ -15,7 +15,7 @@ process (cat); and prints rows/s and the ratio rot/floor (1 = as fast as the flo
 PATH (an earlier build of rot) that build runs in the same rounds, and its ratios and the ratio of the
 two builds are printed too. Peak RSS is measured at --rss-rows rows.
 
-    python3 bench/stream.py                        # 10^6 rows, and peak RSS at 4·10^6
+    python3 bench/stream.py                        # 10^6 rows on -j1 and -jN, and peak RSS at 4·10^6
     python3 bench/stream.py --baseline /tmp/rot-before --repeat 9
     python3 bench/stream.py --rows 100000 --repeat 3 --rss-rows 0 --sinks null
 
@@ -126,49 +126,62 @@ def main():
     ap.add_argument("--rows", type=int, default=1_000_000)
     ap.add_argument("--repeat", type=int, default=5)
     ap.add_argument("--rss-rows", type=int, default=4_000_000, help="also measure peak RSS at this size (0: skip)")
-    ap.add_argument("--baseline", help="an earlier build of rot, run in the same rounds")
+    ap.add_argument("--baseline", help="an earlier build of rot, run in the same rounds (on one thread)")
     ap.add_argument("--sinks", default="null,file,pipe", help="where the output goes: null, file, pipe")
+    ap.add_argument("--threads", default="1,%d" % (os.cpu_count() or 1),
+                    help="rot's -j values, each run in the same rounds [default: 1 and the machine's cores]")
     args = ap.parse_args()
     rot, floor, json_floor = build()
     sinks = args.sinks.split(",")
+    threads = [int(j) for j in args.threads.split(",")]
     # (name, floor program and its arguments, floor's input, rot's input, rot's arguments)
     cases = [("quat -> euler", [floor, "3"], "quats", "quats", ["-i", "csv", "-o", "csv", "--from", "quat", "--to", "euler"]),
              ("matrix -> quat", [floor, "4"], "matrices", "matrices", ["-i", "csv", "-o", "csv", "--from", "matrix", "--to", "quat"]),
              ("TUM -> KITTI", [floor, "12"], "tum_csv", "tum", ["-i", "tum", "-o", "kitti", "--quiet"]),
              ("JSON quat -> euler", [json_floor, "3"], "jsonl", "jsonl", ["-i", "json", "--from", "quat", "--to", "euler"])]
-    programs = [("rot", rot)] + ([("baseline", args.baseline)] if args.baseline else [])
+    programs = [("-j%d" % j, [rot, "convert", "-j%d" % j]) for j in threads]
+    if args.baseline:
+        programs.append(("baseline", [args.baseline, "convert"]))
     with tempfile.TemporaryDirectory() as tmp:
         inputs = write_inputs(tmp, args.rows)
-        print("%d rows, best of %d runs each, the floor and rot%s alternating" % (
-            args.rows, args.repeat, " and the baseline" if args.baseline else ""))
-        head = "%-20s %-5s %13s %13s %7s" % ("case", "sink", "floor rows/s", "rot rows/s", "ratio")
-        if args.baseline:
-            head += " %9s %9s" % ("baseline", "rot/base")
-        print(head + " %9s %9s" % ("floor MiB", "rot MiB"))
-        worst = math.inf
+        print("%d rows, best of %d runs each, the floor and %s alternating; rows/s, and the ratio to the floor" % (
+            args.rows, args.repeat, ", ".join("rot " + label for label, _ in programs)))
+        head = "%-20s %-5s %13s" % ("case", "sink", "floor rows/s")
+        for label, _ in programs:
+            head += " %13s %7s" % (label + " rows/s", "ratio")
+        print(head + " %9s" % "floor MiB" + "".join(" %9s" % (label + " MiB") for label, _ in programs))
+        ratios = {}
         for name, floor_argv, floor_in, rot_in, conv in cases:
             for sink in sinks:
-                best = {"floor": math.inf, "rot": math.inf, "baseline": math.inf}
-                rss = {"floor": 0.0, "rot": 0.0, "baseline": 0.0}
+                best = {"floor": math.inf}
+                rss = {"floor": 0.0}
                 for _ in range(args.repeat):
                     t, m = run(floor_argv, inputs[floor_in], sink, tmp)
                     best["floor"], rss["floor"] = min(best["floor"], t), max(rss["floor"], m)
-                    for label, program in programs:
-                        t, m = run([program, "convert"] + conv, inputs[rot_in], sink, tmp)
-                        best[label], rss[label] = min(best[label], t), max(rss[label], m)
-                ratio = best["floor"] / best["rot"]
-                worst = min(worst, ratio)
-                line = "%-20s %-5s %13.0f %13.0f %7.3f" % (name, sink, args.rows / best["floor"],
-                                                            args.rows / best["rot"], ratio)
-                if args.baseline:
-                    line += " %9.3f %9.3f" % (best["floor"] / best["baseline"], best["baseline"] / best["rot"])
-                print(line + " %9.1f %9.1f" % (rss["floor"], rss["rot"]))
+                    for label, argv in programs:
+                        t, m = run(argv + conv, inputs[rot_in], sink, tmp)
+                        best[label] = min(best.get(label, math.inf), t)
+                        rss[label] = max(rss.get(label, 0.0), m)
+                line = "%-20s %-5s %13.0f" % (name, sink, args.rows / best["floor"])
+                for label, _ in programs:
+                    ratio = best["floor"] / best[label]
+                    ratios[(name, sink, label)] = ratio
+                    line += " %13.0f %7.3f" % (args.rows / best[label], ratio)
+                print(line + " %9.1f" % rss["floor"] + "".join(" %9.1f" % rss[label] for label, _ in programs))
         if args.rss_rows:
             big = write_inputs(tmp, args.rss_rows)
             for name, _, _, rot_in, conv in cases:
-                _, m = run([rot, "convert"] + conv, big[rot_in], "null", tmp)
-                print("peak RSS of rot at %d rows, %s: %.1f MiB" % (args.rss_rows, name, m))
-        print("bar: ratio >= 0.9 on every case, peak RSS < 16 MiB; worst ratio here %.3f" % worst)
+                for label, argv in programs[:len(threads)]:
+                    _, m = run(argv + conv, big[rot_in], "null", tmp)
+                    print("peak RSS of rot %s at %d rows, %s: %.1f MiB" % (label, args.rss_rows, name, m))
+        many = "-j%d" % max(threads)
+        for label, bar in (("-j1", 1.0), (many, 1.6)):
+            if any(k[2] == label for k in ratios):
+                worst = min(r for (name, _, l), r in ratios.items()
+                            if l == label and name in ("quat -> euler", "matrix -> quat"))
+                print("bar: rot %s at least %.1f of the floor on quat -> euler and matrix -> quat; worst here %.3f"
+                      % (label, bar, worst))
+        print("bar: peak RSS < 32 MiB at 10^7 rows (--rss-rows 10000000)")
 
 
 if __name__ == "__main__":

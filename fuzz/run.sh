@@ -6,7 +6,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-600}
-targets=(values text csv json trajectory convert)
+targets=(values text csv json trajectory convert parallel)
 cargo fuzz build -s none
 mkdir -p fuzz/logs
 run() {

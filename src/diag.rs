@@ -367,6 +367,8 @@ pub struct Diagnostics {
     silent: bool,
     warnings: Vec<Tally>,
     errors: Vec<(ErrorKind, usize)>,
+    /// Where messages are kept rather than printed (for tests), where they are.
+    captured: Option<Vec<String>>,
     /// Where the diagnostics are recorded to be given later, in order (by a parallel run's
     /// worker): what was reported.
     recorded: Option<Vec<Event>>,
@@ -398,6 +400,20 @@ impl Diagnostics {
             silent: true,
             ..Diagnostics::default()
         }
+    }
+
+    /// Diagnostics as [`Diagnostics::new`] that keep their messages (as [`message`] would print
+    /// them, without `rot: `) rather than print them, for tests to read.
+    pub fn capturing(quiet: bool, strict: bool) -> Diagnostics {
+        Diagnostics {
+            captured: Some(Vec::new()),
+            ..Diagnostics::new(quiet, strict)
+        }
+    }
+
+    /// The messages kept by [`Diagnostics::capturing`] diagnostics.
+    pub fn captured(&self) -> &[String] {
+        self.captured.as_deref().unwrap_or_default()
     }
 
     /// Diagnostics that record warnings and bad records, to be given in order by
@@ -450,7 +466,7 @@ impl Diagnostics {
             }
             None => {
                 if !self.quiet {
-                    message(&format!("warning: {at}{warning}"));
+                    say(&mut self.captured, &format!("warning: {at}{warning}"));
                 }
                 self.warnings.push(Tally {
                     kind,
@@ -485,7 +501,7 @@ impl Diagnostics {
             ));
         }
         if !self.quiet {
-            message(&format!("warning: {text}"));
+            say(&mut self.captured, &format!("warning: {text}"));
         }
         Ok(())
     }
@@ -494,7 +510,7 @@ impl Diagnostics {
     /// trajectory found a partner): not a warning, so never an error; silenced with `--quiet`.
     pub fn inform(&mut self, text: &str) {
         if !self.quiet {
-            message(text);
+            say(&mut self.captured, text);
         }
     }
 
@@ -518,7 +534,7 @@ impl Diagnostics {
         };
         *n += 1;
         if *n <= SHOWN_PER_KIND && !self.silent {
-            message(&format!("error: {text}"));
+            say(&mut self.captured, &format!("error: {text}"));
         }
     }
 
@@ -534,36 +550,54 @@ impl Diagnostics {
 
     /// Prints the summaries: each kind of warning given more than once, with its count and its worst
     /// case, and the bad records counted but not shown.
-    pub fn finish(&self) {
+    pub fn finish(&mut self) {
         if self.silent {
             return;
         }
+        let mut captured = self.captured.take();
         if !self.quiet {
             for t in self.warnings.iter().filter(|t| t.count > 1) {
                 let (at, worst) = &t.worst;
                 let (kind, count) = (t.kind.name(), t.count);
-                message(&match (worst.severity(), at) {
-                    (Some(_), Location::Arguments) => {
-                        format!("warning: {kind}: {count} times in all; the worst: {worst}")
-                    }
-                    (Some(_), _) => {
-                        format!("warning: {kind}: {count} times in all; the worst at {at}{worst}")
-                    }
-                    (None, _) => format!(
-                        "warning: {kind}: {count} times in all, the first at {}",
-                        at.to_string().trim_end_matches([':', ' '])
-                    ),
-                });
+                say(
+                    &mut captured,
+                    &match (worst.severity(), at) {
+                        (Some(_), Location::Arguments) => {
+                            format!("warning: {kind}: {count} times in all; the worst: {worst}")
+                        }
+                        (Some(_), _) => {
+                            format!(
+                                "warning: {kind}: {count} times in all; the worst at {at}{worst}"
+                            )
+                        }
+                        (None, _) => format!(
+                            "warning: {kind}: {count} times in all, the first at {}",
+                            at.to_string().trim_end_matches([':', ' '])
+                        ),
+                    },
+                );
             }
         }
         for (kind, n) in &self.errors {
             if *n > SHOWN_PER_KIND {
-                message(&format!(
-                    "error: ... and {} more {kind} errors ({n} in all)",
-                    n - SHOWN_PER_KIND
-                ));
+                say(
+                    &mut captured,
+                    &format!(
+                        "error: ... and {} more {kind} errors ({n} in all)",
+                        n - SHOWN_PER_KIND
+                    ),
+                );
             }
         }
+        self.captured = captured;
+    }
+}
+
+/// Keeps `text` in `captured`, where messages are kept, else prints it.
+fn say(captured: &mut Option<Vec<String>>, text: &str) {
+    match captured {
+        Some(kept) => kept.push(text.to_string()),
+        None => message(text),
     }
 }
 

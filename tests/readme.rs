@@ -101,3 +101,55 @@ fn readme_makefile_rule_passes_and_fails_as_it_says() {
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("exceeds --max 0.1"));
 }
+
+#[test]
+fn readme_gnu_parallel_recipe_gives_what_one_run_gives() {
+    if Command::new("parallel").arg("--version").output().is_err() {
+        eprintln!("GNU parallel is not installed here: not checked");
+        return;
+    }
+    let readme = include_str!("../README.md");
+    let recipe = readme
+        .split("```sh\n")
+        .find(|block| block.contains("parallel --pipe"))
+        .and_then(|rest| rest.split("```").next())
+        .expect("the GNU parallel recipe in the README");
+    let dir = std::env::temp_dir().join(format!("rot-parallel-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    // Enough rows for several blocks of the recipe's, once its 20M is made small.
+    let mut quats = String::from("qw,qx,qy,qz\n");
+    for i in 0..20_000 {
+        let a = i as f64 * 0.001;
+        quats += &format!("{},{},0,{}\n", a.cos(), a.sin() * 0.6, a.sin() * 0.8);
+    }
+    std::fs::write(dir.join("quats.csv"), &quats).unwrap();
+    let recipe = recipe.replace("--block 20M", "--block 64k");
+    let bin_dir = Path::new(env!("CARGO_BIN_EXE_rot")).parent().unwrap();
+    let path = format!(
+        "{}:{}",
+        bin_dir.display(),
+        std::env::var("PATH").unwrap_or_default()
+    );
+    let out = Command::new("bash")
+        .args(["-c", &recipe])
+        .current_dir(&dir)
+        .env("PATH", &path)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let one = Command::new(env!("CARGO_BIN_EXE_rot"))
+        .args(["convert", "-j1", "--from", "quat", "--to", "euler"])
+        .arg("--file")
+        .arg(dir.join("quats.csv"))
+        .output()
+        .unwrap();
+    let got = std::fs::read(dir.join("euler.csv")).unwrap();
+    assert_eq!(
+        String::from_utf8_lossy(&got),
+        String::from_utf8_lossy(&one.stdout)
+    );
+}

@@ -52,7 +52,7 @@ pub fn run(cli: &Cli) -> u8 {
         (None, Some(command)) => return run_command(command),
         (None, None) => Err(Error::usage("no command given; see rot --help")),
     };
-    finish(result, &Diagnostics::default())
+    finish(result, &mut Diagnostics::default())
 }
 
 fn run_command(command: &Command) -> u8 {
@@ -76,11 +76,11 @@ fn run_command(command: &Command) -> u8 {
         Command::Align(args) => align::run(args, &mut diag),
         Command::Resample(args) => resample::run(args, &mut diag),
     };
-    finish(result, &diag)
+    finish(result, &mut diag)
 }
 
 /// Prints the summaries of `diag` and the error, if any, and returns the exit status.
-fn finish(result: Result<(), Error>, diag: &Diagnostics) -> u8 {
+fn finish(result: Result<(), Error>, diag: &mut Diagnostics) -> u8 {
     diag.finish();
     match result {
         Ok(()) => 0,
