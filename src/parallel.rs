@@ -171,6 +171,8 @@ where
     /// `index` records written before.
     fn read(&mut self, mut reader: Reader, pos: &AtomicUsize, at: Boundary, index: u64) -> Outcome {
         self.output.set_index(index);
+        // (Only a trajectory writer numbers its records: the others count none.)
+        let start = self.output.index().0;
         let mut run = Run::new(&mut self.diag, self.on_error);
         let (mut at, mut offset) = (at, 0);
         let stop = loop {
@@ -208,7 +210,7 @@ where
             at,
             previous: reader.previous(),
             first: reader.first_stamp(),
-            index: (index, end, used),
+            index: (start, end, used),
         }
     }
 }
@@ -560,6 +562,9 @@ impl Cutter<'_> {
         let n = (lines.len() / piece)
             .max(parts.min(lines.len() / least))
             .max(1);
+        if n == 1 {
+            return self.dispatch(lines, None);
+        }
         let size = lines.len().div_ceil(n);
         let mut start = 0;
         while start < lines.len() {
@@ -612,5 +617,106 @@ struct Failing(Option<io::Error>);
 impl Read for Failing {
     fn read(&mut self, _: &mut [u8]) -> io::Result<usize> {
         self.0.take().map_or(Ok(0), Err)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::io::sink::testing::{sink, Written};
+    use crate::io::text::TextReader;
+    use crate::io::{Format, Item, Layout, Source};
+
+    /// An input of `bytes` whose read fails after `at` of them, `chunk` bytes a read at most.
+    struct FailsAt {
+        bytes: Vec<u8>,
+        pos: usize,
+        at: usize,
+        chunk: usize,
+    }
+
+    impl Read for FailsAt {
+        fn read(&mut self, out: &mut [u8]) -> io::Result<usize> {
+            if self.pos >= self.at {
+                return Err(io::Error::other("the disk is gone"));
+            }
+            let n = out.len().min(self.at - self.pos).min(self.chunk);
+            out[..n].copy_from_slice(&self.bytes[self.pos..self.pos + n]);
+            self.pos += n;
+            Ok(n)
+        }
+    }
+
+    /// Doubles a vector; a negative x is a bad record.
+    fn double(values: &[Value], at: Location, results: &mut [f64]) -> Result<(), Error> {
+        if values[0].number < 0.0 {
+            return Err(Error::record(
+                at,
+                crate::diag::ErrorKind::BadValue,
+                "negative",
+            ));
+        }
+        for (r, v) in results.iter_mut().zip(values) {
+            *r = 2.0 * v.number;
+        }
+        Ok(())
+    }
+
+    /// What a map of `input` (failing after `at` bytes) gave on `threads`: output, messages, end.
+    fn ran(input: &[u8], at: usize, threads: Option<Threads>, on_error: OnError) -> [String; 3] {
+        let failing = FailsAt {
+            bytes: input.to_vec(),
+            pos: 0,
+            at,
+            chunk: 7,
+        };
+        let mut reader = Reader::Text(TextReader::new(Box::new(failing), "t", Item::VECTOR));
+        let (out, written): (_, Written) = sink();
+        let layout = Layout {
+            items: vec![Item::VECTOR],
+            keep_input: false,
+            delimiter: b',',
+            header: true,
+            labelled: false,
+            precision: None,
+        };
+        let mut writer = Writer::new(Format::Text, out, layout, Source::Plain);
+        let mut diag = Diagnostics::capturing(false, false);
+        let mut run = Run::new(&mut diag, on_error);
+        let make = || |v: &[Value], at, _: &mut Diagnostics, r: &mut [f64]| double(v, at, r);
+        let result = match threads {
+            Some(t) => map(&mut run, &mut reader, &mut writer, 3, t, make),
+            None => crate::stream::map(&mut run, &mut reader, &mut writer, 3, make()),
+        };
+        diag.finish();
+        let end = result.map_or_else(|e| e.to_string(), |()| "ok".to_string());
+        [written.text(), diag.captured().join("\n"), end]
+    }
+
+    #[test]
+    fn a_read_error_anywhere_ends_the_run_as_on_one_thread() {
+        let mut input = String::new();
+        for i in 0..30 {
+            input += &format!("{i} 1 2\n");
+            if i % 4 == 1 {
+                input += "-1 0 0\n# c\n";
+            }
+        }
+        let input = input.as_bytes();
+        for on_error in [OnError::Fail, OnError::Skip] {
+            for at in (0..input.len()).step_by(5).chain([input.len()]) {
+                let one = ran(input, at, None, on_error);
+                for (count, piece) in [(2, 1), (3, 9), (2, 40)] {
+                    let many = ran(input, at, Some(Threads::new(count, Some(piece))), on_error);
+                    assert_eq!(
+                        one, many,
+                        "failing after {at} bytes, {count} threads, {piece}"
+                    );
+                }
+                if at < input.len() && on_error == OnError::Skip {
+                    assert_eq!(one[2], "reading t: the disk is gone");
+                }
+            }
+        }
     }
 }
