@@ -1,4 +1,4 @@
-//! The map of [`stream::map`] on several threads, with the same bytes out, the same messages and
+//! The map of [`crate::stream::map`] on several threads, with the same bytes out, the same messages and
 //! the same end as on one.
 //!
 //! The first records go through the one-thread loop until the output has begun (a CSV header, the
@@ -322,7 +322,7 @@ impl Turns<'_> {
     }
 }
 
-/// One record in, one out, as [`stream::map`], on `threads.count` threads: each makes its
+/// One record in, one out, as [`crate::stream::map`], on `threads.count` threads: each makes its
 /// `compute` with `make`, which must give the same results for the same records whatever came
 /// before (no state carried from record to record).
 pub fn map<F>(

@@ -329,6 +329,29 @@ impl CsvReader {
     fn read_raw(&mut self, before: &mut dyn BeforeRead) -> Result<bool, RawError> {
         self.spans.clear();
         self.line = self.next_line + 1;
+        // The common case in one pass: a line read whole, with no quotes, its fields split at each
+        // delimiter up to the line break.
+        let (start, delimiter) = (self.input.start, self.delimiter);
+        let mut field_start = 0;
+        for pos in memchr::memchr3_iter(delimiter, b'\n', b'"', self.input.unread()) {
+            match self.input.buf[start + pos] {
+                b'"' => break,
+                b'\n' => {
+                    self.next_line += 1;
+                    self.finish_record(start + pos + 1, field_start, false);
+                    return Ok(true);
+                }
+                _ => {
+                    self.spans.push(Span {
+                        start: field_start,
+                        end: pos,
+                        quoted: false,
+                    });
+                    field_start = pos + 1;
+                }
+            }
+        }
+        self.spans.clear();
         // Find the end of the line, reading more until there is one (or the input ends).
         let mut scanned = 0;
         let line_end = loop {
