@@ -29,7 +29,10 @@ pub fn map_poses(
     let width = codec.width();
     let threads = match codec.carries_state() {
         true => Threads::new(1, None),
-        false => plan.threads,
+        false => Threads {
+            regular: input.regular,
+            ..plan.threads
+        },
     };
     let (codec, op) = (&codec, &op);
     parallel::map(

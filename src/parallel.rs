@@ -38,6 +38,9 @@ pub struct Threads {
     pub count: usize,
     /// About how many bytes of input each piece holds.
     pub piece: usize,
+    /// Whether the input is a regular file, whose reads never wait: only then is the next piece
+    /// read before the last is written.
+    pub regular: bool,
 }
 
 impl Threads {
@@ -48,6 +51,7 @@ impl Threads {
         Threads {
             count,
             piece: piece.max(1),
+            regular: false,
         }
     }
 }
@@ -379,8 +383,11 @@ where
         while step(run, input, output, &mut values, &mut results, &mut compute)? {}
         return Ok(());
     };
-    // What the first records gave is out before the first read, which may wait.
-    output.flush().map_err(Error::Write)?;
+    // What the first records gave is out before the first read, which may wait (where no whole
+    // line is held, to be written first).
+    if !held.contains(&b'\n') {
+        output.flush().map_err(Error::Write)?;
+    }
     let first_index = output.index().0;
     let prototype = input
         .resume(Box::new(io::empty()), at, None)
@@ -404,14 +411,23 @@ where
     let turn = Condvar::new();
     let stop = AtomicBool::new(false);
     let (send, receive) = mpsc::sync_channel::<Piece>(threads.count);
-    let receive = Mutex::new(receive);
+    // (Each worker holds the receiver: once none is left, no piece can be sent.)
+    let receive = Arc::new(Mutex::new(receive));
+    let panicked = AtomicBool::new(false);
     let mut block = held;
     std::thread::scope(|scope| {
         let workers: Vec<_> = forks
             .into_iter()
-            .map(|output| {
-                let (turns, turn, stop, receive) = (&turns, &turn, &stop, &receive);
-                scope.spawn(move || {
+            .map_while(|output| {
+                let (turns, turn, stop, panicked) = (&turns, &turn, &stop, &panicked);
+                let receive = receive.clone();
+                let spawned = std::thread::Builder::new().spawn_scoped(scope, move || {
+                    let _alarm = Alarm {
+                        turns,
+                        turn,
+                        stop,
+                        panicked,
+                    };
                     let mut worker = Worker {
                         compute: make(),
                         output,
@@ -434,6 +450,9 @@ where
                         };
                         let mut turns = turns.lock().expect("no thread panicked");
                         while turns.next != piece.seq {
+                            if panicked.load(Ordering::Relaxed) {
+                                return; // (the panic is raised where the threads are joined)
+                            }
                             turns = turn.wait(turns).expect("no thread panicked");
                         }
                         turns.give(piece, read, &mut worker, stop);
@@ -441,9 +460,17 @@ where
                         drop(turns);
                         turn.notify_all();
                     }
-                })
+                });
+                // Where no more threads can be made, those made do the work.
+                spawned.ok()
             })
             .collect();
+        drop(receive);
+        if workers.is_empty() {
+            // Not one thread: the rest on this one.
+            turns.lock().expect("no thread panicked").serial = Some((Vec::new(), None));
+            stop.store(true, Ordering::Relaxed);
+        }
         // This thread reads the input and cuts it into pieces.
         let mut cutter = Cutter {
             prototype: input,
@@ -455,12 +482,15 @@ where
         };
         // The bytes held at the start are cut as those of a read that gave less than asked.
         let mut parts = threads.count;
-        loop {
+        while !stop.load(Ordering::Relaxed) {
             cutter.send_lines(&mut block, threads.piece, parts);
             if parts > 1 {
                 // The next read may wait: everything read so far is given first.
                 let mut t = turns.lock().expect("no thread panicked");
                 while t.next < cutter.seq && t.ended.is_none() && t.serial.is_none() {
+                    if panicked.load(Ordering::Relaxed) {
+                        break;
+                    }
                     t = turn.wait(t).expect("no thread panicked");
                 }
             }
@@ -488,7 +518,10 @@ where
                 }
                 Ok(n) => {
                     block.truncate(len + n);
-                    parts = if n < threads.piece { threads.count } else { 1 };
+                    // A read that may wait next (of a pipe, of a terminal, or one that gave less
+                    // than asked) waits for what was read so far to be written.
+                    let full = n == threads.piece && threads.regular;
+                    parts = if full { 1 } else { threads.count };
                 }
             }
         }
@@ -532,6 +565,27 @@ where
         &mut compute,
     )? {}
     Ok(())
+}
+
+/// Raised where a worker panics: the others stop waiting for its turn, and this thread stops
+/// reading, so that the panic reaches the scope that joins them instead of hanging the run.
+struct Alarm<'a, 't> {
+    turns: &'a Mutex<Turns<'t>>,
+    turn: &'a Condvar,
+    stop: &'a AtomicBool,
+    panicked: &'a AtomicBool,
+}
+
+impl Drop for Alarm<'_, '_> {
+    fn drop(&mut self) {
+        if std::thread::panicking() {
+            self.panicked.store(true, Ordering::Relaxed);
+            self.stop.store(true, Ordering::Relaxed);
+            // (Under the lock, so that no thread misses the call between its check and its wait.)
+            let _held = self.turns.lock().unwrap_or_else(|e| e.into_inner());
+            self.turn.notify_all();
+        }
+    }
 }
 
 /// Cuts the input into pieces and sends them to the workers, each with its guess of where it
@@ -691,6 +745,41 @@ mod tests {
         diag.finish();
         let end = result.map_or_else(|e| e.to_string(), |()| "ok".to_string());
         [written.text(), diag.captured().join("\n"), end]
+    }
+
+    #[test]
+    fn a_panic_on_a_worker_reaches_the_caller_rather_than_hanging_the_run() {
+        let input: String = (0..400).map(|i| format!("{i} 1 2\n")).collect();
+        for piece in [1, 50, 1000] {
+            let mut reader = Reader::Text(TextReader::new(
+                Box::new(io::Cursor::new(input.clone())),
+                "t",
+                Item::VECTOR,
+            ));
+            let (out, _): (_, Written) = sink();
+            let layout = Layout {
+                items: vec![Item::VECTOR],
+                keep_input: false,
+                delimiter: b',',
+                header: true,
+                labelled: false,
+                precision: None,
+            };
+            let mut writer = Writer::new(Format::Text, out, layout, Source::Plain);
+            let mut diag = Diagnostics::silent();
+            let mut run = Run::new(&mut diag, OnError::Fail);
+            let make = || {
+                |v: &[Value], _, _: &mut Diagnostics, _: &mut [f64]| {
+                    assert!(v[0].number != 200.0, "a bug at record 200");
+                    Ok(())
+                }
+            };
+            let threads = Threads::new(3, Some(piece));
+            let ran = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                map(&mut run, &mut reader, &mut writer, 3, threads, make)
+            }));
+            assert!(ran.is_err(), "pieces of {piece}");
+        }
     }
 
     #[test]

@@ -450,6 +450,44 @@ fn results_stream_as_input_arrives_on_several_threads() {
     drop(stdin);
 }
 
+#[test]
+fn a_run_ended_by_a_bad_record_does_not_wait_for_more_input() {
+    // A read that fills a whole piece from a pipe does not mean the next will not wait: the run
+    // ends at the bad record while the producer still holds the pipe open.
+    use std::io::{BufRead, BufReader, Write};
+    use std::process::{Command, Stdio};
+    let mut child = Command::new(env!("CARGO_BIN_EXE_rot"))
+        .args([
+            "convert",
+            "--from",
+            "quat",
+            "--to",
+            "rotvec",
+            "-j2",
+            "--piece-bytes",
+            "65536",
+        ])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut stdin = child.stdin.take().unwrap();
+    let mut stdout = BufReader::new(child.stdout.take().unwrap());
+    stdin.write_all(b"1 0 0 0\n").unwrap();
+    let mut line = String::new();
+    stdout.read_line(&mut line).unwrap();
+    assert_eq!(line, "0 0 0\n");
+    let mut chunk = b"1 0 0 0\n".repeat(65536 / 8 - 1);
+    chunk.extend_from_slice(b"1 2 x 4\n");
+    stdin.write_all(&chunk).unwrap();
+    stdin.flush().unwrap();
+    // (Were the run to wait for more input, this would wait for ever: stdin is still open.)
+    let status = child.wait().unwrap();
+    assert_eq!(status.code(), Some(1));
+    drop(stdin);
+}
+
 /// A line of a random CSV stream of quaternions, with a pass-through column.
 fn csv_line() -> impl Strategy<Value = String> {
     prop_oneof![

@@ -289,12 +289,12 @@ pub struct StreamArgs {
 #[derive(Args, Clone, Debug, Default)]
 #[command(next_help_heading = "Streams")]
 pub struct ThreadArgs {
-    /// Convert a stream on N threads [default: the machine's cores]; -j1 reads, converts and
-    /// writes on one. The output, the messages and the exit status are those of one thread, byte
+    /// Convert a stream on N threads, 1 to 256 [default: the machine's cores]; -j1 reads, converts
+    /// and writes on one. The output, the messages and the exit status are those of one thread, byte
     /// for byte. A run whose records carry state from one to the next (--quat-sign continuous,
     /// --euler-continuity) is on one thread, and so is what follows a record longer than several
     /// pieces, or input that most cuts fall within (pretty-printed JSON)
-    #[arg(long, short = 'j', value_name = "N", value_parser = clap::value_parser!(u16).range(1..))]
+    #[arg(long, short = 'j', value_name = "N", value_parser = clap::value_parser!(u16).range(1..=256))]
     pub threads: Option<u16>,
 
     /// About how many bytes of input each thread is given at a time (for tests) [default: 4 MiB

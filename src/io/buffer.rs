@@ -56,7 +56,11 @@ impl Buffer {
         let held = self.unread().to_vec();
         self.start = self.end;
         let input = std::mem::replace(&mut self.input, Box::new(io::empty()));
-        (held, input)
+        // Where the input has ended it is not read again (a terminal would wait for another Ctrl-D).
+        match self.eof {
+            true => (held, Box::new(io::empty())),
+            false => (held, input),
+        }
     }
 
     /// What the input is called in messages.

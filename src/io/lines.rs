@@ -14,6 +14,9 @@ pub struct Lines {
     /// The current record's text, as read (line breaks included).
     pub line: Vec<u8>,
     number: u64,
+    /// Whether the input has ended (a line without a line break was its last): it is not read
+    /// again, as a terminal would wait for another Ctrl-D.
+    ended: bool,
 }
 
 impl Lines {
@@ -24,6 +27,7 @@ impl Lines {
             what: what.to_string(),
             line: Vec::with_capacity(256),
             number: 0,
+            ended: false,
         }
     }
 
@@ -43,7 +47,10 @@ impl Lines {
         let held = self.input.buffer().to_vec();
         let empty: RawInput = Box::new(std::io::empty());
         let input = std::mem::replace(&mut self.input, BufReader::new(empty)).into_inner();
-        (held, input)
+        match self.ended {
+            true => (held, Box::new(std::io::empty())),
+            false => (held, input),
+        }
     }
 
     /// How many bytes were read from the input and not consumed.
@@ -64,6 +71,9 @@ impl Lines {
     /// Appends the next line to [`Lines::line`], `before` called where it is not read whole yet;
     /// false at the end of the input.
     fn read_line(&mut self, before: &mut dyn BeforeRead) -> Result<bool, Error> {
+        if self.ended {
+            return Ok(false);
+        }
         if memchr::memchr(b'\n', self.input.buffer()).is_none() {
             before.before_read()?;
         }
@@ -74,6 +84,9 @@ impl Lines {
                 what: self.what.clone(),
                 source,
             })?;
+        if n == 0 || self.line.last() != Some(&b'\n') {
+            self.ended = true;
+        }
         if n > 0 {
             self.number += 1;
             if self.number == 1 && self.line.starts_with(BOM) {

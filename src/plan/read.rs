@@ -70,6 +70,8 @@ pub struct Input {
     pub format: Format,
     /// The form its records hold (none for vectors, and for an empty input that names no form).
     pub form: Option<Form>,
+    /// Whether it is a regular file, whose reads never wait.
+    pub regular: bool,
 }
 
 impl ReadSpec {
@@ -251,16 +253,21 @@ impl ReadSpec {
                 reader: Reader::Values(ValuesReader::new(values, item_of(form)?)?),
                 format: Format::Text,
                 form,
+                regular: false,
             });
         }
         let what = self.what();
         let stdin_terminal = named(&self.file).is_none() && io::stdin().is_terminal();
-        let raw: crate::io::RawInput = match named(&self.file) {
-            None => Box::new(io::stdin()),
-            Some(path) => Box::new(File::open(path).map_err(|source| Error::Read {
-                what: what.clone(),
-                source,
-            })?),
+        let (raw, regular): (crate::io::RawInput, bool) = match named(&self.file) {
+            None => (Box::new(io::stdin()), is_regular(&io::stdin())),
+            Some(path) => {
+                let file = File::open(path).map_err(|source| Error::Read {
+                    what: what.clone(),
+                    source,
+                })?;
+                let regular = is_regular(&file);
+                (Box::new(file), regular)
+            }
         };
         if stdin_terminal {
             crate::diag::message(&waiting(self.format, given, plain));
@@ -273,6 +280,7 @@ impl ReadSpec {
                 reader: Reader::Text(reader),
                 format: Format::Text,
                 form: None,
+                regular,
             });
         }
         let format = self
@@ -335,6 +343,7 @@ impl ReadSpec {
             reader,
             format,
             form,
+            regular,
         })
     }
 
@@ -531,4 +540,22 @@ fn poses_by_count(path: &std::path::Path) -> Option<Format> {
         12 => Some(Format::Kitti),
         _ => None,
     }
+}
+
+/// Whether `input` is a regular file (standard input redirected from one, say), whose reads never
+/// wait for a writer.
+#[cfg(unix)]
+fn is_regular(input: &impl std::os::fd::AsFd) -> bool {
+    input
+        .as_fd()
+        .try_clone_to_owned()
+        .map(File::from)
+        .and_then(|f| f.metadata())
+        .is_ok_and(|m| m.is_file())
+}
+
+/// Whether `input` is a regular file: not known here, so taken as one that may wait.
+#[cfg(not(unix))]
+fn is_regular<T>(_: &T) -> bool {
+    false
 }
