@@ -15,9 +15,10 @@
 //! nothing depends on where the input is cut, and records are never read in the wrong state.
 //!
 //! A run whose pieces are read again too often (pretty-printed JSON, a record longer than
-//! [`LONG`] pieces) goes on on one thread, from where the last piece given ended. Everything before
-//! a read of the input that may wait (the last read gave less than asked) is written first, so
-//! results stream as input arrives, and a run ends as soon as on one thread.
+//! [`LONG`] pieces) goes on on one thread, from where the last piece given ended. Everything read
+//! is written before a read of the input that may wait (any read but of a regular file, and one of
+//! those that gave less than asked), so results stream as input arrives, and a run ends as soon as
+//! on one thread.
 
 use crate::cli::OnError;
 use crate::diag::{Diagnostics, Error, Event, Location};
