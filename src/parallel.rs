@@ -380,9 +380,7 @@ where
 {
     let (Some(at), Some((held, mut raw))) = (input.boundary(), input.detach()) else {
         // Values on the command line: one record, given (but they end here).
-        let (mut compute, mut values, mut results) = (make(), Vec::new(), vec![0.0; width]);
-        while step(run, input, output, &mut values, &mut results, &mut compute)? {}
-        return Ok(());
+        return crate::stream::each(run, input, output, width, make());
     };
     // What the first records gave is out before the first read, which may wait (where no whole
     // line is held, to be written first).
@@ -554,18 +552,8 @@ where
         .resume(rest, turns.at, turns.previous)
         .expect("a stream's reader");
     turns.output.set_index(turns.index);
-    let mut compute = make();
-    let (mut values, mut results) = (Vec::with_capacity(16), vec![0.0; width]);
     let mut run = Run::new(turns.diag, on_error);
-    while step(
-        &mut run,
-        &mut reader,
-        turns.output,
-        &mut values,
-        &mut results,
-        &mut compute,
-    )? {}
-    Ok(())
+    crate::stream::each(&mut run, &mut reader, turns.output, width, make())
 }
 
 /// Raised where a worker panics: the others stop waiting for its turn, and this thread stops
@@ -678,9 +666,9 @@ impl Read for Failing {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::io::sink::testing::{sink, Written};
     use crate::io::text::TextReader;
-    use crate::io::{Format, Item, Layout, Source};
+    use crate::io::{Format, Item};
+    use crate::stream::tests::{double, writer};
 
     /// An input of `bytes` whose read fails after `at` of them, `chunk` bytes a read at most.
     struct FailsAt {
@@ -702,21 +690,6 @@ mod tests {
         }
     }
 
-    /// Doubles a vector; a negative x is a bad record.
-    fn double(values: &[Value], at: Location, results: &mut [f64]) -> Result<(), Error> {
-        if values[0].number < 0.0 {
-            return Err(Error::record(
-                at,
-                crate::diag::ErrorKind::BadValue,
-                "negative",
-            ));
-        }
-        for (r, v) in results.iter_mut().zip(values) {
-            *r = 2.0 * v.number;
-        }
-        Ok(())
-    }
-
     /// What a map of `input` (failing after `at` bytes) gave on `threads`: output, messages, end.
     fn ran(input: &[u8], at: usize, threads: Option<Threads>, on_error: OnError) -> [String; 3] {
         let failing = FailsAt {
@@ -726,16 +699,7 @@ mod tests {
             chunk: 7,
         };
         let mut reader = Reader::Text(TextReader::new(Box::new(failing), "t", Item::VECTOR));
-        let (out, written): (_, Written) = sink();
-        let layout = Layout {
-            items: vec![Item::VECTOR],
-            keep_input: false,
-            delimiter: b',',
-            header: true,
-            labelled: false,
-            precision: None,
-        };
-        let mut writer = Writer::new(Format::Text, out, layout, Source::Plain);
+        let (mut writer, written) = writer(Format::Text);
         let mut diag = Diagnostics::capturing(false, false);
         let mut run = Run::new(&mut diag, on_error);
         let make = || |v: &[Value], at, _: &mut Diagnostics, r: &mut [f64]| double(v, at, r);
@@ -757,16 +721,7 @@ mod tests {
                 "t",
                 Item::VECTOR,
             ));
-            let (out, _): (_, Written) = sink();
-            let layout = Layout {
-                items: vec![Item::VECTOR],
-                keep_input: false,
-                delimiter: b',',
-                header: true,
-                labelled: false,
-                precision: None,
-            };
-            let mut writer = Writer::new(Format::Text, out, layout, Source::Plain);
+            let (mut writer, _) = writer(Format::Text);
             let mut diag = Diagnostics::silent();
             let mut run = Run::new(&mut diag, OnError::Fail);
             let make = || {

@@ -151,16 +151,25 @@ pub fn map(
     input: &mut Reader,
     output: &mut Writer,
     width: usize,
+    compute: impl FnMut(&[Value], Location, &mut Diagnostics, &mut [f64]) -> Result<(), Error>,
+) -> Result<(), Error> {
+    let result = each(run, input, output, width, compute);
+    run.end(Some(output), result)
+}
+
+/// The records of [`map`], every one to the end of `input` (or to the error that ends the run),
+/// without the end of the run.
+pub(crate) fn each(
+    run: &mut Run,
+    input: &mut Reader,
+    output: &mut Writer,
+    width: usize,
     mut compute: impl FnMut(&[Value], Location, &mut Diagnostics, &mut [f64]) -> Result<(), Error>,
 ) -> Result<(), Error> {
     let mut results = vec![0.0; width];
     let mut values = Vec::with_capacity(16);
-    let mut each = || -> Result<(), Error> {
-        while step(run, input, output, &mut values, &mut results, &mut compute)? {}
-        Ok(())
-    };
-    let result = each();
-    run.end(Some(output), result)
+    while step(run, input, output, &mut values, &mut results, &mut compute)? {}
+    Ok(())
 }
 
 /// What one record in gives in [`map`] (and in each thread of a parallel map): the next record of
@@ -298,7 +307,7 @@ pub fn emit<'r>(
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::io::sink::testing::{sink, Written};
     use crate::io::text::TextReader;
@@ -309,7 +318,8 @@ mod tests {
         Reader::Text(TextReader::new(input, "t", Item::VECTOR))
     }
 
-    fn writer(format: Format) -> (Writer, Written) {
+    /// A writer of vectors in `format`, and what it writes.
+    pub(crate) fn writer(format: Format) -> (Writer, Written) {
         let (sink, out) = sink();
         let layout = Layout {
             items: vec![Item::VECTOR],
@@ -327,7 +337,7 @@ mod tests {
     }
 
     /// Doubles a vector; a vector with a negative x is a bad record.
-    fn double(values: &[Value], at: Location, results: &mut [f64]) -> Result<(), Error> {
+    pub(crate) fn double(values: &[Value], at: Location, results: &mut [f64]) -> Result<(), Error> {
         if values[0].number < 0.0 {
             return Err(Error::record(
                 at,
