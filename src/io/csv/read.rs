@@ -37,6 +37,42 @@ pub struct CsvReader {
     problem: Option<&'static str>,
 }
 
+/// Bit i set where `block[i]` ends a field: it is the delimiter, a line break or a quote.
+#[inline(always)]
+fn stops(block: &[u8; 16], delimiter: u8) -> u32 {
+    #[cfg(target_arch = "x86_64")]
+    // SAFETY: every x86-64 processor has SSE2 (it is in the target's baseline), and `stops_sse2`
+    // does nothing but arithmetic on the block's bytes, read as two plain integers.
+    return unsafe { stops_sse2(block, delimiter) };
+    #[cfg(not(target_arch = "x86_64"))]
+    return stops_plain(block, delimiter);
+}
+
+/// [`stops`] by three vector comparisons and a mask (a tenth of the instructions of a search for
+/// each field in turn).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "sse2")]
+fn stops_sse2(block: &[u8; 16], delimiter: u8) -> u32 {
+    use std::arch::x86_64::_mm_set_epi64x;
+    use std::arch::x86_64::{_mm_cmpeq_epi8, _mm_movemask_epi8, _mm_or_si128, _mm_set1_epi8};
+    let half = |i: usize| i64::from_le_bytes(block[i..i + 8].try_into().expect("8 bytes"));
+    let v = _mm_set_epi64x(half(8), half(0));
+    let delimiters = _mm_cmpeq_epi8(v, _mm_set1_epi8(delimiter as i8));
+    let breaks = _mm_cmpeq_epi8(v, _mm_set1_epi8(b'\n' as i8));
+    let quotes = _mm_cmpeq_epi8(v, _mm_set1_epi8(b'"' as i8));
+    _mm_movemask_epi8(_mm_or_si128(_mm_or_si128(delimiters, breaks), quotes)) as u32
+}
+
+/// [`stops`] byte by byte.
+#[cfg(any(not(target_arch = "x86_64"), test))]
+fn stops_plain(block: &[u8; 16], delimiter: u8) -> u32 {
+    let mut mask = 0;
+    for (i, &b) in block.iter().enumerate() {
+        mask |= ((b == delimiter) as u32 | (b == b'\n') as u32 | (b == b'"') as u32) << i;
+    }
+    mask
+}
+
 impl CsvReader {
     /// Opens a stream (called `what` in messages) and reads its header, where `header` says it has
     /// one: an empty input has none, and no records. Which fields are read is set next, by
@@ -331,25 +367,10 @@ impl CsvReader {
         self.line = self.next_line + 1;
         // The common case in one pass: a line read whole, with no quotes, its fields split at each
         // delimiter up to the line break.
-        let (start, delimiter) = (self.input.start, self.delimiter);
-        let mut field_start = 0;
-        for pos in memchr::memchr3_iter(delimiter, b'\n', b'"', self.input.unread()) {
-            match self.input.buf[start + pos] {
-                b'"' => break,
-                b'\n' => {
-                    self.next_line += 1;
-                    self.finish_record(start + pos + 1, field_start, false);
-                    return Ok(true);
-                }
-                _ => {
-                    self.spans.push(Span {
-                        start: field_start,
-                        end: pos,
-                        quoted: false,
-                    });
-                    field_start = pos + 1;
-                }
-            }
+        if let Some((line_end, field_start)) = self.split_plain_line() {
+            self.next_line += 1;
+            self.finish_record(line_end, field_start, false);
+            return Ok(true);
         }
         self.spans.clear();
         // Find the end of the line, reading more until there is one (or the input ends).
@@ -448,6 +469,50 @@ impl CsvReader {
     }
 
     /// Ends the last field before the line break (LF or CR LF) and consumes the record.
+    /// The common case in one pass: where the bytes read hold a whole line with no quote, its
+    /// fields but the last are split at each delimiter (into `spans`), and the end of the line and
+    /// the start of its last field are returned. The bytes are looked at 16 at a time, for the
+    /// three that end a field together ([`stops`]).
+    #[inline(always)]
+    fn split_plain_line(&mut self) -> Option<(usize, usize)> {
+        let (start, delimiter) = (self.input.start, self.delimiter);
+        let bytes = self.input.unread();
+        let mut field_start = 0;
+        let mut stop = |pos: usize| match bytes[pos] {
+            b'"' => Some(None),
+            b'\n' => Some(Some((start + pos + 1, field_start))),
+            _ => {
+                self.spans.push(Span {
+                    start: field_start,
+                    end: pos,
+                    quoted: false,
+                });
+                field_start = pos + 1;
+                None
+            }
+        };
+        let blocks = bytes.chunks_exact(16);
+        let tail = blocks.remainder();
+        for (k, block) in blocks.enumerate() {
+            let mut mask = stops(block.try_into().expect("16 bytes"), delimiter);
+            while mask != 0 {
+                if let Some(end) = stop(16 * k + mask.trailing_zeros() as usize) {
+                    return end;
+                }
+                mask &= mask - 1;
+            }
+        }
+        let at = bytes.len() - tail.len();
+        for (i, &b) in tail.iter().enumerate() {
+            if b == delimiter || b == b'\n' || b == b'"' {
+                if let Some(end) = stop(at + i) {
+                    return end;
+                }
+            }
+        }
+        None
+    }
+
     fn finish_record(&mut self, line_end: usize, field_start: usize, quoted: bool) {
         let bytes = &self.input.buf[self.input.start..line_end];
         let mut end = bytes.len();
@@ -511,6 +576,36 @@ pub(crate) mod tests {
             );
         }
         out
+    }
+
+    proptest::proptest! {
+        /// The bytes that end a field, 16 at a time, are those a byte-by-byte look finds.
+        #[test]
+        fn stops_of_a_block_are_its_delimiters_breaks_and_quotes(
+            block in proptest::array::uniform16(proptest::sample::select(b",;\t \n\"\r0a.-".to_vec())),
+            delimiter in proptest::sample::select(b",;\t ".to_vec()),
+        ) {
+            proptest::prop_assert_eq!(stops(&block, delimiter), stops_plain(&block, delimiter));
+        }
+
+        /// Lines of fields of every length, across the 16-byte blocks of the quick path and its
+        /// tail, with a quote now and then (the careful path), split as a plain split would.
+        #[test]
+        fn fields_split_wherever_they_fall_in_the_blocks(
+            lines in proptest::collection::vec(
+                proptest::collection::vec("[0-9a-z.]{0,21}|\"[0-9]{0,3}\"", 1..6), 1..8),
+            crlf: bool,
+        ) {
+            let end = if crlf { "\r\n" } else { "\n" };
+            let text: String = lines.iter().map(|fields| fields.join(",") + end).collect();
+            // (A blank line is no record.)
+            let want: Vec<Vec<String>> = lines
+                .iter()
+                .filter(|fields| fields.len() > 1 || !fields[0].is_empty())
+                .map(|fields| fields.iter().map(|f| f.trim_matches('"').to_string()).collect())
+                .collect();
+            proptest::prop_assert_eq!(read(&text), want);
+        }
     }
 
     #[test]
