@@ -129,10 +129,18 @@ impl Codec {
     /// Reads `from`, writes `to`, with the options, sign policy and Euler continuity of `plan`.
     pub fn new(from: Form, to: Vec<Output>, plan: &Plan) -> Codec {
         let angles = plan.euler_continuity.then(|| vec![None; to.len()]);
+        // The sign of the quaternions written, which only `continuous` changes from record to record.
+        let quat_sign = match plan.sign {
+            SignPolicy::Keep if matches!(from.kind(), Kind::Quat | Kind::Tq) => QuatSign::Keep,
+            _ => QuatSign::Positive,
+        };
         Codec {
             from,
             to,
-            options: plan.options,
+            options: FormOptions {
+                quat_sign,
+                ..plan.options
+            },
             sign: plan.sign,
             previous: None,
             angles,
@@ -211,15 +219,10 @@ impl Codec {
         results: &mut [f64],
     ) -> Result<(), Error> {
         let rotation = &pose.rotation;
-        let mut options = self.options;
-        options.quat_sign = match (self.sign, self.previous) {
-            (SignPolicy::Positive, _) | (SignPolicy::Continuous, None) => QuatSign::Positive,
-            (SignPolicy::Continuous, Some(q)) => QuatSign::Near(q),
-            (SignPolicy::Keep, _) if matches!(self.from.kind(), Kind::Quat | Kind::Tq) => {
-                QuatSign::Keep
-            }
-            (SignPolicy::Keep, _) => QuatSign::Positive,
-        };
+        if let Some(q) = self.previous {
+            self.options.quat_sign = QuatSign::Near(q); // continuous
+        }
+        let options = &self.options;
         let mut offset = 0;
         for (i, output) in self.to.iter().enumerate() {
             let out = &mut results[offset..];
@@ -227,33 +230,34 @@ impl Codec {
                 Output::Form(form) => {
                     let n = form.value_count();
                     let warning = form
-                        .write(pose, input_error, &options, &mut out[..n])
+                        .write(pose, input_error, options, &mut out[..n])
                         .map_err(|e| form_error(e, at))?;
                     diag.warn_if(at, warning)?;
-                    // A planar angle (of angle and pose2) unwraps alone.
-                    let planar = self.angles.as_ref().and_then(|_| form.planar_angle());
-                    if let (Some(angles), Some(k)) = (&mut self.angles, planar) {
-                        let now = out[k];
-                        let near = angles[i].map_or(now, |[last, ..]| {
-                            crate::rotation::unwrapped(now, last, self.options.unit)
-                        });
-                        out[k] = near;
-                        angles[i] = Some([near, 0.0, 0.0]);
-                    }
-                    if let (Some(angles), Some(seq)) = (&mut self.angles, form.sequence()) {
-                        let at = if form.is_pose() { 3 } else { 0 };
-                        let slots = &mut out[at..at + 3];
-                        let middle = match form.angle_order() {
-                            Some(order) => order.places(seq).map_or(1, |p| p[1].0),
-                            None => 1,
-                        };
-                        let now = [slots[0], slots[1], slots[2]];
-                        let near = match angles[i] {
-                            None => now,
-                            Some(last) => seq.nearest(now, last, middle, self.options.unit),
-                        };
-                        slots.copy_from_slice(&near);
-                        angles[i] = Some(near);
+                    if let Some(angles) = &mut self.angles {
+                        // A planar angle (of angle and pose2) unwraps alone.
+                        if let Some(k) = form.planar_angle() {
+                            let now = out[k];
+                            let near = angles[i].map_or(now, |[last, ..]| {
+                                crate::rotation::unwrapped(now, last, options.unit)
+                            });
+                            out[k] = near;
+                            angles[i] = Some([near, 0.0, 0.0]);
+                        }
+                        if let Some(seq) = form.sequence() {
+                            let at = if form.is_pose() { 3 } else { 0 };
+                            let slots = &mut out[at..at + 3];
+                            let middle = match form.angle_order() {
+                                Some(order) => order.places(seq).map_or(1, |p| p[1].0),
+                                None => 1,
+                            };
+                            let now = [slots[0], slots[1], slots[2]];
+                            let near = match angles[i] {
+                                None => now,
+                                Some(last) => seq.nearest(now, last, middle, options.unit),
+                            };
+                            slots.copy_from_slice(&near);
+                            angles[i] = Some(near);
+                        }
                     }
                     offset += n;
                 }
