@@ -479,7 +479,7 @@ impl Diagnostics {
     }
 
     /// Reports `warning`, where there is one.
-    #[inline]
+    #[inline(always)]
     pub fn warn_if(
         &mut self,
         at: Location,

@@ -24,6 +24,7 @@ impl NumberFormat {
     }
 
     /// Appends `x` (finite) to `out`.
+    #[inline(always)]
     pub fn write(&mut self, out: &mut Vec<u8>, x: f64) {
         match self.precision {
             // -0 prints as 0.
@@ -32,22 +33,25 @@ impl NumberFormat {
                 let s = self.shortest.format_finite(x).as_bytes();
                 out.extend_from_slice(s.strip_suffix(b".0").unwrap_or(s));
             }
-            Some(p) => {
-                let start = out.len();
-                write!(out, "{x:.p$}").expect("writing to a Vec cannot fail");
-                if p > 0 {
-                    while out.last() == Some(&b'0') {
-                        out.pop();
-                    }
-                    if out.last() == Some(&b'.') {
-                        out.pop();
-                    }
-                }
-                if out[start..] == *b"-0" {
-                    out.remove(start);
-                }
-            }
+            Some(p) => write_rounded(out, x, p),
         }
+    }
+}
+
+/// Appends `x` (finite) to `out` with `p` decimals, trailing zeros dropped.
+fn write_rounded(out: &mut Vec<u8>, x: f64, p: usize) {
+    let start = out.len();
+    write!(out, "{x:.p$}").expect("writing to a Vec cannot fail");
+    if p > 0 {
+        while out.last() == Some(&b'0') {
+            out.pop();
+        }
+        if out.last() == Some(&b'.') {
+            out.pop();
+        }
+    }
+    if out[start..] == *b"-0" {
+        out.remove(start);
     }
 }
 

@@ -47,7 +47,7 @@ impl<'a> RawRecord<'a> {
     }
 
     /// Field `i` without its quotes; `scratch` holds it where doubled quotes had to be undone.
-    #[inline]
+    #[inline(always)]
     pub fn content<'s>(&self, i: usize, scratch: &'s mut Vec<u8>) -> &'s [u8]
     where
         'a: 's,

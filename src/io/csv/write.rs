@@ -34,7 +34,8 @@ pub struct CsvWriter {
     pub(in crate::io) sink: Sink,
     layout: Layout,
     input: Input,
-    newline: &'static [u8],
+    /// Lines end in CR LF (as the input's did), else in LF.
+    crlf: bool,
     /// The header is still to be written (before the first record).
     header_due: bool,
     /// The input had a header, so the output has one even where no record follows.
@@ -89,7 +90,7 @@ impl CsvWriter {
             header_always: header_always && layout.header,
             layout,
             input,
-            newline: if crlf { b"\r\n" } else { b"\n" },
+            crlf,
             cache: SlotCache::default(),
             scratch: Vec::new(),
         }
@@ -101,7 +102,7 @@ impl CsvWriter {
             sink: self.sink.memory(),
             layout: self.layout.clone(),
             input: self.input.clone(),
-            newline: self.newline,
+            crlf: self.crlf,
             header_due: false,
             header_always: self.header_always,
             cache: SlotCache::default(),
@@ -163,7 +164,7 @@ impl CsvWriter {
                 },
             }
         }
-        self.sink.buf.extend_from_slice(self.newline);
+        self.end_line();
         self.sink.commit();
     }
 
@@ -231,8 +232,17 @@ impl CsvWriter {
                 },
             }
         }
-        self.sink.buf.extend_from_slice(self.newline);
+        self.end_line();
         Ok(())
+    }
+
+    /// Ends a line (a byte or two pushed, where a slice of them would be copied by a call).
+    #[inline(always)]
+    fn end_line(&mut self) {
+        if self.crlf {
+            self.sink.buf.push(b'\r');
+        }
+        self.sink.buf.push(b'\n');
     }
 
     /// Writes the header of input that had one but no records.
