@@ -24,7 +24,6 @@ impl NumberFormat {
     }
 
     /// Appends `x` (finite) to `out`.
-    #[inline(always)]
     pub fn write(&mut self, out: &mut Vec<u8>, x: f64) {
         match self.precision {
             // -0 prints as 0.
