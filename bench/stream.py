@@ -126,7 +126,8 @@ def main():
     ap.add_argument("--rows", type=int, default=1_000_000)
     ap.add_argument("--repeat", type=int, default=5)
     ap.add_argument("--rss-rows", type=int, default=4_000_000, help="also measure peak RSS at this size (0: skip)")
-    ap.add_argument("--baseline", help="an earlier build of rot, run in the same rounds (on one thread)")
+    ap.add_argument("--baseline", help="an earlier build of rot, run in the same rounds with its own default threads "
+                    "(every core for a build that has -j, one thread for one before it)")
     ap.add_argument("--sinks", default="null,file,pipe", help="where the output goes: null, file, pipe")
     ap.add_argument("--threads", default="1,%d" % (os.cpu_count() or 1),
                     help="rot's -j values, each run in the same rounds [default: 1 and the machine's cores]")
