@@ -468,7 +468,6 @@ impl CsvReader {
         Ok(true)
     }
 
-    /// Ends the last field before the line break (LF or CR LF) and consumes the record.
     /// The common case in one pass: where the bytes read hold a whole line with no quote, its
     /// fields but the last are split at each delimiter (into `spans`), and the end of the line and
     /// the start of its last field are returned. The bytes are looked at 16 at a time, for the
@@ -513,6 +512,7 @@ impl CsvReader {
         None
     }
 
+    /// Ends the last field before the line break (LF or CR LF) and consumes the record.
     fn finish_record(&mut self, line_end: usize, field_start: usize, quoted: bool) {
         let bytes = &self.input.buf[self.input.start..line_end];
         let mut end = bytes.len();
