@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::cli::rot;
+use common::cli::{rot, spawn};
 use proptest::prelude::*;
 
 /// What a run gave: its status, standard output and standard error.
@@ -389,15 +389,8 @@ fn a_full_device_ends_the_run_as_on_one_thread() {
 #[test]
 fn a_closed_pipe_ends_the_run_quietly() {
     use std::io::{BufRead, BufReader, Write};
-    use std::process::{Command, Stdio};
     let input = format!("qw,qx,qy,qz\n{}", format!("{H},0,0,{H}\n").repeat(100_000));
-    let mut child = Command::new(env!("CARGO_BIN_EXE_rot"))
-        .args(["convert", "--to", "ypr", "-q", "--on-error", "skip", "-j2"])
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
+    let mut child = spawn(&["convert", "--to", "ypr", "-q", "--on-error", "skip", "-j2"]);
     let mut stdin = child.stdin.take().unwrap();
     let feeder = std::thread::spawn(move || {
         let _ = stdin.write_all(input.as_bytes());
@@ -418,13 +411,7 @@ fn a_closed_pipe_ends_the_run_quietly() {
 fn results_stream_as_input_arrives_on_several_threads() {
     // The producer writes a record and a part of the next, and waits for the first result.
     use std::io::{BufRead, BufReader, Write};
-    use std::process::{Command, Stdio};
-    let mut child = Command::new(env!("CARGO_BIN_EXE_rot"))
-        .args(["convert", "--to", "rotvec", "-j2"])
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .spawn()
-        .unwrap();
+    let mut child = spawn(&["convert", "--to", "rotvec", "-j2"]);
     let mut stdin = child.stdin.take().unwrap();
     let mut stdout = BufReader::new(child.stdout.take().unwrap());
     let mut line = String::new();
@@ -455,23 +442,16 @@ fn a_run_ended_by_a_bad_record_does_not_wait_for_more_input() {
     // A read that fills a whole piece from a pipe does not mean the next will not wait: the run
     // ends at the bad record while the producer still holds the pipe open.
     use std::io::{BufRead, BufReader, Write};
-    use std::process::{Command, Stdio};
-    let mut child = Command::new(env!("CARGO_BIN_EXE_rot"))
-        .args([
-            "convert",
-            "--from",
-            "quat",
-            "--to",
-            "rotvec",
-            "-j2",
-            "--piece-bytes",
-            "65536",
-        ])
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
+    let mut child = spawn(&[
+        "convert",
+        "--from",
+        "quat",
+        "--to",
+        "rotvec",
+        "-j2",
+        "--piece-bytes",
+        "65536",
+    ]);
     let mut stdin = child.stdin.take().unwrap();
     let mut stdout = BufReader::new(child.stdout.take().unwrap());
     stdin.write_all(b"1 0 0 0\n").unwrap();

@@ -424,7 +424,6 @@ fn results_are_out_before_a_record_that_arrives_in_pieces() {
     // The producer writes a record and a part of the next: the first result is out before the rest
     // of the second arrives (were it not, this test would wait for ever).
     use std::io::{BufRead, BufReader, Write};
-    use std::process::{Command, Stdio};
     for (args, first, part, rest, results) in [
         (
             &["convert", "--to", "rotvec"][..],
@@ -463,12 +462,7 @@ fn results_are_out_before_a_record_that_arrives_in_pieces() {
             &["0 0 0\n"],
         ),
     ] {
-        let mut child = Command::new(env!("CARGO_BIN_EXE_rot"))
-            .args(args)
-            .stdin(Stdio::piped())
-            .stdout(Stdio::piped())
-            .spawn()
-            .unwrap();
+        let mut child = common::cli::spawn(args);
         let mut stdin = child.stdin.take().unwrap();
         let mut out = BufReader::new(child.stdout.take().unwrap());
         stdin

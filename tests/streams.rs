@@ -946,13 +946,7 @@ fn usage_errors_of_streams() {
 fn results_stream_as_input_arrives() {
     // A record's result is out before the next record is read: feed one line, read one line.
     use std::io::{BufRead, BufReader, Write};
-    use std::process::{Command, Stdio};
-    let mut child = Command::new(env!("CARGO_BIN_EXE_rot"))
-        .args(["convert", "--from", "quat", "--to", "ypr", "-i", "csv"])
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .spawn()
-        .unwrap();
+    let mut child = common::cli::spawn(&["convert", "--from", "quat", "--to", "ypr", "-i", "csv"]);
     let mut stdin = child.stdin.take().unwrap();
     let mut out = BufReader::new(child.stdout.take().unwrap());
     stdin.write_all(b"qw,qx,qy,qz\n1,0,0,0\n").unwrap();

@@ -10,6 +10,19 @@ pub fn rot(args: &[&str]) -> Command {
     cmd
 }
 
+/// `rot ARGS` started with its standard input, output and error piped, for a test that writes and
+/// reads while the run goes on.
+pub fn spawn(args: &[&str]) -> std::process::Child {
+    use std::process::Stdio;
+    std::process::Command::new(env!("CARGO_BIN_EXE_rot"))
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("rot starts")
+}
+
 /// Runs `rot ARGS`.
 pub fn run(args: &[&str]) -> Assert {
     rot(args).assert()

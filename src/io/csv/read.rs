@@ -83,22 +83,7 @@ impl CsvReader {
         delimiter: u8,
         header: bool,
     ) -> Result<CsvReader, Error> {
-        let mut reader = CsvReader {
-            input: Buffer::new(input, what),
-            delimiter,
-            record: (0, 0),
-            spans: Vec::new(),
-            header: None,
-            names: Vec::new(),
-            read: Vec::new(),
-            stamp: None,
-            scratch: Vec::new(),
-            line: 0,
-            header_line: 0,
-            next_line: 0,
-            crlf: false,
-            problem: None,
-        };
+        let mut reader = CsvReader::blank(Buffer::new(input, what), delimiter);
         // The header is the first line that is not blank or a comment (`#`).
         let mut found = false;
         while header && reader.read_raw(&mut ()).map_err(CsvReader::error)? {
@@ -136,19 +121,34 @@ impl CsvReader {
     /// columns read and delimiter.
     pub fn resume(&self, input: RawInput, lines: u64) -> CsvReader {
         CsvReader {
-            input: Buffer::resumed(input, self.input.what()),
-            delimiter: self.delimiter,
-            record: (0, 0),
-            spans: Vec::new(),
             header: self.header.clone(),
             names: self.names.clone(),
             read: self.read.clone(),
             stamp: self.stamp,
-            scratch: Vec::new(),
             line: lines,
             header_line: self.header_line,
             next_line: lines,
             crlf: self.crlf,
+            ..CsvReader::blank(Buffer::resumed(input, self.input.what()), self.delimiter)
+        }
+    }
+
+    /// A reader of `input` before its first line: no header, nothing read yet.
+    fn blank(input: Buffer, delimiter: u8) -> CsvReader {
+        CsvReader {
+            input,
+            delimiter,
+            record: (0, 0),
+            spans: Vec::new(),
+            header: None,
+            names: Vec::new(),
+            read: Vec::new(),
+            stamp: None,
+            scratch: Vec::new(),
+            line: 0,
+            header_line: 0,
+            next_line: 0,
+            crlf: false,
             problem: None,
         }
     }

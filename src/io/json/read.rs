@@ -49,8 +49,28 @@ impl JsonReader {
     /// say what the stream holds ([`JsonReader::first`]) before [`JsonReader::read_member`] says which
     /// member to read. An empty input has no objects.
     pub fn open(input: RawInput, what: &str) -> Result<JsonReader, Error> {
-        let mut reader = JsonReader {
-            input: Buffer::new(input, what),
+        let mut reader = JsonReader::blank(Buffer::new(input, what));
+        reader.pending = reader.advance(&mut ())?;
+        Ok(reader)
+    }
+
+    /// A reader of `input`, the rest of this reader's stream after `lines` lines, between two
+    /// elements of its top-level array where `array` says so: the same member read.
+    pub fn resume(&self, input: RawInput, lines: u64, array: bool) -> JsonReader {
+        JsonReader {
+            item: self.item,
+            key: self.key.clone(),
+            line: lines + 1,
+            mode: if array { Mode::Array } else { Mode::Values },
+            also: self.also.clone(),
+            ..JsonReader::blank(Buffer::resumed(input, self.input.what()))
+        }
+    }
+
+    /// A reader of `input` at its start: no object read, no member chosen.
+    fn blank(input: Buffer) -> JsonReader {
+        JsonReader {
+            input,
             item: Item::VECTOR,
             key: Vec::new(),
             line: 1,
@@ -62,28 +82,6 @@ impl JsonReader {
             stack: Vec::new(),
             pending: None,
             also: Vec::new(),
-            scratch: Vec::new(),
-        };
-        reader.pending = reader.advance(&mut ())?;
-        Ok(reader)
-    }
-
-    /// A reader of `input`, the rest of this reader's stream after `lines` lines, between two
-    /// elements of its top-level array where `array` says so: the same member read.
-    pub fn resume(&self, input: RawInput, lines: u64, array: bool) -> JsonReader {
-        JsonReader {
-            input: Buffer::resumed(input, self.input.what()),
-            item: self.item,
-            key: self.key.clone(),
-            line: lines + 1,
-            mode: if array { Mode::Array } else { Mode::Values },
-            object: (0, 0),
-            members: Vec::new(),
-            read: None,
-            problem: None,
-            stack: Vec::new(),
-            pending: None,
-            also: self.also.clone(),
             scratch: Vec::new(),
         }
     }
