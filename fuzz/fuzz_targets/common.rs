@@ -138,6 +138,20 @@ impl Write for Shared {
     }
 }
 
+/// A writer of `to` in `format` into `out`, laid out for the records of `reader`.
+pub fn writer(to: Form, format: Format, reader: &Reader, out: &Shared) -> Writer {
+    let layout = Layout {
+        items: vec![*to.item()],
+        keep_input: false,
+        delimiter: b',',
+        header: true,
+        labelled: false,
+        precision: None,
+    };
+    let sink = Sink::new(Box::new(out.clone()), None);
+    Writer::new(format, sink, layout, reader.source())
+}
+
 /// Runs a whole conversion of `reader` from `from` to `to` with `--on-error pass`, writing `format`,
 /// and returns what it wrote (None where the stream itself ended in an error, such as an unclosed
 /// JSON array).
@@ -149,16 +163,7 @@ pub fn convert(
     format: Format,
 ) -> Option<Vec<u8>> {
     let out = Shared::default();
-    let layout = Layout {
-        items: vec![*to.item()],
-        keep_input: false,
-        delimiter: b',',
-        header: true,
-        labelled: false,
-        precision: None,
-    };
-    let sink = Sink::new(Box::new(out.clone()), None);
-    let mut writer = Writer::new(format, sink, layout, reader.source());
+    let mut writer = writer(to, format, &reader, &out);
     let mut diag = Diagnostics::silent();
     let mut run = Run::new(&mut diag, OnError::Pass);
     let opts = *options;

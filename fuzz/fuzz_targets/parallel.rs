@@ -12,10 +12,9 @@ use rot::diag::{Diagnostics, Error, Location};
 use rot::form::Form;
 use rot::io::csv::CsvReader;
 use rot::io::json::JsonReader;
-use rot::io::sink::Sink;
 use rot::io::text::TextReader;
 use rot::io::trajectory::TrajectoryReader;
-use rot::io::{Format, Layout, RawInput, Reader, Writer};
+use rot::io::{Format, RawInput, Reader};
 use rot::parallel::{self, Threads};
 use rot::stream::{self, Run};
 use rot::value::Value;
@@ -34,10 +33,16 @@ fn reader(kind: u8, from: Form, bytes: &[u8]) -> Option<(Reader, Form)> {
             r.read_member(from.item().key, *from.item());
             (Reader::Json(r), from)
         }
-        2 => (Reader::Text(TextReader::new(input, "fuzz", *from.item())), from),
+        2 => (
+            Reader::Text(TextReader::new(input, "fuzz", *from.item())),
+            from,
+        ),
         _ => {
             let (format, form) = common::trajectory(kind / 4);
-            (Reader::Trajectory(TrajectoryReader::new(input, "fuzz", format)), form)
+            (
+                Reader::Trajectory(TrajectoryReader::new(input, "fuzz", format)),
+                form,
+            )
         }
     })
 }
@@ -52,16 +57,7 @@ fn run(
     threads: Option<Threads>,
 ) -> (Vec<u8>, Vec<String>, String) {
     let out = common::Shared::default();
-    let layout = Layout {
-        items: vec![*to.item()],
-        keep_input: false,
-        delimiter: b',',
-        header: true,
-        labelled: false,
-        precision: None,
-    };
-    let sink = Sink::new(Box::new(out.clone()), None);
-    let mut writer = Writer::new(format, sink, layout, input.source());
+    let mut writer = common::writer(to, format, &input, &out);
     let mut diag = Diagnostics::capturing(false, strict);
     let options = common::options(0);
     let make = || {
@@ -105,7 +101,10 @@ fuzz_target!(|data: &[u8]| {
     // text, CSV or JSON.
     let (format, to) = match (kind % 4, c % 4) {
         (3, 3) => (Format::Tum, from),
-        _ => ([Format::Text, Format::Csv, Format::Json][*c as usize % 3], common::form(*b)),
+        _ => (
+            [Format::Text, Format::Csv, Format::Json][*c as usize % 3],
+            common::form(*b),
+        ),
     };
     let policy = [OnError::Fail, OnError::Skip, OnError::Pass][*d as usize % 3];
     let strict = d & 4 == 4;

@@ -35,7 +35,10 @@ fuzz_target!(|data: &[u8]| {
                 if seq == EulerSequence::ZYX {
                     rot::rotation::AxisMap::IDENTITY
                 } else {
-                    "opencv".parse::<rot::frame::Convention>().unwrap().reference_map()
+                    "opencv"
+                        .parse::<rot::frame::Convention>()
+                        .unwrap()
+                        .reference_map()
                 },
             ],
         };
