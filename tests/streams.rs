@@ -173,6 +173,7 @@ fn csv_crlf_line_ends_survive() {
 
 #[test]
 fn csv_columns_picks_other_names_in_value_order() {
+    // w is one ulp over z: the yaw is 90° − 9.0e-15°, which rounds to the double below 90.
     let input = "time,x,y,z,w\n5,0,0,0.7071067811865475,0.7071067811865476\n";
     assert_eq!(
         convert(
@@ -189,7 +190,7 @@ fn csv_columns_picks_other_names_in_value_order() {
                 "w,x,y,z"
             ]
         ),
-        "time,yaw,pitch,roll\n5,90,0,0\n"
+        "time,yaw,pitch,roll\n5,89.99999999999999,0,0\n"
     );
     // --scalar-last reads the default names qx,qy,qz,qw; the order of columns never matters.
     let input = "qz,qw,qy,qx\n0,1,0,0\n";

@@ -1,9 +1,8 @@
 //! Euler angles in all twelve sequences, intrinsic and extrinsic (§3.2).
 
-use super::angle::{from_radians, wrapped_sum, Angle, AngleUnit};
-use super::atan::atan2_ddn;
-use super::ops::dot;
-use super::quat::positive;
+use super::angle::{from_radians_dd, Angle, AngleUnit};
+use super::atan::atan2_n;
+use super::dd::{fused, Dd};
 use super::{Rotation, RotationError, Warning};
 use std::fmt;
 use std::str::FromStr;
@@ -248,25 +247,42 @@ impl EulerAngles {
     }
 }
 
-/// (c, s) of a half angle as the quaternion (c, s·e_axis).
-type AxisTurn = (f64, f64, Axis);
+/// (c, s) of a half angle as the quaternion (c, s·e_axis), in double-double.
+type AxisTurn = (Dd, Dd, Axis);
 
-/// p ⊗ (c, s e_k) when `right`, (c, s e_k) ⊗ p otherwise. Each component is two products, summed
-/// with one rounding (compensated): so that equal products cancel exactly, as those of quarter turns
-/// do (c = s = √½), where an fma would leave the rounding error of one of them.
-fn turn(p: [f64; 4], (c, s, axis): AxisTurn, right: bool) -> [f64; 4] {
+/// p ⊗ (c, s e_k) when `right`, (c, s e_k) ⊗ p otherwise, in double-double. Each component is the
+/// difference of two products, so that equal products cancel exactly, as those of quarter turns do
+/// (c = s = √½).
+#[inline(always)]
+fn turn(p: [Dd; 4], (c, s, axis): AxisTurn, right: bool) -> [Dd; 4] {
     let [w, v @ ..] = p;
     let k = axis.index();
     let (k1, k2) = ((k + 1) % 3, (k + 2) % 3);
     // v × e_k has v[k2] at k1 and −v[k1] at k2; e_k × v is its negative.
     let t = if right { s } else { -s };
-    let mut out = [0.0; 4];
-    out[0] = dot([c, -s], [w, v[k]]);
-    out[1 + k] = dot([c, s], [v[k], w]);
-    out[1 + k1] = dot([c, t], [v[k1], v[k2]]);
-    out[1 + k2] = dot([c, -t], [v[k2], v[k1]]);
+    let mut out = [Dd::ZERO; 4];
+    out[0] = c * w - s * v[k];
+    out[1 + k] = c * v[k] + s * w;
+    out[1 + k1] = c * v[k1] + t * v[k2];
+    out[1 + k2] = c * v[k2] - t * v[k1];
     out
 }
+
+/// The difference `diff` of two products `p` and `q`, or exactly 0 where it is below what
+/// double-double products can tell apart (2⁻⁹⁶ of them): so that an angle whose exact value is 0 (a
+/// roll of 0 written in degrees, turned into a quaternion and back) comes out 0, not the 1e-30 its
+/// roundings leave. An angle that small beside the rotation is not in its 106 bits.
+#[inline(always)]
+fn exact_zero(diff: Dd, p: Dd, q: Dd) -> Dd {
+    if diff.hi.abs() <= (p.hi.abs() + q.hi.abs()) * TWO_POW_M96 {
+        Dd::ZERO
+    } else {
+        diff
+    }
+}
+
+/// 2⁻⁹⁶.
+const TWO_POW_M96: f64 = 1.262_177_448_353_619e-29;
 
 /// +1 when (i, j, k) is an even permutation of (0, 1, 2), −1 when odd.
 fn parity(i: usize, j: usize) -> f64 {
@@ -292,17 +308,22 @@ impl Rotation {
             return Rotation::from_angle(turn);
         }
         let turns = [0, 1, 2].map(|n| {
-            let (s, c) = angles[n].half_sin_cos();
+            let (s, c) = angles[n].half_sin_cos_dd();
             (c, s, sequence.axes[n])
         });
         let (c, s, axis) = turns[0];
-        let mut q = [c, 0.0, 0.0, 0.0];
+        let mut q = [c, Dd::ZERO, Dd::ZERO, Dd::ZERO];
         q[1 + axis.index()] = s;
         // Intrinsic: q_A ⊗ q_B ⊗ q_C; extrinsic: q_C ⊗ q_B ⊗ q_A.
-        for t in &turns[1..] {
-            q = turn(q, *t, sequence.intrinsic);
-        }
-        Ok(Rotation::from_product(q))
+        fused(
+            #[inline(always)]
+            || {
+                for t in &turns[1..] {
+                    q = turn(q, *t, sequence.intrinsic);
+                }
+            },
+        );
+        Ok(Rotation::from_dd(q))
     }
 
     /// The Euler angles in `sequence`, in `unit`, computed directly from the quaternion
@@ -336,6 +357,15 @@ impl Rotation {
     /// # Ok::<(), rot::rotation::RotationError>(())
     /// ```
     pub fn to_euler(&self, sequence: EulerSequence, unit: AngleUnit) -> EulerAngles {
+        fused(
+            #[inline(always)]
+            || self.euler_angles(sequence, unit),
+        )
+    }
+
+    /// [`Rotation::to_euler`], inlined into [`fused`].
+    #[inline(always)]
+    fn euler_angles(&self, sequence: EulerSequence, unit: AngleUnit) -> EulerAngles {
         if let Some(angles) = self.planar_euler(sequence, unit) {
             // Tait–Bryan with the middle angle 0: a quarter turn from the lock.
             return EulerAngles {
@@ -345,7 +375,14 @@ impl Rotation {
                 lock: (1.0, 0.0),
             };
         }
-        let [w, x, y, z] = positive(self.wxyz());
+        let q = self.wxyz_dd();
+        // q or −q, whichever has w > 0 (where w = 0, the first non-zero of x, y, z positive).
+        let lead = q.iter().map(|c| c.hi).find(|&c| c != 0.0).unwrap_or(1.0);
+        let [w, x, y, z] = if lead < 0.0 {
+            [-q[0], -q[1], -q[2], -q[3]]
+        } else {
+            q
+        };
         let v = [x, y, z];
         // Intrinsic ABC is extrinsic cba with the angles reversed.
         let [first, second, third] = sequence.axes.map(Axis::index);
@@ -357,66 +394,80 @@ impl Rotation {
         let proper = i == k;
         let k = if proper { 3 - i - j } else { k };
         let sign = parity(i, j);
+        let vk = v[k].scaled(sign);
         let (a, b, c, d) = if proper {
-            (w, v[i], v[j], sign * v[k])
+            (w, v[i], v[j], vk)
         } else {
             // The Tait–Bryan case is the proper one for the quaternion turned by a quarter about j.
-            (w - v[j], v[i] + sign * v[k], v[j] + w, sign * v[k] - v[i])
+            (w - v[j], v[i] + vk, v[j] + w, vk - v[i])
         };
+        // Everything from here is in double-double, and each angle is rounded once, at the end.
         // a, b, c, d are at most √2, so the squares cannot overflow. With ab, cd the norms of the two
         // pairs, the middle angle is 2·atan2(cd, ab) (proper) or 2·atan2(cd, ab) − π/2 (Tait–Bryan);
         // by the double angle these are atan2(2·ab·cd, ab² − cd²) and atan2(cd² − ab², 2·ab·cd): one
         // square root, no division, and no doubling of the error. A pair within 1e-145 of zero (the
         // middle angle that close to the lock) would lose digits in its square: its norm is then
         // taken without squaring.
-        let (ab2, cd2) = (a * a + b * b, c * c + d * d);
-        let sin = if ab2.min(cd2) > 1e-290 {
-            2.0 * (ab2 * cd2).sqrt()
+        let (ab2, cd2) = (a.square() + b.square(), c.square() + d.square());
+        let sin = if ab2.hi.min(cd2.hi) > 1e-290 {
+            (ab2 * cd2).sqrt().scaled(2.0)
         } else {
-            2.0 * a.hypot(b) * c.hypot(d)
+            Dd::of(2.0 * a.hi.hypot(b.hi) * c.hi.hypot(d.hi))
         };
-        let (middle, cos) = if proper {
-            let cos = ab2 - cd2;
-            (sin.atan2(cos), cos.abs())
+        let cos = if proper {
+            ab2 - cd2
         } else {
             // cd² − ab² = 4(w·v_j − s·v_i·v_k), which keeps the relative precision of a small angle.
-            let cos = 4.0 * w.mul_add(v[j], -(sign * v[i]) * v[k]);
-            (cos.atan2(sin), cos.abs())
+            let (p, q) = (w * v[j], v[i] * vk);
+            exact_zero(p - q, p, q).scaled(4.0)
         };
-        // The half sum and half difference of the other two angles, together (two SIMD lanes), as
-        // double-doubles so that their sum and difference are rounded once.
-        let [half_sum, half_diff] = atan2_ddn([b, -d], [a, c]);
-        let minus_half_diff = (-half_diff.0, -half_diff.1);
+        // The outer angles are the sum and difference of the half angles atan2(b, a) and atan2(−d, c),
+        // taken at once as atan2(bc − ad, ac + bd) and atan2(bc + ad, ac − bd): products good to
+        // 2⁻¹⁰⁶ relative, so a small angle keeps its relative precision (a difference of two
+        // atan2 would keep only its absolute one). At the lock one pair is zero and the free angle,
+        // twice the other half angle, is all in the first (extrinsic) or the third (intrinsic).
         let extrinsic = !sequence.intrinsic;
-        let (t1, t3) = if c == 0.0 && d == 0.0 {
-            let whole = wrapped_sum(half_sum, half_sum);
+        let none = (Dd::ZERO, Dd::of(1.0));
+        let ((y1, x1), (y3, x3)) = if c.hi == 0.0 && d.hi == 0.0 {
+            let whole = ((a * b).scaled(2.0), a.square() - b.square());
             if extrinsic {
-                (whole, 0.0)
+                (whole, none)
             } else {
-                (0.0, whole)
+                (none, whole)
             }
-        } else if a == 0.0 && b == 0.0 {
+        } else if a.hi == 0.0 && b.hi == 0.0 {
+            let whole = (c * d).scaled(2.0);
+            let cos = c.square() - d.square();
             if extrinsic {
-                (wrapped_sum(half_diff, half_diff), 0.0)
+                ((-whole, cos), none)
             } else {
-                (0.0, wrapped_sum(minus_half_diff, minus_half_diff))
+                (none, (whole, cos))
             }
         } else {
+            let (bc, ad, ac, bd) = (b * c, a * d, a * c, b * d);
             (
-                wrapped_sum(half_sum, half_diff),
-                wrapped_sum(half_sum, minus_half_diff),
+                (exact_zero(bc - ad, bc, ad), ac + bd),
+                (exact_zero(bc + ad, bc, ad), ac - bd),
             )
         };
-        let t3 = if proper { t3 } else { sign * t3 };
+        // All three angles together, in SIMD lanes.
+        let (my, mx) = if proper { (sin, cos) } else { (cos, sin) };
+        let [t1, t3, middle] = atan2_n([y1, y3, my], [x1, x3, mx]);
+        let t3 = if proper { t3 } else { t3.scaled(sign) };
         let radians = if extrinsic {
             [t1, middle, t3]
         } else {
             [t3, middle, t1]
         };
+        let (sin, cos) = (sin.hi, cos.hi.abs());
         EulerAngles {
             sequence,
-            angles: radians.map(|r| from_radians(r, unit)),
-            middle,
+            angles: [
+                from_radians_dd(radians[0], unit),
+                from_radians_dd(radians[1], unit),
+                from_radians_dd(radians[2], unit),
+            ],
+            middle: middle.value(),
             lock: (sin, cos),
         }
     }

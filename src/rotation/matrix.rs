@@ -1,6 +1,9 @@
 //! Rotation matrices (row-major `m[row][column]`), and the nearest rotation of a matrix that is not one.
 
-use super::{norm, normalized, quaternion_matrix, Reading, Rotation, RotationError, Warning};
+use super::{
+    norm, normalized, quaternion_matrix, quaternion_matrix_dd, Reading, Rotation, RotationError,
+    Warning,
+};
 
 pub(super) type Matrix = [[f64; 3]; 3];
 
@@ -73,7 +76,7 @@ impl Rotation {
     pub fn to_matrix(&self) -> Matrix {
         match self.held_plane() {
             Some([c, s]) => [[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]],
-            None => quaternion_matrix(self.wxyz()),
+            None => quaternion_matrix_dd(self.wxyz_dd()),
         }
     }
 }

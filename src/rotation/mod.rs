@@ -13,6 +13,7 @@ mod angle;
 mod atan;
 mod axes;
 mod axis_angle;
+mod dd;
 mod euler;
 mod matrix;
 mod mean;
@@ -39,7 +40,7 @@ pub use random::Draw;
 pub use umeyama::{umeyama, yaw_between, AlignError, Moments, Similarity};
 
 use crate::format::{short, shortest};
-use nalgebra::{Quaternion, UnitQuaternion};
+use dd::Dd;
 use std::fmt;
 
 /// A rotation read from values that need not describe one exactly (a matrix, a quaternion): the
@@ -77,8 +78,10 @@ impl PartialEq for Rotation {
 /// that planar values go through the core without a detour through half angles.
 #[derive(Clone, Copy, Debug)]
 enum Held {
-    /// The unit quaternion, with the sign it was made with.
-    Space(UnitQuaternion<f64>),
+    /// The unit quaternion, with the sign it was made with, as double-doubles: the high parts are
+    /// the quaternion rounded (unit to rounding), the low parts what a computation in double-double
+    /// (Euler angles, a composition, a normalization) kept beyond it, zero where there was nothing.
+    Space([Dd; 4]),
     /// The turn by θ about z as (cos θ, sin θ), unit to rounding, with θ where it is known.
     Plane(planar::Turn),
 }
@@ -320,9 +323,30 @@ impl Rotation {
     }
 
     /// The rotation of a unit quaternion `[w, x, y, z]`; its sign is kept.
-    fn from_unit([w, x, y, z]: [f64; 4]) -> Rotation {
+    fn from_unit(q: [f64; 4]) -> Rotation {
         Rotation {
-            held: Held::Space(UnitQuaternion::new_unchecked(Quaternion::new(w, x, y, z))),
+            held: Held::Space(q.map(Dd::of)),
+        }
+    }
+
+    /// The rotation of a quaternion as double-doubles, normalized in double-double where its norm is
+    /// off 1 by more than 2⁻⁶⁰ (so that its high parts are the unit quaternion rounded once); its
+    /// sign is kept. One unit to that (a product of turns, a composition of such) is left as it is,
+    /// so that equal products still cancel exactly: A·A⁻¹ is the identity.
+    fn from_dd(q: [Dd; 4]) -> Rotation {
+        let q = dd::fused(
+            #[inline(always)]
+            || {
+                let n2 = (q[0].square() + q[1].square()) + (q[2].square() + q[3].square());
+                if (n2.hi - 1.0).abs() + n2.lo.abs() <= TWO_POW_M60 {
+                    return q;
+                }
+                let k = Dd::of(1.0).div(n2.sqrt());
+                q.map(|c| c * k)
+            },
+        );
+        Rotation {
+            held: Held::Space(q),
         }
     }
 
@@ -363,14 +387,22 @@ impl Rotation {
     /// held in the plane: lifted, with w ≥ 0).
     fn wxyz(&self) -> [f64; 4] {
         match self.held {
-            Held::Space(q) => {
-                let q = q.quaternion();
-                [q.w, q.i, q.j, q.k]
-            }
+            Held::Space(q) => q.map(|c| c.hi),
             Held::Plane(turn) => planar::lift(turn.cs),
         }
     }
+
+    /// [`Rotation::wxyz`] with the low parts a computation in double-double kept.
+    fn wxyz_dd(&self) -> [Dd; 4] {
+        match self.held {
+            Held::Space(q) => q,
+            Held::Plane(turn) => turn.lift_dd(),
+        }
+    }
 }
+
+/// 2⁻⁶⁰.
+const TWO_POW_M60: f64 = 8.673_617_379_884_035e-19;
 
 /// The Euclidean norm of `v`, correctly rounded but for a hair, without overflow or underflow for any
 /// finite input.
@@ -479,6 +511,32 @@ pub(crate) fn plain_norm(v: &[f64]) -> f64 {
 ///
 /// The division makes the result independent of the scale of `q`, so a quaternion that is unit only to
 /// rounding, such as (√½, 0, 0, √½), gives exact zeros and ones where they belong.
+/// The rotation matrix of a quaternion held in double-double, each entry rounded once; the
+/// quaternion need not be unit (its norm is divided out), and equal products cancel exactly, so
+/// that the quarter turns have exact zeros and ones.
+pub(crate) fn quaternion_matrix_dd(q: [Dd; 4]) -> [[f64; 3]; 3] {
+    dd::fused(
+        #[inline(always)]
+        || quaternion_matrix_in(q),
+    )
+}
+
+/// [`quaternion_matrix_dd`], inlined into [`dd::fused`].
+#[inline(always)]
+fn quaternion_matrix_in([w, x, y, z]: [Dd; 4]) -> [[f64; 3]; 3] {
+    let (ww, xx, yy, zz) = (w.square(), x.square(), y.square(), z.square());
+    let n = (ww + xx) + (yy + zz);
+    let (xy, xz, yz, wx, wy, wz) = (x * y, x * z, y * z, w * x, w * y, w * z);
+    let k = Dd::of(1.0).div(n);
+    let d = k.scaled(2.0);
+    let e = |v: Dd, f: Dd| (v * f).value();
+    [
+        [e((ww + xx) - (yy + zz), k), e(xy - wz, d), e(xz + wy, d)],
+        [e(xy + wz, d), e((ww - xx) + (yy - zz), k), e(yz - wx, d)],
+        [e(xz - wy, d), e(yz + wx, d), e((ww - xx) - (yy - zz), k)],
+    ]
+}
+
 pub(crate) fn quaternion_matrix([w, x, y, z]: [f64; 4]) -> [[f64; 3]; 3] {
     let (ww, xx, yy, zz) = (w * w, x * x, y * y, z * z);
     let n = (ww + xx) + (yy + zz);

@@ -5,6 +5,7 @@
 //! Sums of products are compensated (each product's rounding error is kept with fma and added back),
 //! so each result is rounded about once, as if computed exactly.
 
+use super::dd::Dd;
 use super::quat::positive;
 use super::{normalized, Rotation, RotationError};
 
@@ -143,14 +144,16 @@ impl Rotation {
     }
 }
 
-/// The Hamilton product a ⊗ b of quaternions [w, x, y, z]. The terms are summed in pairs (w·v with
-/// v·w, and the two of each cross product), so that the vector part of q* ⊗ q is exactly zero.
-fn product([w1, x1, y1, z1]: [f64; 4], [w2, x2, y2, z2]: [f64; 4]) -> [f64; 4] {
+/// The Hamilton product a ⊗ b of quaternions [w, x, y, z] in double-double. The terms are summed in
+/// pairs (w·v with v·w, and the two of each cross product), so that the vector part of q* ⊗ q is
+/// exactly zero.
+#[inline(always)]
+fn product_dd([w1, x1, y1, z1]: [Dd; 4], [w2, x2, y2, z2]: [Dd; 4]) -> [Dd; 4] {
     [
-        dot([w1, -x1, -y1, -z1], [w2, x2, y2, z2]),
-        dot([w1, x1, y1, -z1], [x2, w2, z2, y2]),
-        dot([w1, y1, z1, -x1], [y2, w2, x2, z2]),
-        dot([w1, z1, x1, -y1], [z2, w2, y2, x2]),
+        (w1 * w2 - x1 * x2) - (y1 * y2 + z1 * z2),
+        (w1 * x2 + x1 * w2) + (y1 * z2 - z1 * y2),
+        (w1 * y2 + y1 * w2) + (z1 * x2 - x1 * z2),
+        (w1 * z2 + z1 * w2) + (x1 * y2 - y1 * x2),
     ]
 }
 
@@ -170,8 +173,13 @@ impl Rotation {
     /// # Ok::<(), rot::rotation::RotationError>(())
     /// ```
     pub fn compose(&self, other: &Rotation) -> Rotation {
-        self.planar_compose(other)
-            .unwrap_or_else(|| Rotation::from_unit(normalized(product(self.wxyz(), other.wxyz()))))
+        self.planar_compose(other).unwrap_or_else(|| {
+            let (a, b) = (self.wxyz_dd(), other.wxyz_dd());
+            Rotation::from_dd(super::dd::fused(
+                #[inline(always)]
+                || product_dd(a, b),
+            ))
+        })
     }
 
     /// The inverse, Rᵀ (§2.2): the conjugate quaternion (in the plane, the conjugate complex
@@ -180,8 +188,10 @@ impl Rotation {
         if let Some(turn) = self.held_turn() {
             return Rotation::turn(turn.inverse());
         }
-        let [w, x, y, z] = self.wxyz();
-        Rotation::from_unit([w, -x, -y, -z])
+        let [w, x, y, z] = self.wxyz_dd();
+        Rotation {
+            held: super::Held::Space([w, -x, -y, -z]),
+        }
     }
 
     /// R v: the vector turned by the rotation (the same as p v p*, §3.3.3).
@@ -315,7 +325,7 @@ mod tests {
         let b =
             Rotation::from_euler(EulerSequence::ZYX, [-0.7, 0.4, 1.0].map(Angle::radians)).unwrap();
         let (qa, qb) = (a.to_quat(QuatSign::Positive), b.to_quat(QuatSign::Positive));
-        let ab = product(qa, qb);
+        let ab = product_dd(qa.map(Dd::of), qb.map(Dd::of)).map(Dd::value);
         let left = a.quat_left();
         let right = b.quat_right();
         for i in 0..4 {

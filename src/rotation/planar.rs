@@ -9,7 +9,8 @@
 //! (cos θ/2, 0, 0, sin θ/2); a rotation in space is projected back to the plane by its yaw.
 
 use super::angle::{from_radians, Angle, AngleUnit};
-use super::atan::{atan2_dd, two_sum};
+use super::atan::atan2_dd;
+use super::dd::{two_sum, Dd};
 use super::matrix::{matrix_defects, scale, unit_exponent, Matrix};
 use super::ops::dot;
 use super::{norm, norm_dd, Axis, EulerSequence, Reading, Rotation, RotationError, Warning};
@@ -68,6 +69,19 @@ impl Turn {
         (!self.angle.value.is_nan()).then_some(self.angle)
     }
 
+    /// Its quaternion (cos θ/2, 0, 0, sin θ/2), w ≥ 0, in double-double: from θ where it is known
+    /// (θ in (−π, π], so the half angle's cosine is not negative), else the [`lift`] of the complex
+    /// number.
+    pub(super) fn lift_dd(&self) -> [Dd; 4] {
+        match self.angle() {
+            Some(angle) => {
+                let (s, c) = angle.half_sin_cos_dd();
+                [c, Dd::ZERO, Dd::ZERO, s]
+            }
+            None => lift(self.cs).map(Dd::of),
+        }
+    }
+
     /// The inverse: the conjugate, and −θ (a half turn of 180° stays 180°).
     pub(super) fn inverse(&self) -> Turn {
         let [c, s] = self.cs;
@@ -103,7 +117,8 @@ impl Turn {
             // A sum past a half turn is brought back exactly by [`Turn::of`].
             AngleUnit::Degrees => Angle::degrees(a.value + b.value),
             AngleUnit::Radians => {
-                Angle::radians(super::angle::wrapped_sum((a.value, 0.0), (b.value, 0.0)))
+                let sum = super::angle::wrapped_sum(Dd::of(a.value), Dd::of(b.value));
+                Angle::radians(sum.value())
             }
         })
     }

@@ -1,5 +1,6 @@
 //! Quaternions `[w, x, y, z]` (scalar first, the seed's `[s, v]`, §3.3.2; Hamilton product).
 
+use super::dd::Dd;
 use super::{divided, norm, plain_norm, Reading, Rotation, RotationError, Warning};
 
 /// Which of q and −q (one rotation) an output quaternion takes.
@@ -43,10 +44,19 @@ impl Rotation {
             tolerance,
         });
         // A quaternion unit to the last bits (as every one rot writes) stays as it is, so that it
-        // reads back to itself; dividing by a norm of 1 ± 1 ulp would move its last digits.
+        // reads back to itself; dividing by a norm of 1 ± 1 ulp would move its last digits (the
+        // outputs that need a unit quaternion divide its norm out). Another is normalized in
+        // double-double: the quaternion written is q/‖q‖ rounded once.
         let unit = (n - 1.0).abs() <= 2.0 * f64::EPSILON;
+        let rotation = if unit {
+            Rotation::from_unit(q)
+        } else if (1e-150..1e150).contains(&n) {
+            Rotation::from_dd(q.map(Dd::of))
+        } else {
+            Rotation::from_dd(divided(q, n).map(Dd::of))
+        };
         Ok(Reading {
-            rotation: Rotation::from_unit(if unit { q } else { divided(q, n) }),
+            rotation,
             error: (2.0 * (n - 1.0).abs()).clamp(f64::EPSILON, std::f64::consts::PI),
             warning,
         })

@@ -1,6 +1,7 @@
 //! Rotation vectors `θ n` (§3.1).
 
 use super::angle::{turn_angle, Angle, AngleUnit};
+use super::dd::{fused, Dd};
 use super::quat::positive;
 use super::{norm, norm_dd, Rotation, RotationError};
 
@@ -30,9 +31,21 @@ impl Rotation {
             return Ok(Rotation::identity());
         }
         // θ is carried with its rounding error, which is worth an eps of rotation near a half turn.
-        let (s, c) = Angle { value: angle, unit }.half_sin_cos_dd(tail);
-        let [x, y, z] = r.map(|a| s * (a / angle));
-        Ok(Rotation::from_product([c, x, y, z]))
+        let (s, c) = Angle { value: angle, unit }.half_sin_cos_with(tail);
+        // sin(θ/2)/θ in double-double, but for angles of millions of radians, whose digits are
+        // noise and whose size Dekker's products would not take.
+        let [x, y, z] = if angle < 1e6 {
+            fused(
+                #[inline(always)]
+                || {
+                    let k = s.div(Dd::new(angle, tail));
+                    [k * r[0], k * r[1], k * r[2]]
+                },
+            )
+        } else {
+            r.map(|a| Dd::of(s.value() * (a / angle)))
+        };
+        Ok(Rotation::from_dd([c, x, y, z]))
     }
 
     /// The rotation vector θ n with θ ∈ [0, π] (in `unit`).
