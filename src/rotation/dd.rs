@@ -194,6 +194,24 @@ impl Mul<f64> for Dd {
     }
 }
 
+/// p + q for two products (or sums of them), or exactly 0 where they cancel to below 2⁻⁹⁶ of
+/// themselves, which is below what double-double products can tell apart: so that a value whose
+/// exact value is 0 (a quaternion component of a turn and its inverse, a matrix entry of a
+/// half turn, a roll of 0 turned into a quaternion and back) comes out 0, not the 1e-33 that the
+/// roundings of the products leave. A value that small beside them is not in their 106 bits.
+#[inline(always)]
+pub(crate) fn cancelled(p: Dd, q: Dd) -> Dd {
+    let sum = p + q;
+    if sum.hi.abs() <= (p.hi.abs() + q.hi.abs()) * TWO_POW_M96 {
+        Dd::ZERO
+    } else {
+        sum
+    }
+}
+
+/// 2⁻⁹⁶.
+const TWO_POW_M96: f64 = 1.262_177_448_353_619e-29;
+
 /// (sin k/32, cos k/32) for k = 0..=25 as double-doubles, from mpmath (tests/fixtures/make_sin_cos.py --table).
 const SIN_COS_K32: [((f64, f64), (f64, f64)); 26] = [
     ((0.0, 0.0), (1.0, 0.0)),

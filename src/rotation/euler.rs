@@ -2,7 +2,7 @@
 
 use super::angle::{from_radians_dd, Angle, AngleUnit};
 use super::atan::atan2_n;
-use super::dd::{fused, Dd};
+use super::dd::{cancelled, fused, Dd};
 use super::{Rotation, RotationError, Warning};
 use std::fmt;
 use std::str::FromStr;
@@ -251,8 +251,8 @@ impl EulerAngles {
 type AxisTurn = (Dd, Dd, Axis);
 
 /// p ⊗ (c, s e_k) when `right`, (c, s e_k) ⊗ p otherwise, in double-double. Each component is the
-/// difference of two products, so that equal products cancel exactly, as those of quarter turns do
-/// (c = s = √½).
+/// sum of two products, so that equal products cancel exactly, as those of quarter turns do
+/// (c = s = √½), and a component whose exact value is 0 is 0 ([`cancelled`]).
 #[inline(always)]
 fn turn(p: [Dd; 4], (c, s, axis): AxisTurn, right: bool) -> [Dd; 4] {
     let [w, v @ ..] = p;
@@ -261,28 +261,12 @@ fn turn(p: [Dd; 4], (c, s, axis): AxisTurn, right: bool) -> [Dd; 4] {
     // v × e_k has v[k2] at k1 and −v[k1] at k2; e_k × v is its negative.
     let t = if right { s } else { -s };
     let mut out = [Dd::ZERO; 4];
-    out[0] = c * w - s * v[k];
-    out[1 + k] = c * v[k] + s * w;
-    out[1 + k1] = c * v[k1] + t * v[k2];
-    out[1 + k2] = c * v[k2] - t * v[k1];
+    out[0] = cancelled(c * w, -(s * v[k]));
+    out[1 + k] = cancelled(c * v[k], s * w);
+    out[1 + k1] = cancelled(c * v[k1], t * v[k2]);
+    out[1 + k2] = cancelled(c * v[k2], -(t * v[k1]));
     out
 }
-
-/// The difference `diff` of two products `p` and `q`, or exactly 0 where it is below what
-/// double-double products can tell apart (2⁻⁹⁶ of them): so that an angle whose exact value is 0 (a
-/// roll of 0 written in degrees, turned into a quaternion and back) comes out 0, not the 1e-30 its
-/// roundings leave. An angle that small beside the rotation is not in its 106 bits.
-#[inline(always)]
-fn exact_zero(diff: Dd, p: Dd, q: Dd) -> Dd {
-    if diff.hi.abs() <= (p.hi.abs() + q.hi.abs()) * TWO_POW_M96 {
-        Dd::ZERO
-    } else {
-        diff
-    }
-}
-
-/// 2⁻⁹⁶.
-const TWO_POW_M96: f64 = 1.262_177_448_353_619e-29;
 
 /// +1 when (i, j, k) is an even permutation of (0, 1, 2), −1 when odd.
 fn parity(i: usize, j: usize) -> f64 {
@@ -418,8 +402,7 @@ impl Rotation {
             ab2 - cd2
         } else {
             // cd² − ab² = 4(w·v_j − s·v_i·v_k), which keeps the relative precision of a small angle.
-            let (p, q) = (w * v[j], v[i] * vk);
-            exact_zero(p - q, p, q).scaled(4.0)
+            cancelled(w * v[j], -(v[i] * vk)).scaled(4.0)
         };
         // The outer angles are the sum and difference of the half angles atan2(b, a) and atan2(−d, c),
         // taken at once as atan2(bc − ad, ac + bd) and atan2(bc + ad, ac − bd): products good to
@@ -445,10 +428,7 @@ impl Rotation {
             }
         } else {
             let (bc, ad, ac, bd) = (b * c, a * d, a * c, b * d);
-            (
-                (exact_zero(bc - ad, bc, ad), ac + bd),
-                (exact_zero(bc + ad, bc, ad), ac - bd),
-            )
+            ((cancelled(bc, -ad), ac + bd), (cancelled(bc, ad), ac - bd))
         };
         // All three angles together, in SIMD lanes.
         let (my, mx) = if proper { (sin, cos) } else { (cos, sin) };

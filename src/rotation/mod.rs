@@ -529,11 +529,12 @@ fn quaternion_matrix_in([w, x, y, z]: [Dd; 4]) -> [[f64; 3]; 3] {
     let (xy, xz, yz, wx, wy, wz) = (x * y, x * z, y * z, w * x, w * y, w * z);
     let k = Dd::of(1.0).div(n);
     let d = k.scaled(2.0);
-    let e = |v: Dd, f: Dd| (v * f).value();
+    // Each entry a sum of products, exactly 0 where its exact value is ([`dd::cancelled`]).
+    let e = |p: Dd, q: Dd, f: Dd| (dd::cancelled(p, q) * f).value();
     [
-        [e((ww + xx) - (yy + zz), k), e(xy - wz, d), e(xz + wy, d)],
-        [e(xy + wz, d), e((ww - xx) + (yy - zz), k), e(yz - wx, d)],
-        [e(xz - wy, d), e(yz + wx, d), e((ww - xx) - (yy - zz), k)],
+        [e(ww + xx, -(yy + zz), k), e(xy, -wz, d), e(xz, wy, d)],
+        [e(xy, wz, d), e(ww - xx, yy - zz, k), e(yz, -wx, d)],
+        [e(xz, -wy, d), e(yz, wx, d), e(ww - xx, zz - yy, k)],
     ]
 }
 

@@ -5,7 +5,7 @@
 //! Sums of products are compensated (each product's rounding error is kept with fma and added back),
 //! so each result is rounded about once, as if computed exactly.
 
-use super::dd::Dd;
+use super::dd::{cancelled, Dd};
 use super::quat::positive;
 use super::{normalized, Rotation, RotationError};
 
@@ -146,14 +146,15 @@ impl Rotation {
 
 /// The Hamilton product a ⊗ b of quaternions [w, x, y, z] in double-double. The terms are summed in
 /// pairs (w·v with v·w, and the two of each cross product), so that the vector part of q* ⊗ q is
-/// exactly zero.
+/// exactly zero, as is a component whose exact value is ([`cancelled`]).
 #[inline(always)]
 fn product_dd([w1, x1, y1, z1]: [Dd; 4], [w2, x2, y2, z2]: [Dd; 4]) -> [Dd; 4] {
+    let c = cancelled;
     [
-        (w1 * w2 - x1 * x2) - (y1 * y2 + z1 * z2),
-        (w1 * x2 + x1 * w2) + (y1 * z2 - z1 * y2),
-        (w1 * y2 + y1 * w2) + (z1 * x2 - x1 * z2),
-        (w1 * z2 + z1 * w2) + (x1 * y2 - y1 * x2),
+        c(c(w1 * w2, -(x1 * x2)), -(y1 * y2 + z1 * z2)),
+        c(c(w1 * x2, x1 * w2), c(y1 * z2, -(z1 * y2))),
+        c(c(w1 * y2, y1 * w2), c(z1 * x2, -(x1 * z2))),
+        c(c(w1 * z2, z1 * w2), c(x1 * y2, -(y1 * x2))),
     ]
 }
 
