@@ -178,8 +178,14 @@ fn lanes<const N: usize>(yy: [Dd; N], xx: [Dd; N]) -> [Dd; N] {
     let ud: [(f64, f64); N] = each(|i| two_prod(u[i], den[i].0));
     let rest: [f64; N] = each(|i| ((num[i] - ud[i].0) - ud[i].1) - u[i] * (den[i].1 + tc[i].1));
     let z: [f64; N] = each(|i| u[i] * u[i]);
+    // 1/(1 + t²) without a division: (1 + t·c)/(1 + t²) = 1/(1 + δ) with δ = t·(t − c)/(1 + t·c),
+    // |δ| ≤ 2⁻⁷, so r·(1 − δ + δ²), to 2⁻²¹ relative, which is all the small terms it scales need.
+    let q: [f64; N] = each(|i| {
+        let delta = t[i] * num[i] * r[i];
+        r[i] * (1.0 - delta * (1.0 - delta))
+    });
     // atan(u + δ) = atan(u) + δ/(1 + u²) for δ = rest/D; and t_lo moves atan(t) by t_lo/(1 + t²).
-    let u_lo: [f64; N] = each(|i| rest[i] * r[i] * (1.0 - z[i]) + t_lo[i] / (1.0 + t[i] * t[i]));
+    let u_lo: [f64; N] = each(|i| rest[i] * r[i] * (1.0 - z[i]) + t_lo[i] * q[i]);
     let z2: [f64; N] = each(|i| z[i] * z[i]);
     // −z/3 + z²/5 − z³/7 + z⁴/9 − z⁵/11, in Estrin's scheme (a short dependency chain).
     let poly: [f64; N] = each(|i| {
@@ -187,10 +193,10 @@ fn lanes<const N: usize>(yy: [Dd; N], xx: [Dd; N]) -> [Dd; N] {
             + z2[i] * ((-1.0 / 7.0 + z[i] * (1.0 / 9.0)) + z2[i] * (-1.0 / 11.0)))
     });
     // The low parts of y and x turn the angle by (x·y_lo − y·x_lo)/(x² + y²), here with x and y
-    // divided by max(|x|, |y|) so that nothing overflows.
+    // divided by max(|x|, |y|) so that nothing overflows (and x² + y² is 1 + t²).
     let turn: [f64; N] = each(|i| {
         let (xs, ys) = (x[i] * inv[i], y[i] * inv[i]);
-        (xs * (yy[i].lo * inv[i]) - ys * (xx[i].lo * inv[i])) / (xs * xs + ys * ys)
+        (xs * (yy[i].lo * inv[i]) - ys * (xx[i].lo * inv[i])) * q[i]
     });
     // atan(t) = a_hi + u + (a_lo + u·poly + u_lo), placed by the octant as B + s·atan(t): B = 0 and
     // s = +1 for |y| ≤ x; B = π/2, s = −1 for |y| > |x|, x ≥ 0; B = π, s = −1 for |y| ≤ −x; and
