@@ -152,14 +152,15 @@ fn results_are_correctly_rounded() {
     for line in text.lines() {
         let words: Vec<&str> = line.split(' ').collect();
         let (kind, rest) = (words[0], &words[1..]);
+        let unit_of = |w: &str| match w {
+            "deg" => AngleUnit::Degrees,
+            _ => AngleUnit::Radians,
+        };
         let (unit, seq, numbers) = match kind {
             "q2m" => (AngleUnit::Radians, None, rest),
+            "q2a" | "q2r" | "a2q" => (unit_of(rest[0]), None, &rest[1..]),
             _ => (
-                if rest[1] == "deg" {
-                    AngleUnit::Degrees
-                } else {
-                    AngleUnit::Radians
-                },
+                unit_of(rest[1]),
                 Some(rest[0].parse::<EulerSequence>().unwrap()),
                 &rest[2..],
             ),
@@ -171,6 +172,9 @@ fn results_are_correctly_rounded() {
             "e2q" => (euler(seq.unwrap()), quat, 3),
             "e2m" => (euler(seq.unwrap()), Form::Matrix, 3),
             "q2m" => (quat, Form::Matrix, 4),
+            "q2a" => (quat, Form::AxisAngle, 4),
+            "q2r" => (quat, Form::Rotvec, 4),
+            "a2q" => (Form::AxisAngle, quat, 4),
             _ => panic!("unknown case {line}"),
         };
         let (input, want) = numbers.split_at(given);

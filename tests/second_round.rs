@@ -297,12 +297,12 @@ fn quarter_turns_in_degrees_are_exact_whatever_form_they_come_in() {
         ok(&["convert", "--from", "rotvec", "--to", "quat", "0", "0", "180deg"]),
         "0 0 0 1\n"
     );
-    // --to all gives the angle in degrees as --to axis-angle -d does.
+    // --to all gives the angle in degrees as --to axis-angle -d does (2π/3, correctly rounded).
     let all = ok(&[
         "convert", "--from", "quat", "--to", "all", "0.5", "0.5", "0.5", "0.5",
     ]);
     assert!(
-        all.contains("angle (rad, deg)      2.0943951023931953 120\n"),
+        all.contains("angle (rad, deg)      2.0943951023931957 120\n"),
         "{all}"
     );
 }

@@ -157,9 +157,15 @@ pub fn from_radians(radians: f64, unit: AngleUnit) -> f64 {
 /// An angle of `radians` (a double-double) expressed in `unit`, rounded once.
 #[inline(always)]
 pub(crate) fn from_radians_dd(radians: Dd, unit: AngleUnit) -> f64 {
+    in_unit(radians, unit).value()
+}
+
+/// An angle of `radians` expressed in `unit`, as a double-double.
+#[inline(always)]
+pub(crate) fn in_unit(radians: Dd, unit: AngleUnit) -> Dd {
     match unit {
-        AngleUnit::Radians => radians.value(),
-        AngleUnit::Degrees => (radians * Dd::new(D180_PI.0, D180_PI.1)).value(),
+        AngleUnit::Radians => radians,
+        AngleUnit::Degrees => radians * Dd::new(D180_PI.0, D180_PI.1),
     }
 }
 

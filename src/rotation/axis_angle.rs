@@ -1,7 +1,8 @@
 //! Axis-angle pairs `(x, y, z, θ)` (§3.1).
 
-use super::angle::{turn_angle, Angle, AngleUnit};
-use super::quat::positive;
+use super::angle::{from_radians_dd, Angle, AngleUnit};
+use super::dd::{fused, Dd};
+use super::matrix::{scale, unit_exponent};
 use super::{norm, Rotation, RotationError};
 
 impl Rotation {
@@ -41,9 +42,22 @@ impl Rotation {
             };
             return Rotation::from_angle(Angle { value, ..angle });
         }
-        let (s, c) = angle.half_sin_cos();
-        let [x, y, z] = axis.map(|a| s * (a / n));
-        Ok(Rotation::from_product([c, x, y, z]))
+        let (s, c) = angle.half_sin_cos_dd();
+        // The axis scaled by a power of two (exactly) to a norm near 1, then normalized in
+        // double-double: each component s·a/‖a‖.
+        let e = unit_exponent(&axis).unwrap_or(0);
+        let axis = axis.map(|a| scale(a, e));
+        let [x, y, z] = fused(
+            #[inline(always)]
+            || {
+                let n2 = Dd::product(axis[0], axis[0])
+                    + Dd::product(axis[1], axis[1])
+                    + Dd::product(axis[2], axis[2]);
+                let k = s.div(n2.sqrt());
+                [k * axis[0], k * axis[1], k * axis[2]]
+            },
+        );
+        Ok(Rotation::from_dd([c, x, y, z]))
     }
 
     /// The unit axis and the angle θ ∈ [0, π] (in `unit`); the identity is axis (1, 0, 0), θ = 0.
@@ -58,13 +72,17 @@ impl Rotation {
                 a => ([0.0, 0.0, 1.0], a),
             };
         }
-        let [w, x, y, z] = positive(self.wxyz());
-        let n = norm(&[x, y, z]);
-        if n == 0.0 {
-            return ([1.0, 0.0, 0.0], 0.0);
-        }
-        let (angle, tail) = turn_angle(n, w, unit);
-        ([x / n, y / n, z / n], angle + tail)
+        fused(
+            #[inline(always)]
+            || match self.turn_dd() {
+                None => ([1.0, 0.0, 0.0], 0.0),
+                Some((angle, v, n)) => {
+                    let k = Dd::of(1.0).div(n);
+                    let axis = [(v[0] * k).value(), (v[1] * k).value(), (v[2] * k).value()];
+                    (axis, from_radians_dd(angle, unit))
+                }
+            },
+        )
     }
 }
 

@@ -3,6 +3,7 @@
 use super::angle::{from_radians_dd, Angle, AngleUnit};
 use super::atan::atan2_n;
 use super::dd::{cancelled, fused, Dd};
+use super::quat::positive_dd;
 use super::{Rotation, RotationError, Warning};
 use std::fmt;
 use std::str::FromStr;
@@ -359,14 +360,7 @@ impl Rotation {
                 lock: (1.0, 0.0),
             };
         }
-        let q = self.wxyz_dd();
-        // q or −q, whichever has w > 0 (where w = 0, the first non-zero of x, y, z positive).
-        let lead = q.iter().map(|c| c.hi).find(|&c| c != 0.0).unwrap_or(1.0);
-        let [w, x, y, z] = if lead < 0.0 {
-            [-q[0], -q[1], -q[2], -q[3]]
-        } else {
-            q
-        };
+        let [w, x, y, z] = positive_dd(self.wxyz_dd());
         let v = [x, y, z];
         // Intrinsic ABC is extrinsic cba with the angles reversed.
         let [first, second, third] = sequence.axes.map(Axis::index);

@@ -392,6 +392,26 @@ impl Rotation {
         }
     }
 
+    /// The angle θ ∈ [0, π] (radians) of the turn, its quaternion's vector part v (of the sign with
+    /// w ≥ 0) and ‖v‖, all in double-double; none for the identity. θ = 2·atan2(‖v‖, w) keeps full
+    /// relative precision near 0 and near π. (v and ‖v‖ are both scaled by 2⁶⁰⁰ where v is tiny:
+    /// their ratio is what the callers need.)
+    #[inline(always)]
+    fn turn_dd(&self) -> Option<(Dd, [Dd; 3], Dd)> {
+        let [w, v @ ..] = quat::positive_dd(self.wxyz_dd());
+        if v.iter().all(|c| c.hi == 0.0) {
+            return None;
+        }
+        // A vector part below 1e-140 is scaled by 2⁶⁰⁰ (exactly) so that its squares keep their
+        // digits.
+        let big = v.iter().fold(0.0f64, |m, c| m.max(c.hi.abs()));
+        let s = if big < 1e-140 { TWO_POW_600 } else { 1.0 };
+        let [a, b, c] = v.map(|c| c.scaled(s));
+        let n = (a.square() + b.square() + c.square()).sqrt();
+        let angle = atan::atan2_of(n.scaled(1.0 / s), w).scaled(2.0);
+        Some((angle, [a, b, c], n))
+    }
+
     /// [`Rotation::wxyz`] with the low parts a computation in double-double kept.
     fn wxyz_dd(&self) -> [Dd; 4] {
         match self.held {
@@ -401,8 +421,9 @@ impl Rotation {
     }
 }
 
-/// 2⁻⁶⁰.
+/// 2⁻⁶⁰ and 2⁶⁰⁰.
 const TWO_POW_M60: f64 = 8.673_617_379_884_035e-19;
+const TWO_POW_600: f64 = f64::from_bits((1023 + 600) << 52);
 
 /// The Euclidean norm of `v`, correctly rounded but for a hair, without overflow or underflow for any
 /// finite input.

@@ -103,6 +103,17 @@ pub fn quat_norm(q: [f64; 4]) -> f64 {
     norm(&q)
 }
 
+/// [`positive`] of a quaternion held in double-double (the sign by the high parts).
+#[inline(always)]
+pub(crate) fn positive_dd(q: [Dd; 4]) -> [Dd; 4] {
+    let lead = q.iter().map(|c| c.hi).find(|&c| c != 0.0).unwrap_or(1.0);
+    if lead < 0.0 {
+        [-q[0], -q[1], -q[2], -q[3]]
+    } else {
+        q
+    }
+}
+
 /// q or −q, whichever has w > 0, or where w = 0 the first non-zero vector component positive.
 pub(crate) fn positive(q: [f64; 4]) -> [f64; 4] {
     let lead = q.iter().copied().find(|&c| c != 0.0).unwrap_or(1.0);

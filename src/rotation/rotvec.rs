@@ -1,9 +1,8 @@
 //! Rotation vectors `θ n` (§3.1).
 
-use super::angle::{turn_angle, Angle, AngleUnit};
+use super::angle::{in_unit, Angle, AngleUnit};
 use super::dd::{fused, Dd};
-use super::quat::positive;
-use super::{norm, norm_dd, Rotation, RotationError};
+use super::{norm_dd, Rotation, RotationError};
 
 impl Rotation {
     /// The turn by ‖r‖ (in `unit`) about r/‖r‖; the zero vector is the identity.
@@ -54,16 +53,17 @@ impl Rotation {
             let angle = self.to_angle(unit);
             return [0.0, 0.0, if angle == 0.0 { 0.0 } else { angle }];
         }
-        let [w, x, y, z] = positive(self.wxyz());
-        let n = norm(&[x, y, z]);
-        if n == 0.0 {
-            return [0.0; 3];
-        }
-        // k = θ/‖v‖ as a double-double, so that each component θ·v/‖v‖ is rounded once.
-        let (angle, tail) = turn_angle(n, w, unit);
-        let k = angle / n;
-        let k_lo = ((-k).mul_add(n, angle) + tail) / n;
-        [x, y, z].map(|c| c.mul_add(k, c * k_lo))
+        // Each component θ·v/‖v‖ in double-double, rounded once.
+        fused(
+            #[inline(always)]
+            || match self.turn_dd() {
+                None => [0.0; 3],
+                Some((angle, v, n)) => {
+                    let k = in_unit(angle, unit).div(n);
+                    [(v[0] * k).value(), (v[1] * k).value(), (v[2] * k).value()]
+                }
+            },
+        )
     }
 }
 
