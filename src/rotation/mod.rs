@@ -338,11 +338,19 @@ impl Rotation {
             #[inline(always)]
             || {
                 let n2 = (q[0].square() + q[1].square()) + (q[2].square() + q[3].square());
-                if (n2.hi - 1.0).abs() + n2.lo.abs() <= TWO_POW_M60 {
+                let epsilon = (n2 - Dd::of(1.0)).value();
+                if epsilon.abs() <= TWO_POW_M60 {
                     return q;
                 }
-                let k = Dd::of(1.0).div(n2.sqrt());
-                q.map(|c| c * k)
+                // 1/√(1 + ε) = 1 − ε/2 + 3ε²/8 − …: for |ε| below 2⁻⁴⁰ (a quaternion unit to
+                // rounding) the series to ε², its terms in f64, is good to 2⁻⁹³, without a square
+                // root or a division.
+                let k = if epsilon.abs() < TWO_POW_M40 {
+                    Dd::sum(1.0, -epsilon * (0.5 - 0.375 * epsilon))
+                } else {
+                    Dd::of(1.0).div(n2.sqrt())
+                };
+                [q[0] * k, q[1] * k, q[2] * k, q[3] * k]
             },
         );
         Rotation {
@@ -421,7 +429,8 @@ impl Rotation {
     }
 }
 
-/// 2⁻⁶⁰ and 2⁶⁰⁰.
+/// 2⁻⁴⁰, 2⁻⁶⁰ and 2⁶⁰⁰.
+const TWO_POW_M40: f64 = 9.094_947_017_729_282e-13;
 const TWO_POW_M60: f64 = 8.673_617_379_884_035e-19;
 const TWO_POW_600: f64 = f64::from_bits((1023 + 600) << 52);
 
@@ -528,10 +537,6 @@ pub(crate) fn plain_norm(v: &[f64]) -> f64 {
     }
 }
 
-/// The rotation matrix of a quaternion, R = v vᵀ + s² I + 2s v^ + (v^)² (§3.3.4), divided by ‖q‖².
-///
-/// The division makes the result independent of the scale of `q`, so a quaternion that is unit only to
-/// rounding, such as (√½, 0, 0, √½), gives exact zeros and ones where they belong.
 /// The rotation matrix of a quaternion held in double-double, each entry rounded once; the
 /// quaternion need not be unit (its norm is divided out), and equal products cancel exactly, so
 /// that the quarter turns have exact zeros and ones.
@@ -559,6 +564,12 @@ fn quaternion_matrix_in([w, x, y, z]: [Dd; 4]) -> [[f64; 3]; 3] {
     ]
 }
 
+/// The rotation matrix of a quaternion, R = v vᵀ + s² I + 2s v^ + (v^)² (§3.3.4), divided by ‖q‖².
+///
+/// The division makes the result independent of the scale of `q`, so a quaternion that is unit only to
+/// rounding, such as (√½, 0, 0, √½), gives exact zeros and ones where they belong.
+///
+/// (In f64: for the refinement of a matrix's quaternion; what is written is [`quaternion_matrix_dd`].)
 pub(crate) fn quaternion_matrix([w, x, y, z]: [f64; 4]) -> [[f64; 3]; 3] {
     let (ww, xx, yy, zz) = (w * w, x * x, y * y, z * z);
     let n = (ww + xx) + (yy + zz);
