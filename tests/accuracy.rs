@@ -1,9 +1,10 @@
 //! The accuracy bar of the core, measured against double-double references.
 //!
 //! Error is the angle between the rotation the output values describe and the exact rotation the input
-//! values describe (for a matrix, its nearest rotation), in units of f64 epsilon. Limits: 5 eps; 6 eps
-//! where Euler angles are the input or the output; 8 eps for noisy matrices; and for tiny rotations,
-//! error / angle within 4 eps for the forms other than Euler angles.
+//! values describe (for a matrix, its nearest rotation), in units of f64 epsilon. Limits: 3 eps (the
+//! outputs are rounded once, and three correctly rounded Euler angles next to ±π reach about 2.2 eps);
+//! 4 eps from a matrix, noisy or not (its nearest rotation is not yet carried in double-double); and
+//! for tiny rotations, error / angle within 4 eps for the forms other than Euler angles.
 //!
 //! Each set has `ROT_ACCURACY_CASES` seed rotations (default 1000), and every seed is given in every
 //! input form (the 24 Euler conventions count as forms) and read back in every output form.
@@ -217,11 +218,13 @@ fn measure(worst: &mut Worst, inputs: &[Input], limit: impl Fn(Form, Form) -> f6
     }
 }
 
-fn limit(input: Form, output: Form) -> f64 {
-    if is_euler(input) || is_euler(output) {
-        6.0
+fn limit(input: Form, _output: Form) -> f64 {
+    // Outputs are rounded once; Euler angles next to ±π have an ulp of 2 eps, so correctly rounded
+    // triples reach about 2.2 eps. A matrix read is not yet carried in double-double.
+    if input == Form::Matrix {
+        4.0
     } else {
-        5.0
+        3.0
     }
 }
 
@@ -404,7 +407,7 @@ fn noisy_matrices() {
             values,
             degrees: false,
         };
-        measure(&mut worst, &[input], |_, _| 8.0, false);
+        measure(&mut worst, &[input], |_, _| 4.0, false);
     }
     worst.report("noisy matrices (entries off by 1e-12..1e-7)");
 }

@@ -7,7 +7,7 @@
 //! as hi + lo with an error below 2⁻⁷³ absolute, and 2⁻⁶⁶·⁵ relative for angles under 1/128 (measured
 //! against mpmath), so that a small angle keeps its relative precision.
 //!
-//! Method: with t = min/max of |x|, |y| in [0, 1] (and its remainder t_lo, exact by Dekker's product),
+//! Method: with t = min/max of |x|, |y| in [0, 1] (and its remainder t_lo, exact by the fma product),
 //! take the nearest c = k/64, so atan(t) = atan(c) + atan(u) with u = (t − c)/(1 + t·c), |u| ≤ 1/128,
 //! u's own rounding error recovered from the exact remainder; atan(c) is a table of double-doubles and
 //! atan(u) a Taylor polynomial to u¹¹ (truncation below 2⁻⁹⁴); the octant then places the angle as

@@ -2,7 +2,7 @@
 //! chain (degrees to radians, the trigonometry, the quaternion, the extraction, radians to degrees) is
 //! rounded once, at its end, and what a person types comes back exactly.
 //!
-//! The operations are the classical error-free ones (Knuth's TwoSum, Dekker's product) and the
+//! The operations are the classical error-free ones (Knuth's TwoSum, the exact product by fma) and the
 //! double-double algorithms built on them (as in Hida, Li & Bailey's QD library); each is good to a few
 //! units of 2⁻¹⁰⁶ of its operands, far below what a final rounding to f64 can see.
 

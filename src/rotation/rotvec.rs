@@ -32,7 +32,7 @@ impl Rotation {
         // θ is carried with its rounding error, which is worth an eps of rotation near a half turn.
         let (s, c) = Angle { value: angle, unit }.half_sin_cos_with(tail);
         // sin(θ/2)/θ in double-double, but for angles of millions of radians, whose digits are
-        // noise and whose size Dekker's products would not take.
+        // noise (and whose products could overflow).
         let [x, y, z] = if angle < 1e6 {
             fused(
                 #[inline(always)]
