@@ -2,6 +2,7 @@
 //! estimation of transformation parameters between two point patterns"): the R, t and c minimising
 //! Σ ‖yᵢ − (c R xᵢ + t)‖², as evo's `umeyama_alignment`, with its sums compensated.
 
+use super::dd::two_sum;
 use super::{Angle, Pose, Rotation, Sum};
 use nalgebra::{Matrix3, Matrix4};
 
@@ -65,13 +66,6 @@ struct Central {
 
 /// An entry of Horn's matrix: the signed entries s(a, b) of Σ that it sums.
 type Terms = &'static [(f64, usize, usize)];
-
-/// a + b and its rounding error (Knuth's TwoSum).
-fn two_sum(a: f64, b: f64) -> (f64, f64) {
-    let s = a + b;
-    let bb = s - a;
-    (s, (a - (s - bb)) + (b - bb))
-}
 
 /// Adds w·(a_hi + a_lo)·(b_hi + b_lo) to `sum`, within about ε² of it.
 fn add_product(sum: &mut Sum, w: f64, (ah, al): (f64, f64), (bh, bl): (f64, f64)) {
