@@ -179,7 +179,7 @@ fn quat_indices(order: QuatOrder) -> [usize; 4] {
 
 impl Form {
     /// The pose that `values` describe in this form (a rotation form: with no translation).
-    #[inline]
+    #[inline(always)]
     pub fn read(&self, values: &[Value], options: &FormOptions) -> Result<Read, FormError> {
         if values.len() != self.value_count() {
             return Err(FormError::Count {
@@ -400,7 +400,7 @@ impl Form {
     /// own error `input_error`, or a projection to the plane. A rotation form writes the rotation
     /// alone. A planar form refuses a pose in space that is not in the plane, unless
     /// [`FormOptions::project`] says to project it.
-    #[inline]
+    #[inline(always)]
     pub fn write(
         &self,
         pose: &Pose,
