@@ -5,8 +5,9 @@
 //! notes about the whole run). Then this thread reads the rest of the input in pieces that end
 //! where lines end, and each worker thread reads its piece with a reader resumed there, as a
 //! stream of its own: it converts and writes its records into memory and records its warnings and
-//! bad records. The pieces are then given in order, each by the thread that read it: its messages,
-//! then its bytes. A piece is read on a guess (that a record starts where it does, at the line
+//! bad records. The pieces are then given in order, each by the thread that read it, or where it was
+//! read before its turn by the thread that gives the piece before it (no thread waits for another's
+//! turn): its messages, then its bytes. A piece is read on a guess (that a record starts where it does, at the line
 //! its lines say, after records that take no more of the state it needs); the guess is checked
 //! when the piece's turn comes, against where the piece before it truly ended, and where it was
 //! wrong (a quoted CSV field, a JSON object or a bracketed text record over the line break where
@@ -27,6 +28,7 @@ use crate::io::trajectory::out_of_order;
 use crate::io::{Boundary, Previous, RawInput, Reader, Writer};
 use crate::stream::{step, Run};
 use crate::value::Value;
+use std::collections::BTreeMap;
 use std::io::{self, Read};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::mpsc;
@@ -243,6 +245,9 @@ struct Turns<'a> {
     /// The rest of the run is on one thread: the bytes of the pieces after the last given, and
     /// how the input ended, where it has.
     serial: Option<(Vec<u8>, Option<End>)>,
+    /// Pieces read before their turn, by their place: the thread that gives the piece before them
+    /// gives them too, so that no thread waits for another's turn.
+    ready: BTreeMap<u64, (Piece, Option<Outcome>)>,
 }
 
 impl Turns<'_> {
@@ -406,6 +411,7 @@ where
         again: 0,
         ended: None,
         serial: None,
+        ready: BTreeMap::new(),
     });
     let turn = Condvar::new();
     let stop = AtomicBool::new(false);
@@ -447,15 +453,18 @@ where
                             }
                             _ => None,
                         };
+                        // Given at its turn: now, with those read after it that wait for it, or
+                        // by the thread that gives the piece before it.
                         let mut turns = turns.lock().expect("no thread panicked");
-                        while turns.next != piece.seq {
-                            if panicked.load(Ordering::Relaxed) {
-                                return; // (the panic is raised where the threads are joined)
-                            }
-                            turns = turn.wait(turns).expect("no thread panicked");
+                        turns.ready.insert(piece.seq, (piece, read));
+                        loop {
+                            let next = turns.next;
+                            let Some((piece, read)) = turns.ready.remove(&next) else {
+                                break;
+                            };
+                            turns.give(piece, read, &mut worker, stop);
+                            turns.next += 1;
                         }
-                        turns.give(piece, read, &mut worker, stop);
-                        turns.next += 1;
                         drop(turns);
                         turn.notify_all();
                     }
@@ -483,16 +492,23 @@ where
         let mut parts = threads.count;
         while !stop.load(Ordering::Relaxed) {
             cutter.send_lines(&mut block, threads.piece, parts);
-            if parts > 1 {
-                // The next read may wait: everything read so far is given first.
-                let mut t = turns.lock().expect("no thread panicked");
-                while t.next < cutter.seq && t.ended.is_none() && t.serial.is_none() {
-                    if panicked.load(Ordering::Relaxed) {
-                        break;
-                    }
-                    t = turn.wait(t).expect("no thread panicked");
+            // Before the next read, at most two pieces a thread are not yet given, as many as the
+            // channel and the threads hold: the pieces in memory are bounded (the next read cuts
+            // one more, or where it may wait as many as there are threads, once everything read so
+            // far is given).
+            let ahead = if parts > 1 {
+                0
+            } else {
+                2 * threads.count as u64 - 1
+            };
+            let mut t = turns.lock().expect("no thread panicked");
+            while t.next + ahead < cutter.seq && t.ended.is_none() && t.serial.is_none() {
+                if panicked.load(Ordering::Relaxed) {
+                    break;
                 }
+                t = turn.wait(t).expect("no thread panicked");
             }
+            drop(t);
             if stop.load(Ordering::Relaxed) {
                 break;
             }
