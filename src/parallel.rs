@@ -7,13 +7,14 @@
 //! stream of its own: it converts and writes its records into memory and records its warnings and
 //! bad records. The pieces are then given in order, each by the thread that read it, or where it was
 //! read before its turn by the thread that gives the piece before it (no thread waits for another's
-//! turn): its messages, then its bytes. A piece is read on a guess (that a record starts where it does, at the line
-//! its lines say, after records that take no more of the state it needs); the guess is checked
-//! when the piece's turn comes, against where the piece before it truly ended, and where it was
-//! wrong (a quoted CSV field, a JSON object or a bracketed text record over the line break where
-//! the input was cut; a trajectory's timestamps out of order across it; a made-up timestamp of a
-//! record numbered otherwise) the piece is read again there, from where the last one stopped. So
-//! nothing depends on where the input is cut, and records are never read in the wrong state.
+//! turn): its messages, then its bytes. A piece is read on a guess (that a record starts where it
+//! does, at the line its lines say, after records that take no more of the state it needs); the
+//! guess is checked when the piece's turn comes, against where the piece before it truly ended,
+//! and where it was wrong (a quoted CSV field, a JSON object or a bracketed text record over the
+//! line break where the input was cut; a trajectory's timestamps out of order across it; a made-up
+//! timestamp of a record numbered otherwise) the piece is read again there, from where the last
+//! one stopped. So nothing depends on where the input is cut, and records are never read in the
+//! wrong state.
 //!
 //! A run whose pieces are read again too often (pretty-printed JSON, a record longer than
 //! [`LONG`] pieces) goes on on one thread, from where the last piece given ended. Everything read
