@@ -1,10 +1,11 @@
 //! The accuracy bar of the core, measured against double-double references.
 //!
 //! Error is the angle between the rotation the output values describe and the exact rotation the input
-//! values describe (for a matrix, its nearest rotation), in units of f64 epsilon. Limits: 3 eps (the
-//! outputs are rounded once, and three correctly rounded Euler angles next to ±π reach about 2.2 eps);
-//! 4 eps from a matrix, noisy or not (its nearest rotation is not yet carried in double-double); and
-//! for tiny rotations, error / angle within 4 eps for the forms other than Euler angles.
+//! values describe (for a matrix, its nearest rotation), in units of f64 epsilon. Limits, from every
+//! input form (a matrix, noisy or not, too: its nearest rotation is carried in double-double): 2 eps
+//! (the outputs are rounded once); 3 eps for Euler angles, as three correctly rounded angles next to
+//! ±π, each within 1 eps there (their ulp is 2 eps), reach about 2.2 eps together; and for tiny
+//! rotations, error / angle within 4 eps for the forms other than Euler angles.
 //!
 //! Each set has `ROT_ACCURACY_CASES` seed rotations (default 1000), and every seed is given in every
 //! input form (the 24 Euler conventions count as forms) and read back in every output form.
@@ -218,13 +219,13 @@ fn measure(worst: &mut Worst, inputs: &[Input], limit: impl Fn(Form, Form) -> f6
     }
 }
 
-fn limit(input: Form, _output: Form) -> f64 {
+fn limit(_input: Form, output: Form) -> f64 {
     // Outputs are rounded once; Euler angles next to ±π have an ulp of 2 eps, so correctly rounded
-    // triples reach about 2.2 eps. A matrix read is not yet carried in double-double.
-    if input == Form::Matrix {
-        4.0
-    } else {
+    // triples reach about 2.2 eps.
+    if output.sequence().is_some() {
         3.0
+    } else {
+        2.0
     }
 }
 

@@ -1,6 +1,7 @@
 //! What a person types comes back exactly: the conversions of the core are rounded once, at the
 //! output, so that round trips of representable values are exact and results are the correctly
-//! rounded values of the exact ones (tests/fixtures/rounding.txt, from mpmath: make_rounding.py).
+//! rounded values of the exact ones (tests/fixtures/rounding.txt, from mpmath: make_rounding.py;
+//! for a matrix, of its nearest rotation).
 
 mod common;
 
@@ -157,7 +158,7 @@ fn results_are_correctly_rounded() {
             _ => AngleUnit::Radians,
         };
         let (unit, seq, numbers) = match kind {
-            "q2m" => (AngleUnit::Radians, None, rest),
+            "q2m" | "m2q" => (AngleUnit::Radians, None, rest),
             "q2a" | "q2r" | "a2q" => (unit_of(rest[0]), None, &rest[1..]),
             _ => (
                 unit_of(rest[1]),
@@ -175,6 +176,8 @@ fn results_are_correctly_rounded() {
             "q2a" => (quat, Form::AxisAngle, 4),
             "q2r" => (quat, Form::Rotvec, 4),
             "a2q" => (Form::AxisAngle, quat, 4),
+            "m2q" => (Form::Matrix, quat, 9),
+            "m2e" => (Form::Matrix, euler(seq.unwrap()), 9),
             _ => panic!("unknown case {line}"),
         };
         let (input, want) = numbers.split_at(given);

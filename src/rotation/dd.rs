@@ -98,6 +98,21 @@ impl Dd {
         Dd { hi: s, lo: e }
     }
 
+    /// Σ a_i·b_i, to about 2⁻¹⁰⁶ of Σ |a_i·b_i| (the products of the high parts exact, their sum by
+    /// TwoSum, what each leaves and the products with the low parts added in f64): cheaper than
+    /// products and sums of double-doubles, and as good.
+    #[inline(always)]
+    pub fn dot<const N: usize>(a: [Dd; N], b: [Dd; N]) -> Dd {
+        let (mut s, mut c) = (0.0, 0.0);
+        for i in 0..N {
+            let (p, e) = two_prod(a[i].hi, b[i].hi);
+            let (t, f) = two_sum(s, p);
+            s = t;
+            c += (e + f) + (a[i].hi * b[i].lo + a[i].lo * b[i].hi);
+        }
+        fast_two_sum(s, c)
+    }
+
     /// The value rounded to a double.
     #[inline(always)]
     pub fn value(self) -> f64 {

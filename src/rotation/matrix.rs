@@ -1,5 +1,6 @@
 //! Rotation matrices (row-major `m[row][column]`), and the nearest rotation of a matrix that is not one.
 
+use super::dd::{self, Dd};
 use super::{
     norm, normalized, quaternion_matrix, quaternion_matrix_dd, Reading, Rotation, RotationError,
     Warning,
@@ -11,6 +12,10 @@ pub(super) type Matrix = [[f64; 3]; 3];
 /// quaternion refinement below converges quadratically only from a good start.
 const FAR_FROM_ORTHOGONAL: f64 = 1e-2;
 
+/// Up to this ‖MᵀM − I‖ (a matrix orthogonal but for the rounding of its entries, and more),
+/// Shepperd's quaternion is near enough for the steps in double-double alone.
+const NEAR_ORTHOGONAL: f64 = 1e-10;
+
 impl Rotation {
     /// The rotation of a matrix: its nearest rotation, argmin ‖M − R‖_F (the polar factor).
     ///
@@ -19,8 +24,12 @@ impl Rotation {
     /// [`Reading::error`], as the symmetric part of the noise it measures has an antisymmetric twin of
     /// about its size, which turns the rotation. Either way the result is the nearest
     /// rotation, found without an SVD: the quaternion is taken directly from the largest of trace and
-    /// diagonal (Shepperd/Markley), which keeps the relative precision of tiny rotations, then polished
-    /// by Newton steps on SO(3) until RᵀM is symmetric, the condition that defines the polar factor.
+    /// diagonal (Shepperd/Markley), which keeps the relative precision of tiny rotations (for a matrix
+    /// off a rotation by more than rounding, then by Newton steps on SO(3) until RᵀM is symmetric,
+    /// the condition that defines the polar factor), and polished in double-double to the polar
+    /// factor's quaternion to about 2⁻¹⁰⁰, so that what is written of it is rounded once. (Not a
+    /// matrix off by more than 1e-2, far past any tolerance: its nearest rotation is found to a few
+    /// ulp, by the Newton steps in f64 alone.)
     ///
     /// ```
     /// use rot::rotation::{QuatSign, Rotation, Warning};
@@ -59,14 +68,26 @@ impl Rotation {
             det,
             tolerance,
         });
-        let far = if exponent == 0 {
+        let defect = if exponent == 0 {
             error
         } else {
             orthogonality_error(&scaled)
-        } > FAR_FROM_ORTHOGONAL;
-        let start = if far { polar_newton(scaled) } else { scaled };
+        };
+        let rotation = if defect <= NEAR_ORTHOGONAL {
+            Rotation::from_unit_dd(polished(shepperd(&scaled), &scaled, defect))
+        } else if defect <= FAR_FROM_ORTHOGONAL {
+            Rotation::from_unit_dd(polished(
+                refine(shepperd(&scaled), &scaled),
+                &scaled,
+                defect,
+            ))
+        } else {
+            // So far from a rotation the steps of `polished` need not converge: the nearest
+            // rotation to a few ulp, by Newton steps in f64 alone.
+            Rotation::from_unit(refine(shepperd(&polar_newton(scaled)), &scaled))
+        };
         Ok(Reading {
-            rotation: Rotation::from_unit(refine(shepperd(&start), &scaled)),
+            rotation,
             error: (error / 2.0).clamp(f64::EPSILON, std::f64::consts::PI),
             warning,
         })
@@ -208,6 +229,70 @@ fn refine(mut q: [f64; 4], m: &Matrix) -> [f64; 4] {
     }
     q
 }
+
+/// The quaternion of the polar factor of `m` (‖MᵀM − I‖_F = `defect`, at most 1e-2) in
+/// double-double, from `q` within about 1e-15 of it:
+/// steps of inverse iteration towards the eigenvector of the largest eigenvalue of Davenport's
+/// symmetric K(M), for which qᵀKq = tr(R(q)ᵀM) (Horn 1987; Bar-Itzhack 2000), so that the polar
+/// factor, the rotation R maximising tr(RᵀM), is its eigenvector. With λ = qᵀKq the residual
+/// Kq − λq is taken in double-double (K's entries are sums of M's, the products exact), and the
+/// step divides it by λ − μ, where μ = −λ/3 is the mean of the other three eigenvalues (tr K = 0):
+/// they differ from it by about ‖MᵀM − I‖, so each step leaves the error times about that, and one
+/// step from 1e-15 leaves 1e-31 for a matrix orthogonal but for rounding. The result is unit to
+/// 2⁻¹⁰⁰, and rounded once where it is written.
+fn polished(q: [f64; 4], m: &Matrix, defect: f64) -> [Dd; 4] {
+    // (Written out rather than by closures over arrays, which the compiler leaves out of line, where
+    // the fused multiply-add of `fused` is not.)
+    dd::fused(
+        #[inline(always)]
+        || {
+            let sum = Dd::sum;
+            let [[m00, m01, m02], [m10, m11, m12], [m20, m21, m22]] = *m;
+            let (wx, wy, wz) = (sum(m21, -m12), sum(m02, -m20), sum(m10, -m01));
+            let (xy, xz, yz) = (sum(m01, m10), sum(m02, m20), sum(m12, m21));
+            let (ww, xx) = (sum(m00, m11) + Dd::of(m22), sum(m00, -m11) - Dd::of(m22));
+            let (yy, zz) = (sum(m11, -m00) - Dd::of(m22), Dd::of(m22) - sum(m00, m11));
+            let k = [
+                [ww, wx, wy, wz],
+                [wx, xx, xy, xz],
+                [wy, xy, yy, yz],
+                [wz, xz, yz, zz],
+            ];
+            let dot = |a: &[Dd; 4], b: &[Dd; 4]| Dd::dot(*a, *b);
+            let mut q = [Dd::of(q[0]), Dd::of(q[1]), Dd::of(q[2]), Dd::of(q[3])];
+            for _ in 0..4 {
+                let v = [
+                    dot(&k[0], &q),
+                    dot(&k[1], &q),
+                    dot(&k[2], &q),
+                    dot(&k[3], &q),
+                ];
+                // The Rayleigh quotient qᵀKq/qᵀq, so that the residual has no part along q, and
+                // 1/‖q‖, which keeps q unit: q is unit to 1e-15, so with ε = qᵀq − 1 the series
+                // 1 − ε + ε² and 1 − ε/2 + 3ε²/8, in f64, are good to 2⁻¹⁰⁰.
+                let epsilon = (dot(&q, &q) - Dd::of(1.0)).value();
+                let lambda = dot(&v, &q) * Dd::sum(1.0, -epsilon * (1.0 - epsilon));
+                let unit = Dd::sum(1.0, -epsilon * (0.5 - 0.375 * epsilon));
+                let gap = lambda.hi * (4.0 / 3.0);
+                let mut step = 0.0f64;
+                for i in 0..4 {
+                    let d = (v[i] - lambda * q[i]).value() / gap;
+                    step = step.max(d.abs());
+                    // (The step is across q, so it leaves ‖q‖ as it was but for its square.)
+                    q[i] = (q[i] + Dd::of(d)) * unit;
+                }
+                // What is left is about the step times ‖MᵀM − I‖/4, and the step squared.
+                if step * defect.max(step) <= TWO_POW_M100 {
+                    break;
+                }
+            }
+            q
+        },
+    )
+}
+
+/// 2⁻¹⁰⁰.
+const TWO_POW_M100: f64 = 7.888_609_052_210_118e-31;
 
 /// e = 2 ((tr P) I − P)⁻¹ s, with P = sym(F); where that system is not positive definite (a start far
 /// from the polar factor), the plain step e = s, which is the same for P = I.

@@ -329,6 +329,14 @@ impl Rotation {
         }
     }
 
+    /// The rotation of a quaternion as double-doubles that is unit to far below its rounding (to
+    /// 2⁻⁹⁰, say); its sign is kept.
+    fn from_unit_dd(q: [Dd; 4]) -> Rotation {
+        Rotation {
+            held: Held::Space(q),
+        }
+    }
+
     /// The rotation of a quaternion as double-doubles, normalized in double-double where its norm is
     /// off 1 by more than 2⁻⁶⁰ (so that its high parts are the unit quaternion rounded once); its
     /// sign is kept. One unit to that (a product of turns, a composition of such) is left as it is,
