@@ -175,8 +175,8 @@ def main():
                 for label, argv in programs[:len(threads)]:
                     _, m = run(argv + conv, big[rot_in], "null", tmp)
                     print("peak RSS of rot %s at %d rows, %s: %.1f MiB" % (label, args.rss_rows, name, m))
-        many = "-j%d" % max(threads)
-        for label, bar in (("-j1", 1.0), (many, 1.6)):
+        bars = [("-j1", 1.0)] + ([("-j%d" % max(threads), 1.6)] if max(threads) > 1 else [])
+        for label, bar in bars:
             if any(k[2] == label for k in ratios):
                 worst = min(r for (name, _, l), r in ratios.items()
                             if l == label and name in ("quat -> euler", "matrix -> quat"))
