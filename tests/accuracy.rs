@@ -408,7 +408,7 @@ fn noisy_matrices() {
             values,
             degrees: false,
         };
-        measure(&mut worst, &[input], |_, _| 4.0, false);
+        measure(&mut worst, &[input], limit, false);
     }
     worst.report("noisy matrices (entries off by 1e-12..1e-7)");
 }
@@ -457,25 +457,12 @@ fn mpmath_references() {
             values,
             degrees,
         };
-        let noisy = form == Form::Matrix
-            && rot::rotation::Rotation::from_matrix(
-                [
-                    [input.values[0], input.values[1], input.values[2]],
-                    [input.values[3], input.values[4], input.values[5]],
-                    [input.values[6], input.values[7], input.values[8]],
-                ],
-                1e-13,
-            )
-            .unwrap()
-            .warning
-            .is_some();
         let vals: Vec<Value> = input.values.iter().map(|&x| Value::plain(x)).collect();
         let r = form.read(&vals, &options(degrees)).unwrap().pose.rotation;
         for output in all_forms() {
             let out = write(output, &r);
             let error = angle_between(&mpmath, &exact(output, &out, false, false)) / EPS;
-            let bar = if noisy { 8.0 } else { limit(form, output) };
-            worst.record(&input, output, error, bar, "error", &out);
+            worst.record(&input, output, error, limit(form, output), "error", &out);
         }
         count += 1;
     }
@@ -603,7 +590,7 @@ proptest! {
         for output in all_forms() {
             let out = write(output, &r);
             let eps = angle_between(&reference, &exact(output, &out, false, false)) / EPS;
-            prop_assert!(eps <= 8.0, "{eps} eps in {output}");
+            prop_assert!(eps <= limit(Form::Matrix, output), "{eps} eps in {output}");
         }
     }
 }

@@ -98,9 +98,9 @@ impl Dd {
         Dd { hi: s, lo: e }
     }
 
-    /// Σ a_i·b_i, to about 2⁻¹⁰⁶ of Σ |a_i·b_i| (the products of the high parts exact, their sum by
-    /// TwoSum, what each leaves and the products with the low parts added in f64): cheaper than
-    /// products and sums of double-doubles, and as good.
+    /// Σ a_i·b_i, to about N(N + 3)·2⁻¹⁰⁶ of Σ |a_i·b_i| (2⁻¹⁰¹ for four terms: the products of the
+    /// high parts exact, their sum by TwoSum, what each leaves and the products with the low parts
+    /// added in f64): cheaper than products and sums of double-doubles, and about as good.
     #[inline(always)]
     pub fn dot<const N: usize>(a: [Dd; N], b: [Dd; N]) -> Dd {
         let (mut s, mut c) = (0.0, 0.0);

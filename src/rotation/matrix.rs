@@ -25,11 +25,13 @@ impl Rotation {
     /// about its size, which turns the rotation. Either way the result is the nearest
     /// rotation, found without an SVD: the quaternion is taken directly from the largest of trace and
     /// diagonal (Shepperd/Markley), which keeps the relative precision of tiny rotations (for a matrix
-    /// off a rotation by more than rounding, then by Newton steps on SO(3) until RᵀM is symmetric,
-    /// the condition that defines the polar factor), and polished in double-double to the polar
-    /// factor's quaternion to about 2⁻¹⁰⁰, so that what is written of it is rounded once. (Not a
-    /// matrix off by more than 1e-2, far past any tolerance: its nearest rotation is found to a few
-    /// ulp, by the Newton steps in f64 alone.)
+    /// off a rotation by more than 1e-10, then by Newton steps on SO(3) until RᵀM is symmetric, the
+    /// condition that defines the polar factor), and polished in double-double to the polar factor's
+    /// quaternion to about 2⁻¹⁰⁰, so that what is written of it is rounded once. Not so a matrix off
+    /// by more than 1e-2 (‖NᵀN − I‖_F of N, M scaled to columns of unit mean square: a rotation
+    /// scaled is polished as the rotation is), far past any tolerance: its nearest rotation is found
+    /// to a few ulp, by the Newton steps in f64 alone; nor a turn about z (the
+    /// third row and column exactly 0 0 1), which is held in the plane ([`Rotation::from_matrix2`]).
     ///
     /// ```
     /// use rot::rotation::{QuatSign, Rotation, Warning};
@@ -62,16 +64,21 @@ impl Rotation {
         if det_scaled <= 0.0 {
             return Err(RotationError::NotARotation { det });
         }
-        let error = orthogonality_error(&m);
+        // (A matrix too large for ‖MᵀM − I‖ to be a number is as far from a rotation as any.)
+        let error = match orthogonality_error(&m) {
+            e if e.is_nan() => f64::INFINITY,
+            e => e,
+        };
         let warning = (error > tolerance).then_some(Warning::NonOrthogonal {
             error,
             det,
             tolerance,
         });
-        let defect = if exponent == 0 {
-            error
-        } else {
-            orthogonality_error(&scaled)
+        // How far the matrix's shape is from a rotation's, which is what the steps below see: a
+        // rotation scaled (2R, 3R; and 8R, which is scaled to 2R) is as near to one as R itself.
+        let defect = match error {
+            e if e <= NEAR_ORTHOGONAL => e,
+            _ => shape_error(&scaled),
         };
         let rotation = if defect <= NEAR_ORTHOGONAL {
             Rotation::from_unit_dd(polished(shepperd(&scaled), &scaled, defect))
@@ -132,6 +139,13 @@ pub(super) fn scale(mut x: f64, mut e: i32) -> f64 {
 /// ```
 pub fn matrix_defects(m: Matrix) -> (f64, f64) {
     (orthogonality_error(&m), det(&m))
+}
+
+/// ‖NᵀN − I‖_F for N = M/s, with s² the mean square of M's columns: how far M is from a rotation
+/// scaled, which its polar factor does not see.
+fn shape_error(m: &Matrix) -> f64 {
+    let s = (m.iter().flatten().map(|x| x * x).sum::<f64>() / 3.0).sqrt();
+    orthogonality_error(&m.map(|row| row.map(|x| x / s)))
 }
 
 /// det M.
@@ -230,19 +244,20 @@ fn refine(mut q: [f64; 4], m: &Matrix) -> [f64; 4] {
     q
 }
 
-/// The quaternion of the polar factor of `m` (‖MᵀM − I‖_F = `defect`, at most 1e-2) in
-/// double-double, from `q` within about 1e-15 of it:
-/// steps of inverse iteration towards the eigenvector of the largest eigenvalue of Davenport's
+/// The quaternion of the polar factor of `m` (of [`shape_error`] `defect`, at most 1e-2) in
+/// double-double, from a unit `q` near it (Shepperd's, within about `defect` of it, or that of the
+/// Newton steps, within 1e-15): steps of the power iteration on K + (λ/3)·I, shifted so that it
+/// converges fast, towards the eigenvector of the largest eigenvalue of Davenport's
 /// symmetric K(M), for which qᵀKq = tr(R(q)ᵀM) (Horn 1987; Bar-Itzhack 2000), so that the polar
 /// factor, the rotation R maximising tr(RᵀM), is its eigenvector. With λ = qᵀKq the residual
 /// Kq − λq is taken in double-double (K's entries are sums of M's, the products exact), and the
 /// step divides it by λ − μ, where μ = −λ/3 is the mean of the other three eigenvalues (tr K = 0):
-/// they differ from it by about ‖MᵀM − I‖, so each step leaves the error times about that, and one
-/// step from 1e-15 leaves 1e-31 for a matrix orthogonal but for rounding. The result is unit to
-/// 2⁻¹⁰⁰, and rounded once where it is written.
+/// they differ from it by about ‖MᵀM − I‖, so each step leaves the error times about a fifth of
+/// that: one step for a matrix orthogonal but for rounding (1e-16 to 1e-32), six at 1e-2. The
+/// result is unit to 2⁻¹⁰⁰, and rounded once where it is written.
 fn polished(q: [f64; 4], m: &Matrix, defect: f64) -> [Dd; 4] {
-    // (Written out rather than by closures over arrays, which the compiler leaves out of line, where
-    // the fused multiply-add of `fused` is not.)
+    // (Written out rather than by `map` over arrays, whose closures the compiler leaves out of line,
+    // where the fused multiply-add of `fused` is not.)
     dd::fused(
         #[inline(always)]
         || {
@@ -260,7 +275,7 @@ fn polished(q: [f64; 4], m: &Matrix, defect: f64) -> [Dd; 4] {
             ];
             let dot = |a: &[Dd; 4], b: &[Dd; 4]| Dd::dot(*a, *b);
             let mut q = [Dd::of(q[0]), Dd::of(q[1]), Dd::of(q[2]), Dd::of(q[3])];
-            for _ in 0..4 {
+            for _ in 0..8 {
                 let v = [
                     dot(&k[0], &q),
                     dot(&k[1], &q),
@@ -367,6 +382,34 @@ mod tests {
     use crate::rotation::QuatSign;
 
     const I: Matrix = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+
+    #[test]
+    fn a_matrix_too_large_for_its_defects_is_far_from_a_rotation() {
+        // ‖MᵀM − I‖ of 2⁹⁹⁷·R overflows (inf − inf in its off-diagonal entries): it is infinite,
+        // warned about, and the reading's error is the largest there is. Its nearest rotation is
+        // R's, to the bit: the scale is exact, and the polish sees R's shape.
+        let r = [
+            [0.7291814484470931, 0.49710920991254126, -0.4702944276309556],
+            [
+                -0.40867983121920404,
+                -0.23489142409215136,
+                -0.8819335657761322,
+            ],
+            [-0.5488854259271619, 0.8352894422343009, 0.0318800391572539],
+        ];
+        let big = 2f64.powi(997);
+        let reading = Rotation::from_matrix(r.map(|row| row.map(|x| x * big)), 1e-5).unwrap();
+        assert!(matches!(
+            reading.warning,
+            Some(Warning::NonOrthogonal { error, .. }) if error == f64::INFINITY
+        ));
+        assert_eq!(reading.error, std::f64::consts::PI);
+        let near = Rotation::from_matrix(r, 1e-5).unwrap().rotation;
+        assert_eq!(
+            reading.rotation.to_quat(QuatSign::Positive),
+            near.to_quat(QuatSign::Positive)
+        );
+    }
 
     #[test]
     fn exact_quarter_and_half_turns_stay_exact() {
