@@ -12,8 +12,9 @@ pub(super) type Matrix = [[f64; 3]; 3];
 /// quaternion refinement below converges quadratically only from a good start.
 const FAR_FROM_ORTHOGONAL: f64 = 1e-2;
 
-/// Up to this ‖MᵀM − I‖ (a matrix orthogonal but for the rounding of its entries, and more),
-/// Shepperd's quaternion is near enough for the steps in double-double alone.
+/// Up to this ‖MᵀM − I‖ (a matrix orthogonal but for the rounding of its entries, and more), or
+/// this far from a rotation scaled, Shepperd's quaternion is near enough for the steps in
+/// double-double alone.
 const NEAR_ORTHOGONAL: f64 = 1e-10;
 
 impl Rotation {
@@ -30,8 +31,8 @@ impl Rotation {
     /// quaternion to about 2⁻¹⁰⁰, so that what is written of it is rounded once. Not so a matrix off
     /// by more than 1e-2 (‖NᵀN − I‖_F of N, M scaled to columns of unit mean square: a rotation
     /// scaled is polished as the rotation is), far past any tolerance: its nearest rotation is found
-    /// to a few ulp, by the Newton steps in f64 alone; nor a turn about z (the
-    /// third row and column exactly 0 0 1), which is held in the plane ([`Rotation::from_matrix2`]).
+    /// to a few ulp, by the Newton steps in f64 alone; nor a turn about z (the third row and column
+    /// exactly 0 0 1), which is held in the plane ([`Rotation::from_matrix2`]).
     ///
     /// ```
     /// use rot::rotation::{QuatSign, Rotation, Warning};
@@ -296,7 +297,7 @@ fn polished(q: [f64; 4], m: &Matrix, defect: f64) -> [Dd; 4] {
                     // (The step is across q, so it leaves ‖q‖ as it was but for its square.)
                     q[i] = (q[i] + Dd::of(d)) * unit;
                 }
-                // What is left is about the step times ‖MᵀM − I‖/4, and the step squared.
+                // What is left is about the step times a fifth of `defect`, and the step squared.
                 if step * defect.max(step) <= TWO_POW_M100 {
                     break;
                 }
