@@ -288,7 +288,7 @@ fn polished(q: [f64; 4], m: &Matrix, defect: f64) -> [Dd; 4] {
                 // 1 − ε + ε² and 1 − ε/2 + 3ε²/8, in f64, are good to 2⁻¹⁰⁰.
                 let epsilon = (dot(&q, &q) - Dd::of(1.0)).value();
                 let lambda = dot(&v, &q) * Dd::sum(1.0, -epsilon * (1.0 - epsilon));
-                let unit = Dd::sum(1.0, -epsilon * (0.5 - 0.375 * epsilon));
+                let unit = Dd::inverse_sqrt_near_one(epsilon);
                 let gap = lambda.hi * (4.0 / 3.0);
                 let mut step = 0.0f64;
                 for i in 0..4 {

@@ -350,11 +350,9 @@ impl Rotation {
                 if epsilon.abs() <= TWO_POW_M60 {
                     return q;
                 }
-                // 1/√(1 + ε) = 1 − ε/2 + 3ε²/8 − …: for |ε| below 2⁻⁴⁰ (a quaternion unit to
-                // rounding) the series to ε², its terms in f64, is good to 2⁻⁹³, without a square
-                // root or a division.
+                // A quaternion unit to rounding needs no square root or division.
                 let k = if epsilon.abs() < TWO_POW_M40 {
-                    Dd::sum(1.0, -epsilon * (0.5 - 0.375 * epsilon))
+                    Dd::inverse_sqrt_near_one(epsilon)
                 } else {
                     Dd::of(1.0).div(n2.sqrt())
                 };
