@@ -20,15 +20,23 @@ fn options(unit: AngleUnit) -> FormOptions {
 
 /// `values` read in `from` and written in `to`.
 fn convert(from: Form, to: Form, values: &[f64], unit: AngleUnit) -> Vec<f64> {
+    convert_to(from, &[to], values, &options(unit))
+}
+
+/// `values` read in `from` and written in each of `to`, one after the other.
+fn convert_to(from: Form, to: &[Form], values: &[f64], options: &FormOptions) -> Vec<f64> {
     let values: Vec<Value> = values.iter().map(|&x| Value::plain(x)).collect();
     let pose: Pose = from
-        .read(&values, &options(unit))
+        .read(&values, options)
         .unwrap_or_else(|e| panic!("{from} {values:?}: {e}"))
         .pose;
-    let mut out = vec![0.0; to.value_count()];
-    to.write(&pose, f64::EPSILON, &options(unit), &mut out)
-        .unwrap();
-    out
+    let mut all = Vec::new();
+    for to in to {
+        let mut out = vec![0.0; to.value_count()];
+        to.write(&pose, f64::EPSILON, options, &mut out).unwrap();
+        all.extend(out);
+    }
+    all
 }
 
 fn euler(seq: EulerSequence) -> Form {
@@ -158,8 +166,8 @@ fn results_are_correctly_rounded() {
             _ => AngleUnit::Radians,
         };
         let (unit, seq, numbers) = match kind {
-            "q2m" | "m2q" => (AngleUnit::Radians, None, rest),
-            "q2a" | "q2r" | "a2q" => (unit_of(rest[0]), None, &rest[1..]),
+            "q2m" | "m2q" | "q2c" => (AngleUnit::Radians, None, rest),
+            "q2a" | "q2r" | "a2q" | "c2p" | "n2p" | "t2p" => (unit_of(rest[0]), None, &rest[1..]),
             _ => (
                 unit_of(rest[1]),
                 Some(rest[0].parse::<EulerSequence>().unwrap()),
@@ -168,20 +176,31 @@ fn results_are_correctly_rounded() {
         };
         let numbers: Vec<f64> = numbers.iter().map(|w| w.parse().unwrap()).collect();
         let quat = Form::Quat(QuatOrder::ScalarFirst);
+        // (The plane's turns are written as their angle, complex number and quaternion.)
+        let plane = &[Form::Angle, Form::Complex, quat][..];
         let (from, to, given) = match kind {
-            "q2e" => (quat, euler(seq.unwrap()), 4),
-            "e2q" => (euler(seq.unwrap()), quat, 3),
-            "e2m" => (euler(seq.unwrap()), Form::Matrix, 3),
-            "q2m" => (quat, Form::Matrix, 4),
-            "q2a" => (quat, Form::AxisAngle, 4),
-            "q2r" => (quat, Form::Rotvec, 4),
-            "a2q" => (Form::AxisAngle, quat, 4),
-            "m2q" => (Form::Matrix, quat, 9),
-            "m2e" => (Form::Matrix, euler(seq.unwrap()), 9),
+            "q2e" => (quat, &[euler(seq.unwrap())][..], 4),
+            "e2q" => (euler(seq.unwrap()), &[quat][..], 3),
+            "e2m" => (euler(seq.unwrap()), &[Form::Matrix][..], 3),
+            "q2m" => (quat, &[Form::Matrix][..], 4),
+            "q2a" => (quat, &[Form::AxisAngle][..], 4),
+            "q2r" => (quat, &[Form::Rotvec][..], 4),
+            "a2q" => (Form::AxisAngle, &[quat][..], 4),
+            "m2q" => (Form::Matrix, &[quat][..], 9),
+            "m2e" => (Form::Matrix, &[euler(seq.unwrap())][..], 9),
+            "c2p" => (Form::Complex, plane, 2),
+            "n2p" => (Form::Matrix2, plane, 4),
+            "t2p" => (Form::Angle, &plane[1..], 1),
+            "q2c" => (quat, &[Form::Complex][..], 4),
             _ => panic!("unknown case {line}"),
         };
         let (input, want) = numbers.split_at(given);
-        let got = convert(from, to, input, unit);
+        // A turn in space is written in the plane by its yaw, as --project asks.
+        let options = FormOptions {
+            project: kind == "q2c",
+            ..options(unit)
+        };
+        let got = convert_to(from, to, input, &options);
         for (g, w) in got.iter().zip(want) {
             values += 1;
             let u = ulps(*g, *w);
@@ -249,6 +268,27 @@ fn exact_inputs_give_exact_results_on_the_command_line() {
     assert_eq!(
         ok(&["compose", "rz:90deg", "--to", "matrix"]),
         "0 -1 0 1 0 0 0 0 1\n"
+    );
+    // The plane too: the angle of 3 + 4i and its half angles are rounded once (normalizing the
+    // complex number first gave the angle 0.9272952180016123 and w 0.447213595499958), and a
+    // turn by 30° lifted to space has sin 15° rounded once (0.2588190451025208 from its rounded
+    // cosine and sine).
+    assert_eq!(
+        ok(&[
+            "convert",
+            "-q",
+            "--from",
+            "complex",
+            "--to",
+            "angle,quat",
+            "3",
+            "4"
+        ]),
+        "0.9272952180016122 0.8944271909999159 0 0 0.4472135954999579\n"
+    );
+    assert_eq!(
+        ok(&["convert", "--from", "angle", "-d", "--to", "quat", "30"]),
+        "0.9659258262890683 0 0 0.25881904510252074\n"
     );
     // The gimbal example: only yaw − roll is determined, and it is −10 exactly.
     let locked = piped(

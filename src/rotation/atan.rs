@@ -96,13 +96,14 @@ const ROUNDER: f64 = 6_755_399_441_055_744.0;
 const HUGE_SCALE: f64 = f64::from_bits((1023 + 900) << 52);
 const TINY_SCALE: f64 = f64::from_bits((1023 - 900) << 52);
 
-use super::dd::{fused, two_prod, two_sum, Dd};
+use super::dd::{two_prod, two_sum, Dd};
 
 /// atan2(y, x) ∈ [−π, π] as a double-double: hi = fl(hi + lo), within a hair of atan2 correctly rounded
 /// (and exactly [`f64::atan2`] at signed zeros, infinities and NaN).
+#[cfg(test)]
 #[inline(always)]
 pub(crate) fn atan2_dd(y: f64, x: f64) -> (f64, f64) {
-    fused(
+    super::dd::fused(
         #[inline(always)]
         || atan2_of(Dd::of(y), Dd::of(x)).pair(),
     )

@@ -67,7 +67,7 @@ impl PartialEq for Rotation {
     /// number, whatever angle it keeps; held in the plane and in space: the same quaternion).
     fn eq(&self, other: &Rotation) -> bool {
         match (self.held, other.held) {
-            (Held::Plane(a), Held::Plane(b)) => a.cs == b.cs,
+            (Held::Plane(a), Held::Plane(b)) => a.cs() == b.cs(),
             _ => self.wxyz() == other.wxyz(),
         }
     }
@@ -364,11 +364,6 @@ impl Rotation {
         }
     }
 
-    /// The turn about z of the complex number (c, s), unit to rounding (its angle not known).
-    fn plane(cs: [f64; 2]) -> Rotation {
-        Rotation::turn(planar::Turn::of_complex(cs))
-    }
-
     /// The rotation of a turn in the plane.
     fn turn(turn: planar::Turn) -> Rotation {
         Rotation {
@@ -386,7 +381,7 @@ impl Rotation {
 
     /// The complex number (cos θ, sin θ) of a rotation held in the plane.
     fn held_plane(&self) -> Option<[f64; 2]> {
-        self.held_turn().map(|t| t.cs)
+        self.held_turn().map(|t| t.cs())
     }
 
     /// The rotation of a quaternion that is unit to rounding, normalized.
@@ -402,7 +397,7 @@ impl Rotation {
     fn wxyz(&self) -> [f64; 4] {
         match self.held {
             Held::Space(q) => q.map(|c| c.hi),
-            Held::Plane(turn) => planar::lift(turn.cs),
+            Held::Plane(turn) => turn.lift_dd().map(Dd::value),
         }
     }
 

@@ -9,21 +9,26 @@
 //! (cos θ/2, 0, 0, sin θ/2); a rotation in space is projected back to the plane by its yaw.
 
 use super::angle::{from_radians, Angle, AngleUnit};
-use super::atan::atan2_dd;
-use super::dd::{two_sum, Dd};
+use super::atan::atan2_of;
+use super::dd::{cancelled, fused, Dd};
 use super::matrix::{matrix_defects, scale, unit_exponent, Matrix};
 use super::ops::dot;
 use super::{norm, norm_dd, Axis, EulerSequence, Reading, Rotation, RotationError, Warning};
 use std::f64::consts::PI;
 
-/// A turn in the plane: its complex number (cos θ, sin θ), unit to rounding, and θ itself (in
+/// A turn in the plane: its complex number (cos θ, sin θ) as double-doubles, and θ itself (in
 /// (−π, π], or (−180°, 180°], in the unit it was given in) where it is known: where the turn was
 /// made from an angle, and what inversion, composition and slerp of such turns make. Angles then
 /// come back to the bit, and sums of angles are rounded once (10° + 20° is 30°), where the complex
 /// number alone would give them to an ulp.
+///
+/// The complex number is unit to far below its rounding (its high parts are the unit number
+/// rounded once), except where it was read unit to 2 ε: then it is held as it was given (low parts
+/// 0), so that it reads back to itself, and the outputs that need a unit number (the quaternion)
+/// divide its norm out; the angle atan2(s, c) needs no unit number.
 #[derive(Clone, Copy, Debug)]
 pub(super) struct Turn {
-    pub(super) cs: [f64; 2],
+    cs: [Dd; 2],
     /// θ, or NaN where it is not known (a turn made from a complex number or a matrix).
     angle: Angle,
 }
@@ -32,7 +37,7 @@ impl Turn {
     /// The turn by `angle` (finite): its angle kept where it is in range (degrees are brought
     /// into range exactly, radians past ±π are not kept).
     pub(super) fn of(angle: Angle) -> Turn {
-        let (s, c) = angle.sin_cos();
+        let (s, c) = angle.sin_cos_dd();
         let kept = match angle.unit {
             AngleUnit::Degrees => {
                 let r = angle.value % 360.0;
@@ -56,12 +61,19 @@ impl Turn {
         }
     }
 
-    /// The turn of the complex number (c, s), unit to rounding; its angle not known.
-    pub(super) fn of_complex(cs: [f64; 2]) -> Turn {
+    /// The turn of the complex number (c, s) as double-doubles, unit to rounding (as the type
+    /// says); its angle not known.
+    fn of_complex(cs: [Dd; 2]) -> Turn {
         Turn {
             cs,
             angle: Angle::radians(f64::NAN),
         }
+    }
+
+    /// The complex number (cos θ, sin θ), each part rounded once (a complex number read unit to
+    /// 2 ε: as it was read).
+    pub(super) fn cs(&self) -> [f64; 2] {
+        self.cs.map(Dd::value)
     }
 
     /// The angle, where it is known.
@@ -69,17 +81,39 @@ impl Turn {
         (!self.angle.value.is_nan()).then_some(self.angle)
     }
 
+    /// Whether this is the identity, the complex number 1 exactly.
+    fn is_identity(&self) -> bool {
+        self.cs == [Dd::of(1.0), Dd::ZERO]
+    }
+
     /// Its quaternion (cos θ/2, 0, 0, sin θ/2), w ≥ 0, in double-double: from θ where it is known
-    /// (θ in (−π, π], so the half angle's cosine is not negative), else the [`lift`] of the complex
-    /// number.
+    /// (θ in (−π, π], so the half angle's cosine is not negative), else from the complex number.
+    ///
+    /// (1 + c, s) and (s, 1 − c) of the unit number (c, s) both point along (cos θ/2, sin θ/2)
+    /// (they are 2 cos θ/2 and 2 sin θ/2 times it), the first without cancellation where c ≥ 0 and
+    /// the second where c < 0; the pair is divided by its norm in double-double.
     pub(super) fn lift_dd(&self) -> [Dd; 4] {
-        match self.angle() {
-            Some(angle) => {
-                let (s, c) = angle.half_sin_cos_dd();
-                [c, Dd::ZERO, Dd::ZERO, s]
-            }
-            None => lift(self.cs).map(Dd::of),
+        if let Some(angle) = self.angle() {
+            let (s, c) = angle.half_sin_cos_dd();
+            return [c, Dd::ZERO, Dd::ZERO, s];
         }
+        fused(
+            #[inline(always)]
+            || {
+                let [c, s] = unit_dd(self.cs);
+                let one = Dd::of(1.0);
+                let (w, z) = if c.hi >= 0.0 {
+                    (one + c, s)
+                } else if s.hi >= 0.0 {
+                    (s, one - c)
+                } else {
+                    // −(s, 1 − c): the same turn, with w ≥ 0.
+                    (-s, c - one)
+                };
+                let k = Dd::of(1.0).div((w.square() + z.square()).sqrt());
+                [w * k, Dd::ZERO, Dd::ZERO, z * k]
+            },
+        )
     }
 
     /// The inverse: the conjugate, and −θ (a half turn of 180° stays 180°).
@@ -124,49 +158,43 @@ impl Turn {
     }
 }
 
-/// x/(n + δ) for n ≫ δ, where x = hi + lo: the quotient rounded about once.
-fn quotient((hi, lo): (f64, f64), n: f64, delta: f64) -> f64 {
-    let q = hi / n;
-    let remainder = (-q).mul_add(n, hi);
-    q + (remainder + lo - q * delta) / n
-}
-
-/// The quaternion (cos θ/2, 0, 0, sin θ/2), w ≥ 0, of the complex number (c, s) = r (cos θ, sin θ).
-///
-/// (r + c, s) and (s, r − c) both point along (cos θ/2, sin θ/2) (they are 2r cos θ/2 and 2r sin θ/2
-/// times it), the first without cancellation where c ≥ 0 and the second where c < 0; r ± c is formed
-/// as a double-double and the pair is divided by its norm with the rounding errors of both carried,
-/// so that each component is rounded about once.
-pub(super) fn lift([c, s]: [f64; 2]) -> [f64; 4] {
-    let (r, r_lo) = norm_dd(&[c, s]);
-    let long = |c: f64| {
-        let (a, e) = two_sum(r, c);
-        (a, e + r_lo)
-    };
-    let (w, z) = if c >= 0.0 {
-        (long(c), (s, 0.0))
-    } else if s >= 0.0 {
-        ((s, 0.0), long(-c))
-    } else {
-        // −(s, r − c): the same turn, with w ≥ 0.
-        let (b, b_lo) = long(-c);
-        ((-s, 0.0), (-b, -b_lo))
-    };
-    let (n, n_lo) = norm_dd(&[w.0, z.0]);
-    let delta = n_lo + (w.0 * w.1 + z.0 * z.1) / n;
-    [quotient(w, n, delta), 0.0, 0.0, quotient(z, n, delta)]
-}
-
-/// The complex number of `cs` scaled to unit norm, unless it is unit to rounding already (as every
-/// one `rot` writes), so that it reads back to itself; and its norm.
-fn unit(cs: [f64; 2]) -> ([f64; 2], f64) {
-    let (n, n_lo) = norm_dd(&cs);
-    if (n - 1.0).abs() <= 2.0 * f64::EPSILON {
-        (cs, n)
-    } else {
-        // Each part divided by the norm with its rounding error carried: rounded about once.
-        (cs.map(|x| quotient((x, 0.0), n, n_lo)), n)
+/// The complex number `cs` (of a norm between 2⁻⁴ and 2⁴, say) divided by its norm in
+/// double-double, or as it is where it is unit to 2⁻⁶⁰ already (a product of unit numbers, a
+/// number made so): unit to far below its rounding.
+#[inline(always)]
+fn unit_dd(cs: [Dd; 2]) -> [Dd; 2] {
+    let [c, s] = cs;
+    let epsilon = (c.square() + s.square() - Dd::of(1.0)).value();
+    if epsilon.abs() <= TWO_POW_M60 {
+        return cs;
     }
+    // A number unit to rounding needs no square root or division.
+    let k = if epsilon.abs() < TWO_POW_M40 {
+        Dd::inverse_sqrt_near_one(epsilon)
+    } else {
+        Dd::of(1.0).div((c.square() + s.square()).sqrt())
+    };
+    [c * k, s * k]
+}
+
+/// 2⁻⁴⁰ and 2⁻⁶⁰.
+const TWO_POW_M40: f64 = 9.094_947_017_729_282e-13;
+const TWO_POW_M60: f64 = 8.673_617_379_884_035e-19;
+
+/// The turn of the complex number `cs` (of a norm between 2⁻⁴ and 2⁴, its parts double-doubles),
+/// held as it was given where it is unit to 2 ε and its parts are doubles (as every complex
+/// number `rot` writes), so that it reads back to itself; else normalized in double-double.
+fn turn_of(cs: [Dd; 2], n: f64) -> Rotation {
+    let given = (n - 1.0).abs() <= 2.0 * f64::EPSILON && cs.iter().all(|x| x.lo == 0.0);
+    let cs = if given {
+        cs
+    } else {
+        fused(
+            #[inline(always)]
+            || unit_dd(cs),
+        )
+    };
+    Rotation::turn(Turn::of_complex(cs))
 }
 
 /// An angle in radians as a double-double (hi, lo), in `unit`, rounded once. In degrees a result
@@ -227,10 +255,12 @@ impl Rotation {
         // Scaled by a power of two first (exactly), so that the norm and the quotients neither
         // overflow nor lose digits below the normal numbers.
         let e = unit_exponent(&cs).expect("not zero");
-        let (cs, n) = unit(cs.map(|x| scale(x, e)));
+        let scaled = cs.map(|x| scale(x, e));
+        let (n, _) = norm_dd(&scaled);
+        let rotation = turn_of(scaled.map(Dd::of), n);
         let n = scale(n, -e);
         Ok(Reading {
-            rotation: Rotation::plane(cs),
+            rotation,
             error: (n - 1.0).abs().clamp(f64::EPSILON, PI),
             warning: ((n - 1.0).abs() > tolerance)
                 .then_some(Warning::NonUnitComplex { norm: n, tolerance }),
@@ -267,10 +297,14 @@ impl Rotation {
             });
         }
         let det = scale(det_scaled, -2 * exponent);
-        // Halves of the sums, exact.
-        let (cs, _) = unit([(a + d) * 0.5, (c - b) * 0.5]);
+        // The sums exact as double-doubles, then brought near 1 by a power of two (exactly): a
+        // rotation matrix's halves, (c, s) itself, are its own complex number.
+        let sums = [Dd::sum(a, d).scaled(0.5), Dd::sum(c, -b).scaled(0.5)];
+        let e = unit_exponent(&sums.map(|x| x.hi)).expect("det > 0");
+        let sums = sums.map(|x| Dd::new(scale(x.hi, e), scale(x.lo, e)));
+        let (n, _) = norm_dd(&sums.map(|x| x.hi));
         Ok(Reading {
-            rotation: Rotation::plane(cs),
+            rotation: turn_of(sums, n),
             error: (orthogonality / 2.0).clamp(f64::EPSILON, PI),
             warning: (orthogonality > tolerance).then_some(Warning::NonOrthogonal {
                 error: orthogonality,
@@ -281,20 +315,31 @@ impl Rotation {
     }
 
     /// The complex number (cos θ, sin θ) of the rotation's turn about z: its own where it is held in
-    /// the plane; for a rotation about z, from its quaternion (w² − z², 2wz); for any other, that of
-    /// its yaw (the first angle of ZYX, the heading a planar robot sees).
+    /// the plane; for a rotation in space, that of its yaw ψ (the first angle of ZYX, the heading a
+    /// planar robot sees; for a turn about z, its angle), which is (r₁₁, r₂₁) of its matrix, cos ψ
+    /// times the cosine of the pitch, divided by its norm: in double-double, rounded once. Within
+    /// 2⁻³⁰ of the lock, where (r₁₁, r₂₁) has lost its digits, the sine and cosine of the yaw.
     pub fn to_complex(&self) -> [f64; 2] {
-        if let Some(cs) = self.held_plane() {
-            return cs;
+        if let Some(turn) = self.held_turn() {
+            return turn.cs();
         }
-        let [_, x, y, _] = self.wxyz();
-        if x == 0.0 && y == 0.0 {
-            // r₁₁ and r₂₁ of its matrix: (w² − z², 2wz) over ‖q‖², exact at the quarter turns.
-            let m = self.to_matrix();
-            return [m[0][0], m[1][0]];
-        }
-        let (s, c) = self.yaw(AngleUnit::Radians).sin_cos();
-        [c, s]
+        let [w, x, y, z] = self.wxyz_dd();
+        let yaw = fused(
+            #[inline(always)]
+            || {
+                let r11 = cancelled(w.square() + x.square(), -(y.square() + z.square()));
+                let r21 = cancelled(x * y, w * z).scaled(2.0);
+                let n2 = r11.square() + r21.square();
+                (n2.hi > TWO_POW_M60).then(|| {
+                    let k = Dd::of(1.0).div(n2.sqrt());
+                    [(r11 * k).value(), (r21 * k).value()]
+                })
+            },
+        );
+        yaw.unwrap_or_else(|| {
+            let (s, c) = self.yaw(AngleUnit::Radians).sin_cos();
+            [c, s]
+        })
     }
 
     /// The angle θ ∈ (−π, π] (in `unit`) of the rotation's turn about z, as [`Rotation::to_complex`]
@@ -314,11 +359,14 @@ impl Rotation {
                 };
             }
             let [c, s] = turn.cs;
-            if s == 0.0 && c < 0.0 {
+            if s.hi == 0.0 && c.hi < 0.0 {
                 // The half turn, whatever the sign of its zero sine.
                 return half_turn;
             }
-            let angle = atan2_dd(s, c);
+            let angle = fused(
+                #[inline(always)]
+                || atan2_of(s, c).pair(),
+            );
             return in_unit(angle, unit);
         }
         let [w, x, y, z] = self.wxyz();
@@ -366,23 +414,27 @@ impl Rotation {
     }
 
     /// The composition of two turns held in the plane: the turn by θ₁ + θ₂ where both angles are
-    /// known in one unit (rounded once), else the complex product (c₁c₂ − s₁s₂, c₁s₂ + s₁c₂), each
-    /// part rounded about once; none where either is not held in the plane.
+    /// known in one unit (rounded once), else the complex product (c₁c₂ − s₁s₂, c₁s₂ + s₁c₂) in
+    /// double-double, normalized, so that each part is rounded once; none where either is not held
+    /// in the plane.
     pub(super) fn planar_compose(&self, other: &Rotation) -> Option<Rotation> {
         let (a, b) = (self.held_turn()?, other.held_turn()?);
         if let Some(sum) = a.sum(&b) {
             return Some(Rotation::turn(Turn::of(sum)));
         }
+        // The identity changes nothing, not even the last bits of a number held as it was given.
+        if a.is_identity() || b.is_identity() {
+            return Some(Rotation::turn(if a.is_identity() { b } else { a }));
+        }
         let ([c1, s1], [c2, s2]) = (a.cs, b.cs);
-        let product = [dot([c1, -s1], [c2, s2]), dot([c1, s1], [s2, c2])];
-        // A product of unit numbers is unit to a few ulp; rescale only past that, so that turns
-        // such as a composition with the identity keep their bits.
-        let n2 = product[0] * product[0] + product[1] * product[1];
-        Some(Rotation::plane(if (n2 - 1.0).abs() <= 4.0 * f64::EPSILON {
-            product
-        } else {
-            unit(product).0
-        }))
+        let product = fused(
+            #[inline(always)]
+            || {
+                let product = [Dd::dot([c1, -s1], [c2, s2]), Dd::dot([c1, s1], [s2, c2])];
+                unit_dd(product)
+            },
+        );
+        Some(Rotation::turn(Turn::of_complex(product)))
     }
 
     /// The slerp of two turns held in the plane: the angle of the turn between them along the shorter
@@ -452,6 +504,11 @@ mod tests {
     use crate::rotation::QuatSign;
     use std::f64::consts::FRAC_1_SQRT_2;
 
+    /// The quaternion of the complex number (c, s), its angle not known.
+    fn lift(cs: [f64; 2]) -> [f64; 4] {
+        Turn::of_complex(cs.map(Dd::of)).lift_dd().map(Dd::value)
+    }
+
     #[test]
     fn lifts_are_exact_at_the_quarter_turns() {
         assert_eq!(lift([1.0, 0.0]), [1.0, 0.0, 0.0, 0.0]);
@@ -464,7 +521,7 @@ mod tests {
 
     #[test]
     fn angles_are_in_the_half_open_turn() {
-        let r = |c, s| Rotation::plane([c, s]);
+        let r = |c, s| Rotation::turn(Turn::of_complex([Dd::of(c), Dd::of(s)]));
         assert_eq!(r(-1.0, -0.0).to_angle(AngleUnit::Radians), PI);
         assert_eq!(r(-1.0, 0.0).to_angle(AngleUnit::Degrees), 180.0);
         assert_eq!(r(1.0, -0.0).to_angle(AngleUnit::Radians), 0.0);
