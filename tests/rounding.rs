@@ -167,7 +167,9 @@ fn results_are_correctly_rounded() {
         };
         let (unit, seq, numbers) = match kind {
             "q2m" | "m2q" | "q2c" => (AngleUnit::Radians, None, rest),
-            "q2a" | "q2r" | "a2q" | "c2p" | "n2p" | "t2p" => (unit_of(rest[0]), None, &rest[1..]),
+            "q2a" | "q2r" | "a2q" | "c2p" | "n2p" | "t2p" | "q2t" => {
+                (unit_of(rest[0]), None, &rest[1..])
+            }
             _ => (
                 unit_of(rest[1]),
                 Some(rest[0].parse::<EulerSequence>().unwrap()),
@@ -192,6 +194,7 @@ fn results_are_correctly_rounded() {
             "n2p" => (Form::Matrix2, plane, 4),
             "t2p" => (Form::Angle, &plane[1..], 1),
             "q2c" => (quat, &[Form::Complex][..], 4),
+            "q2t" => (quat, &[Form::Angle][..], 4),
             _ => panic!("unknown case {line}"),
         };
         let (input, want) = numbers.split_at(given);
@@ -219,14 +222,19 @@ fn results_are_correctly_rounded() {
         "{exact} of {values} values correctly rounded, the others within {worst} ulp:\n{}",
         misses.join("\n")
     );
-    // Where correct rounding is out of reach (a result within 2⁻⁷⁰ of a half-way point), one ulp.
+    // Where correct rounding is out of reach (a result within 2⁻⁷⁰ of a half-way point), one ulp at
+    // most.
     assert!(
         worst <= 1,
         "a value {worst} ulp off:\n{}",
         misses.join("\n")
     );
-    assert!(
-        exact * 1000 >= values * 999,
+    // Every case of the fixture is correctly rounded: none lies within 2⁻⁷⁰ of a half-way point
+    // (a value one ulp off is a regression, as the cases next to 1 of the plane and of
+    // compositions showed).
+    assert_eq!(
+        exact,
+        values,
         "only {exact} of {values} correctly rounded:\n{}",
         misses.join("\n")
     );
@@ -289,6 +297,55 @@ fn exact_inputs_give_exact_results_on_the_command_line() {
     assert_eq!(
         ok(&["convert", "--from", "angle", "-d", "--to", "quat", "30"]),
         "0.9659258262890683 0 0 0.25881904510252074\n"
+    );
+    // Numbers held as read (unit to 2 ε) whose products are unit to within 2⁻⁶⁰ but not 2⁻⁹⁶ are
+    // normalized all the same: a composition of two complex numbers and of two quaternions, a 2×2
+    // whose halves are not doubles, a complex number lifted to space (each was an ulp off).
+    assert_eq!(
+        ok(&[
+            "compose",
+            "complex:-0.3506233174239876,-0.9365165718120516",
+            "complex:0.9988282033074969,0.04839649034297493",
+            "--to",
+            "complex"
+        ]),
+        "-0.3048883429565778 -0.9523881027864597\n"
+    );
+    assert_eq!(
+        ok(&[
+            "compose",
+            "quat:-0.711305161915224,-0.21032524688905258,-0.5345303880662683,-0.40507471087139063",
+            "quat:-0.5223732700086265,0.5065976782834243,0.46333084473462366,0.5057761238491184",
+        ]),
+        "0.9306586185349577 -0.3331463563815089 -0.1491776547407443 0.025180712904522038\n"
+    );
+    assert_eq!(
+        ok(&[
+            "convert",
+            "--from",
+            "matrix2",
+            "--to",
+            "complex",
+            "--",
+            "-0.687893459449139",
+            "-0.7258116756067621",
+            "0.7258116756067621",
+            "-0.6878934594491392"
+        ]),
+        "-0.6878934594491392 0.7258116756067621\n"
+    );
+    assert_eq!(
+        ok(&[
+            "convert",
+            "--from",
+            "complex",
+            "--to",
+            "quat",
+            "--",
+            "0.240324275296011",
+            "-0.970692661300912"
+        ]),
+        "0.7875037381803375 0 0 -0.6163098752672996\n"
     );
     // The gimbal example: only yaw − roll is determined, and it is −10 exactly.
     let locked = piped(

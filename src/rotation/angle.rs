@@ -169,31 +169,6 @@ pub(crate) fn in_unit(radians: Dd, unit: AngleUnit) -> Dd {
     }
 }
 
-/// The angle 2·atan2(n, w) of a turn whose quaternion has scalar part w ≥ 0 and vector part of norm
-/// n > 0, in `unit`, as a double-double (hi, lo).
-///
-/// Past a quarter turn it is taken as π − 2·atan2(w, n), so the result is good to a quarter of an ulp
-/// of π where 2·atan2(n, w) would only be good to half an ulp.
-pub(crate) fn turn_angle(n: f64, w: f64, unit: AngleUnit) -> (f64, f64) {
-    let (hi, lo) = if w >= n {
-        (2.0 * n.atan2(w), 0.0)
-    } else {
-        let a = 2.0 * w.atan2(n);
-        let hi = PI - a;
-        let err = (PI - hi) - a;
-        (hi, err + PI_LO)
-    };
-    match unit {
-        AngleUnit::Radians => (hi, lo),
-        AngleUnit::Degrees => {
-            let p = hi * D180_PI.0;
-            let e = hi.mul_add(D180_PI.0, -p) + (hi * D180_PI.1 + lo * D180_PI.0);
-            let s = p + e;
-            (s, e - (s - p))
-        }
-    }
-}
-
 /// x · (hi + lo), rounded once (to within a hair of correct rounding).
 fn mul_dd(x: f64, (hi, lo): (f64, f64)) -> f64 {
     x.mul_add(hi, x * lo)

@@ -82,7 +82,8 @@ enum Held {
     /// the quaternion rounded (unit to rounding), the low parts what a computation in double-double
     /// (Euler angles, a composition, a normalization) kept beyond it, zero where there was nothing.
     Space([Dd; 4]),
-    /// The turn by θ about z as (cos θ, sin θ), unit to rounding, with θ where it is known.
+    /// The turn by θ about z as (cos θ, sin θ) in double-double (as read where it was read unit to
+    /// 2 ε), with θ where it is known.
     Plane(planar::Turn),
 }
 
@@ -337,17 +338,16 @@ impl Rotation {
         }
     }
 
-    /// The rotation of a quaternion as double-doubles, normalized in double-double where its norm is
-    /// off 1 by more than 2⁻⁶⁰ (so that its high parts are the unit quaternion rounded once); its
-    /// sign is kept. One unit to that (a product of turns, a composition of such) is left as it is,
-    /// so that equal products still cancel exactly: A·A⁻¹ is the identity.
+    /// The rotation of a quaternion as double-doubles, normalized in double-double where its squared
+    /// norm is off 1 by more than [`UNIT_DD`] (so that its high parts are the unit quaternion rounded
+    /// once); its sign is kept. One unit to that (a product of such turns) is left as it is.
     fn from_dd(q: [Dd; 4]) -> Rotation {
         let q = dd::fused(
             #[inline(always)]
             || {
                 let n2 = (q[0].square() + q[1].square()) + (q[2].square() + q[3].square());
                 let epsilon = (n2 - Dd::of(1.0)).value();
-                if epsilon.abs() <= TWO_POW_M60 {
+                if epsilon.abs() <= UNIT_DD {
                     return q;
                 }
                 // A quaternion unit to rounding needs no square root or division.
@@ -430,9 +430,14 @@ impl Rotation {
     }
 }
 
-/// 2⁻⁴⁰, 2⁻⁶⁰ and 2⁶⁰⁰.
-const TWO_POW_M40: f64 = 9.094_947_017_729_282e-13;
-const TWO_POW_M60: f64 = 8.673_617_379_884_035e-19;
+/// 2⁻⁴⁰.
+pub(crate) const TWO_POW_M40: f64 = 9.094_947_017_729_282e-13;
+/// How far from 1 the squared norm of a quaternion or complex number held in double-double may be
+/// and it still be taken as unit (2⁻⁹⁶): its parts are then within 2⁻⁹⁷ of the unit number's, far
+/// inside the 2⁻⁷⁰ that correct rounding asks of them. (Products of such numbers stay that close,
+/// and are not normalized again.)
+pub(crate) const UNIT_DD: f64 = 1.262_177_448_353_619e-29;
+/// 2⁶⁰⁰.
 const TWO_POW_600: f64 = f64::from_bits((1023 + 600) << 52);
 
 /// The Euclidean norm of `v`, correctly rounded but for a hair, without overflow or underflow for any

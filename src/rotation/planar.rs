@@ -13,7 +13,10 @@ use super::atan::atan2_of;
 use super::dd::{cancelled, fused, Dd};
 use super::matrix::{matrix_defects, scale, unit_exponent, Matrix};
 use super::ops::dot;
-use super::{norm, norm_dd, Axis, EulerSequence, Reading, Rotation, RotationError, Warning};
+use super::{
+    norm, norm_dd, Axis, EulerSequence, Reading, Rotation, RotationError, Warning, TWO_POW_M40,
+    UNIT_DD,
+};
 use std::f64::consts::PI;
 
 /// A turn in the plane: its complex number (cos θ, sin θ) as double-doubles, and θ itself (in
@@ -22,10 +25,10 @@ use std::f64::consts::PI;
 /// come back to the bit, and sums of angles are rounded once (10° + 20° is 30°), where the complex
 /// number alone would give them to an ulp.
 ///
-/// The complex number is unit to far below its rounding (its high parts are the unit number
-/// rounded once), except where it was read unit to 2 ε: then it is held as it was given (low parts
-/// 0), so that it reads back to itself, and the outputs that need a unit number (the quaternion)
-/// divide its norm out; the angle atan2(s, c) needs no unit number.
+/// The complex number is unit to 2⁻⁹⁶ (its high parts are the unit number rounded once), except
+/// where it was read unit to 2 ε: then it is held as it was given (low parts 0), so that it reads
+/// back to itself, and the quaternion divides its norm out; the angle atan2(s, c) needs no unit
+/// number.
 #[derive(Clone, Copy, Debug)]
 pub(super) struct Turn {
     cs: [Dd; 2],
@@ -89,9 +92,10 @@ impl Turn {
     /// Its quaternion (cos θ/2, 0, 0, sin θ/2), w ≥ 0, in double-double: from θ where it is known
     /// (θ in (−π, π], so the half angle's cosine is not negative), else from the complex number.
     ///
-    /// (1 + c, s) and (s, 1 − c) of the unit number (c, s) both point along (cos θ/2, sin θ/2)
-    /// (they are 2 cos θ/2 and 2 sin θ/2 times it), the first without cancellation where c ≥ 0 and
-    /// the second where c < 0; the pair is divided by its norm in double-double.
+    /// (1 + c, s) and (s, 1 − c) of the unit number (c, s) (one held as read divided by its norm
+    /// first) both point along (cos θ/2, sin θ/2) (they are 2 cos θ/2 and 2 sin θ/2 times it), the
+    /// first without cancellation where c ≥ 0 and the second where c < 0; the pair is divided by
+    /// its norm in double-double.
     pub(super) fn lift_dd(&self) -> [Dd; 4] {
         if let Some(angle) = self.angle() {
             let (s, c) = angle.half_sin_cos_dd();
@@ -159,13 +163,13 @@ impl Turn {
 }
 
 /// The complex number `cs` (of a norm between 2⁻⁴ and 2⁴, say) divided by its norm in
-/// double-double, or as it is where it is unit to 2⁻⁶⁰ already (a product of unit numbers, a
-/// number made so): unit to far below its rounding.
+/// double-double, or as it is where it is unit to 2⁻⁹⁶ already (a product of such numbers): unit
+/// to far below its rounding.
 #[inline(always)]
 fn unit_dd(cs: [Dd; 2]) -> [Dd; 2] {
     let [c, s] = cs;
     let epsilon = (c.square() + s.square() - Dd::of(1.0)).value();
-    if epsilon.abs() <= TWO_POW_M60 {
+    if epsilon.abs() <= UNIT_DD {
         return cs;
     }
     // A number unit to rounding needs no square root or division.
@@ -177,9 +181,8 @@ fn unit_dd(cs: [Dd; 2]) -> [Dd; 2] {
     [c * k, s * k]
 }
 
-/// 2⁻⁴⁰ and 2⁻⁶⁰.
-const TWO_POW_M40: f64 = 9.094_947_017_729_282e-13;
-const TWO_POW_M60: f64 = 8.673_617_379_884_035e-19;
+/// 2⁻⁷².
+const TWO_POW_M72: f64 = 2.117_582_368_135_751e-22;
 
 /// The turn of the complex number `cs` (of a norm between 2⁻⁴ and 2⁴, its parts double-doubles),
 /// held as it was given where it is unit to 2 ε and its parts are doubles (as every complex
@@ -318,7 +321,8 @@ impl Rotation {
     /// the plane; for a rotation in space, that of its yaw ψ (the first angle of ZYX, the heading a
     /// planar robot sees; for a turn about z, its angle), which is (r₁₁, r₂₁) of its matrix, cos ψ
     /// times the cosine of the pitch, divided by its norm: in double-double, rounded once. Within
-    /// 2⁻³⁰ of the lock, where (r₁₁, r₂₁) has lost its digits, the sine and cosine of the yaw.
+    /// 2⁻³⁶ of the lock, where the pair has kept fewer than 70 bits, the sine and cosine of the
+    /// yaw.
     pub fn to_complex(&self) -> [f64; 2] {
         if let Some(turn) = self.held_turn() {
             return turn.cs();
@@ -330,7 +334,7 @@ impl Rotation {
                 let r11 = cancelled(w.square() + x.square(), -(y.square() + z.square()));
                 let r21 = cancelled(x * y, w * z).scaled(2.0);
                 let n2 = r11.square() + r21.square();
-                (n2.hi > TWO_POW_M60).then(|| {
+                (n2.hi > TWO_POW_M72).then(|| {
                     let k = Dd::of(1.0).div(n2.sqrt());
                     [(r11 * k).value(), (r21 * k).value()]
                 })
@@ -369,22 +373,19 @@ impl Rotation {
             );
             return in_unit(angle, unit);
         }
-        let [w, x, y, z] = self.wxyz();
-        if x == 0.0 && y == 0.0 {
-            // 2·atan2(z, w), w ≥ 0, with the precision of the axis-angle extraction.
-            let (w, z) = if w < 0.0 || (w == 0.0 && z < 0.0) {
-                (-w, -z)
-            } else {
-                (w, z)
-            };
-            if z == 0.0 {
+        let [w, x, y, z] = super::quat::positive_dd(self.wxyz_dd());
+        if x.hi == 0.0 && y.hi == 0.0 {
+            // 2·atan2(z, w), w ≥ 0, of the double-doubles.
+            if z.hi == 0.0 {
                 return 0.0;
             }
-            if w == 0.0 {
+            if w.hi == 0.0 {
                 return half_turn;
             }
-            let (hi, lo) = super::angle::turn_angle(z.abs(), w, AngleUnit::Radians);
-            let angle = if z < 0.0 { (-hi, -lo) } else { (hi, lo) };
+            let angle = fused(
+                #[inline(always)]
+                || atan2_of(z, w).scaled(2.0).pair(),
+            );
             return in_unit(angle, unit);
         }
         // (The yaw of a turn in space is in [−π, π]: at −π it is as near to π.)
