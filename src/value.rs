@@ -83,7 +83,11 @@ pub fn parse_value(token: &str) -> Result<Value, ValueError> {
 /// number, which most fields are.
 #[inline(always)]
 pub fn parse_field(field: &[u8]) -> Result<Value, ValueError> {
-    let field = field.trim_ascii();
+    // Fields are seldom padded: an end above b' ' is no ASCII white space, and needs no trimming.
+    let field = match (field.first(), field.last()) {
+        (Some(&a), Some(&b)) if a > b' ' && b > b' ' => field,
+        _ => field.trim_ascii(),
+    };
     // A value ending in a digit has no unit; fast-float2 reads what std reads, to the same f64.
     if field.last().is_some_and(u8::is_ascii_digit) {
         if let Ok(x) = fast_float2::parse::<f64, _>(field) {
@@ -204,6 +208,12 @@ mod tests {
     #[test]
     fn fields_parse_as_values() {
         assert_eq!(parse_field(b" 1.5 "), Ok(Value::plain(1.5)));
+        // Padded at one end only, with any ASCII white space.
+        for padded in [&b"\t1.5"[..], b"1.5\r", b"1.5 ", b"\x0c1.5", b"\n1.5\n"] {
+            assert_eq!(parse_field(padded), Ok(Value::plain(1.5)), "{padded:?}");
+        }
+        assert_eq!(parse_field(b""), Err(ValueError::Empty));
+        assert_eq!(parse_field(b"  "), Err(ValueError::Empty));
         assert_eq!(
             parse_field(b"90deg").unwrap().unit,
             Some(AngleUnit::Degrees)
