@@ -344,20 +344,7 @@ impl Rotation {
     fn from_dd(q: [Dd; 4]) -> Rotation {
         let q = dd::fused(
             #[inline(always)]
-            || {
-                let n2 = (q[0].square() + q[1].square()) + (q[2].square() + q[3].square());
-                let epsilon = (n2 - Dd::of(1.0)).value();
-                if epsilon.abs() <= UNIT_DD {
-                    return q;
-                }
-                // A quaternion unit to rounding needs no square root or division.
-                let k = if epsilon.abs() < TWO_POW_M40 {
-                    Dd::inverse_sqrt_near_one(epsilon)
-                } else {
-                    Dd::of(1.0).div(n2.sqrt())
-                };
-                [q[0] * k, q[1] * k, q[2] * k, q[3] * k]
-            },
+            || unit_dd(q),
         );
         Rotation {
             held: Held::Space(q),
@@ -431,12 +418,37 @@ impl Rotation {
 }
 
 /// 2⁻⁴⁰.
-pub(crate) const TWO_POW_M40: f64 = 9.094_947_017_729_282e-13;
+const TWO_POW_M40: f64 = 9.094_947_017_729_282e-13;
 /// How far from 1 the squared norm of a quaternion or complex number held in double-double may be
 /// and it still be taken as unit (2⁻⁹⁶): its parts are then within 2⁻⁹⁷ of the unit number's, far
 /// inside the 2⁻⁷⁰ that correct rounding asks of them. (Products of such numbers stay that close,
 /// and are not normalized again.)
-pub(crate) const UNIT_DD: f64 = 1.262_177_448_353_619e-29;
+const UNIT_DD: f64 = 1.262_177_448_353_619e-29;
+
+/// A quaternion or complex number `v` in double-double (of a norm between 2⁻⁴ and 2⁴, say) divided
+/// by its norm in double-double, so that its high parts are the unit number rounded once; as it is
+/// where its squared norm is within [`UNIT_DD`] of 1 already (a product of such numbers). Inlined
+/// into [`dd::fused`].
+#[inline(always)]
+pub(crate) fn unit_dd<const N: usize>(v: [Dd; N]) -> [Dd; N] {
+    // The squares summed in pairs, (a² + b²) + (c² + d²).
+    const { assert!(N >= 2 && N % 2 == 0) };
+    let mut n2 = v[0].square() + v[1].square();
+    for i in (2..N).step_by(2) {
+        n2 = n2 + (v[i].square() + v[i + 1].square());
+    }
+    let epsilon = (n2 - Dd::of(1.0)).value();
+    if epsilon.abs() <= UNIT_DD {
+        return v;
+    }
+    // A number unit to rounding needs no square root or division.
+    let k = if epsilon.abs() < TWO_POW_M40 {
+        Dd::inverse_sqrt_near_one(epsilon)
+    } else {
+        Dd::of(1.0).div(n2.sqrt())
+    };
+    v.map(|x| x * k)
+}
 /// 2⁶⁰⁰.
 const TWO_POW_600: f64 = f64::from_bits((1023 + 600) << 52);
 

@@ -14,8 +14,7 @@ use super::dd::{cancelled, fused, Dd};
 use super::matrix::{matrix_defects, scale, unit_exponent, Matrix};
 use super::ops::dot;
 use super::{
-    norm, norm_dd, Axis, EulerSequence, Reading, Rotation, RotationError, Warning, TWO_POW_M40,
-    UNIT_DD,
+    norm, norm_dd, unit_dd, Axis, EulerSequence, Reading, Rotation, RotationError, Warning,
 };
 use std::f64::consts::PI;
 
@@ -160,25 +159,6 @@ impl Turn {
             }
         })
     }
-}
-
-/// The complex number `cs` (of a norm between 2⁻⁴ and 2⁴, say) divided by its norm in
-/// double-double, or as it is where it is unit to 2⁻⁹⁶ already (a product of such numbers): unit
-/// to far below its rounding.
-#[inline(always)]
-fn unit_dd(cs: [Dd; 2]) -> [Dd; 2] {
-    let [c, s] = cs;
-    let epsilon = (c.square() + s.square() - Dd::of(1.0)).value();
-    if epsilon.abs() <= UNIT_DD {
-        return cs;
-    }
-    // A number unit to rounding needs no square root or division.
-    let k = if epsilon.abs() < TWO_POW_M40 {
-        Dd::inverse_sqrt_near_one(epsilon)
-    } else {
-        Dd::of(1.0).div((c.square() + s.square()).sqrt())
-    };
-    [c * k, s * k]
 }
 
 /// 2⁻⁷².
