@@ -113,8 +113,9 @@ impl Turn {
                     // −(s, 1 − c): the same turn, with w ≥ 0.
                     (-s, c - one)
                 };
-                let k = Dd::of(1.0).div((w.square() + z.square()).sqrt());
-                [w * k, Dd::ZERO, Dd::ZERO, z * k]
+                // (Its squared norm is 2 ± 2c ≥ 2: never taken as unit already.)
+                let [w, z] = unit_dd([w, z]);
+                [w, Dd::ZERO, Dd::ZERO, z]
             },
         )
     }
